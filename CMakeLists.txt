@@ -1,0 +1,91 @@
+cmake_minimum_required(VERSION 3.10)
+project(synil)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp rospy rosbag std_msgs sensor_msgs geometry_msgs visualization_msgs diagnostic_msgs
+  diagnostic_updater message_generation)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+add_message_files(FILES
+  StateAction.msg SynergyScore.msg Transition.msg ArmCommand.msg EpisodeMetadata.msg)
+add_service_files(FILES
+  AnnotateTransitions.srv StartEpisode.srv StopEpisode.srv ResetArm.srv)
+generate_messages(DEPENDENCIES std_msgs sensor_msgs geometry_msgs visualization_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES synil_synergy synil_data
+  CATKIN_DEPENDS roscpp rospy rosbag std_msgs sensor_msgs geometry_msgs visualization_msgs
+                 diagnostic_msgs diagnostic_updater message_runtime
+  DEPENDS EIGEN3)
+
+# The package version and git commit, baked into every artefact synil writes.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  OUTPUT_VARIABLE SYNIL_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SYNIL_GIT_HASH)
+  set(SYNIL_GIT_HASH "unknown")
+endif()
+set(SYNIL_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated_include)
+configure_file(include/synil/version.h.in ${SYNIL_GENERATED_INCLUDE}/synil/version.h @ONLY)
+
+include_directories(include ${SYNIL_GENERATED_INCLUDE})
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+
+# ---- ROS-free core -------------------------------------------------------------------------
+# synergy: Eigen only (SPEC §2–4). EIGEN_RUNTIME_NO_MALLOC lets the tests prove that scoring a
+# window allocates nothing; it costs one branch per (rare) allocation.
+add_library(synil_synergy
+  src/core/dataset.cpp src/core/normalizer.cpp src/core/symmetric_eigenvalues.cpp src/core/synergy.cpp
+  src/core/streaming_scorer.cpp)
+target_compile_definitions(synil_synergy PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+
+# data: file formats (CSV, statistics YAML; bags and HDF5 come with the recorder issue).
+add_library(synil_data src/data/csv_io.cpp src/data/stats_io.cpp)
+target_link_libraries(synil_data synil_synergy yaml-cpp)
+
+# ---- tools ---------------------------------------------------------------------------------
+add_executable(synil_score src/tools/synil_score.cpp)
+target_link_libraries(synil_score synil_data)
+
+add_executable(synil_bench_synergy src/tools/synil_bench_synergy.cpp)
+target_link_libraries(synil_bench_synergy synil_data)
+
+install(TARGETS synil_synergy synil_data synil_score synil_bench_synergy
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/synil/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+  FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---- tests ---------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  set(SYNIL_TEST_DEFINITIONS
+    SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    SYNIL_SCORE_BIN="$<TARGET_FILE:synil_score>"
+    SYNIL_PYTHON="/usr/bin/python3")
+
+  # A unit test: plain gtest, no ROS master.
+  function(synil_add_unit_test name)
+    catkin_add_gtest(${name} test/unit/${name}.cpp)
+    target_link_libraries(${name} ${ARGN} gtest_main)
+    target_compile_definitions(${name} PRIVATE ${SYNIL_TEST_DEFINITIONS})
+  endfunction()
+
+  synil_add_unit_test(test_synergy synil_synergy)
+  synil_add_unit_test(test_streaming_scorer synil_synergy)
+  synil_add_unit_test(test_normalizer synil_data)
+  synil_add_unit_test(test_synil_score_cli synil_data)
+  add_dependencies(test_synil_score_cli synil_score)
+endif()

@@ -1,0 +1,38 @@
+# synil: every target first installs what is missing (Debian packages), then builds the catkin
+# workspace in build/ws (outside the source tree, git-ignored) with Debian's /usr/bin/python3.
+SHELL := /bin/bash
+export PATH := /usr/bin:$(PATH)
+
+WS := $(CURDIR)/build/ws
+DEVEL := $(WS)/devel
+BIN := $(DEVEL)/lib/synil
+RUN := source $(DEVEL)/setup.bash &&
+
+.PHONY: all deps build test demo bench clean help
+
+all: build
+
+help:
+	@echo "make demo   - set up, build and run the main job on the built-in example"
+	@echo "make test   - build and run every gtest and rostest; last line 'N passed, N failed'"
+	@echo "make build  - install missing Debian packages and build the catkin workspace"
+	@echo "make bench  - benchmarks (synergy scorer vs a NumPy reference)"
+	@echo "make clean  - remove build/"
+
+deps:
+	@scripts/install_deps.sh
+
+build: deps
+	@scripts/build_workspace.sh
+
+test: deps
+	@scripts/run_tests.sh
+
+demo: build
+	@scripts/demo.sh
+
+bench: build
+	@$(RUN) /usr/bin/python3 scripts/bench_synergy.py --bench-bin $(BIN)/synil_bench_synergy
+
+clean:
+	rm -rf build

@@ -1,0 +1,39 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>synil</name>
+  <version>0.1.0</version>
+  <description>
+    SynIL for ROS 1: label-free demonstration quality from motor synergy, a synergy-regressed
+    reward model (SSRR) and Implicit Q-Learning from mixed-quality teleoperation data.
+  </description>
+  <maintainer email="synil@example.org">synil developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>roscpp</depend>
+  <depend>rospy</depend>
+  <depend>rosbag</depend>
+  <depend>std_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>diagnostic_updater</depend>
+  <build_depend>message_generation</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <!-- system libraries (Debian bookworm packages) -->
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>hdf5</depend>
+  <depend>libtorch-dev</depend>
+  <depend>libmujoco-dev</depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-sklearn</test_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+</package>

@@ -1,0 +1,256 @@
+// synil_score: synergy scores (SPEC §2–4) of every window of a demonstration dataset.
+//
+// Exit codes: 0 ok; 2 bad input (the message names file, line/episode/step and column); 1 internal
+// error. An episode with NaN/Inf is rejected and reported; the others are still scored and
+// written, and the exit code is then 2.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "synil/csv_io.h"
+#include "synil/errors.h"
+#include "synil/normalizer.h"
+#include "synil/stats_io.h"
+#include "synil/synergy.h"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitBadInput = 2;
+
+const char* kUsage = R"(usage: synil_score --input FILE.csv --output scores.csv
+                   [--horizon H] [--stride S] [--eta E]
+                   [--stats-out stats.yaml | --stats-in stats.yaml]
+
+Scores every window of H consecutive (state, action) steps of each episode by its motor
+synergy (SPEC section 4): xi = ln(zeta) + eta * ln(mean_std).
+
+  --input FILE.csv     header 'episode,s_0..s_{k-1},a_0..a_{m-1}', one row per step, an
+                       episode's rows contiguous and in time order
+  --output FILE.csv    'episode,window_start,valid,synergy_level,mean_std,score'; the run's
+                       parameters and statistics go to FILE.csv.meta.yaml beside it
+  --horizon H          window length in steps (default 20, the paper's Robomimic value)
+  --stride S           steps between window starts (default: H)
+  --eta E              weight of ln(mean_std) (default 0.05)
+  --stats-out FILE     save the normalisation statistics computed from this input
+  --stats-in FILE      normalise with saved statistics instead (live and later data must be
+                       normalised like the training data)
+  --quiet              no per-episode table
+  -h, --help           this text
+
+exit status: 0 ok, 2 bad input, 1 internal error
+)";
+
+struct Options {
+  std::string input, output, statsOut, statsIn;
+  synil::SynergyParams params;
+  bool strideGiven = false;
+  bool quiet = false;
+};
+
+double parseNumber(const std::string& flag, const std::string& text) {
+  size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty())
+    throw synil::InputError(flag + ": '" + text + "' is not a number");
+  return value;
+}
+
+int parseInteger(const std::string& flag, const std::string& text, int minimum) {
+  const double value = parseNumber(flag, text);
+  if (value != static_cast<int>(value) || value < minimum)
+    throw synil::InputError(flag + ": must be an integer >= " + std::to_string(minimum) +
+                            ", got '" + text + "'");
+  return static_cast<int>(value);
+}
+
+Options parseOptions(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "-h" || flag == "--help") {
+      std::cout << kUsage;
+      std::exit(kExitOk);
+    }
+    if (flag == "--quiet") {
+      o.quiet = true;
+      continue;
+    }
+    if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
+    const std::string value = argv[++i];
+    if (flag == "--input")
+      o.input = value;
+    else if (flag == "--output")
+      o.output = value;
+    else if (flag == "--stats-out")
+      o.statsOut = value;
+    else if (flag == "--stats-in")
+      o.statsIn = value;
+    else if (flag == "--horizon")
+      o.params.horizon = parseInteger(flag, value, 2);
+    else if (flag == "--stride") {
+      o.params.stride = parseInteger(flag, value, 1);
+      o.strideGiven = true;
+    } else if (flag == "--eta") {
+      o.params.eta = parseNumber(flag, value);
+      if (!(o.params.eta >= 0.0) || !std::isfinite(o.params.eta))
+        throw synil::InputError("--eta: must be a finite number >= 0, got '" + value + "'");
+    } else
+      throw synil::InputError("unknown option '" + flag + "' (see --help)");
+  }
+  if (o.input.empty()) throw synil::InputError("--input is required (see --help)");
+  if (o.output.empty()) throw synil::InputError("--output is required (see --help)");
+  if (!o.statsIn.empty() && !o.statsOut.empty())
+    throw synil::InputError("--stats-in and --stats-out exclude each other");
+  if (!o.strideGiven) o.params.stride = o.params.horizon;
+  return o;
+}
+
+struct EpisodeSummary {
+  std::string name;
+  long steps = 0;
+  long windows = 0;
+  long invalid = 0;
+  double mean = 0.0, min = 0.0, max = 0.0;
+};
+
+EpisodeSummary summarize(const std::string& name, long steps,
+                         const std::vector<synil::WindowScore>& windows) {
+  EpisodeSummary s{name,
+                   steps,
+                   static_cast<long>(windows.size()),
+                   0,
+                   0.0,
+                   std::numeric_limits<double>::infinity(),
+                   -std::numeric_limits<double>::infinity()};
+  long valid = 0;
+  for (const synil::WindowScore& w : windows) {
+    if (!w.valid) {
+      ++s.invalid;
+      continue;
+    }
+    ++valid;
+    s.mean += w.score;
+    s.min = std::min(s.min, w.score);
+    s.max = std::max(s.max, w.score);
+  }
+  if (valid > 0) s.mean /= valid;
+  return s;
+}
+
+void printTable(const Options& o, const synil::Dataset& data,
+                const synil::NormalizationStats& stats, const std::vector<EpisodeSummary>& rows) {
+  std::printf("synil_score: %s: %zu episodes, %ld steps, state dim %d, action dim %d (N = %d)\n",
+              o.input.c_str(), data.episodes.size(), data.totalSteps(), data.stateDim,
+              data.actionDim, data.dims());
+  std::printf("horizon %d, stride %d, eta %g, statistics %s\n", o.params.horizon, o.params.stride,
+              o.params.eta, o.statsIn.empty() ? "from this input" : o.statsIn.c_str());
+  std::string constant;
+  for (int d : stats.constantDimensions)
+    constant += (constant.empty() ? "" : ", ") + stats.names[d];
+  std::printf("constant dimensions (centred, not scaled): %s\n\n",
+              constant.empty() ? "none" : constant.c_str());
+  std::printf("%-20s %8s %8s %8s %12s %12s %12s\n", "episode", "steps", "windows", "invalid",
+              "mean_score", "min_score", "max_score");
+  for (const EpisodeSummary& r : rows) {
+    if (r.windows - r.invalid > 0)
+      std::printf("%-20s %8ld %8ld %8ld %12.6f %12.6f %12.6f\n", r.name.c_str(), r.steps, r.windows,
+                  r.invalid, r.mean, r.min, r.max);
+    else
+      std::printf("%-20s %8ld %8ld %8ld %12s %12s %12s\n", r.name.c_str(), r.steps, r.windows,
+                  r.invalid, "-", "-", "-");
+  }
+}
+
+int run(const Options& o) {
+  synil::Dataset data = synil::readDemonstrationCsv(o.input);
+
+  // SPEC §4: an episode with NaN/Inf is rejected by name; the rest of the run goes on.
+  std::vector<std::string> rejected;
+  synil::Dataset accepted = data;
+  accepted.episodes.clear();
+  for (synil::Episode& e : data.episodes) {
+    const synil::NonFiniteValue bad = synil::findNonFinite(e);
+    if (bad.found) {
+      rejected.push_back(o.input + ":" + std::to_string(e.firstLine + bad.step) + ": episode '" +
+                         e.name + "' rejected: " + std::to_string(bad.value) + " at step " +
+                         std::to_string(bad.step) + ", column " +
+                         data.dimensionName(bad.dimension));
+    } else {
+      accepted.episodes.push_back(std::move(e));
+    }
+  }
+  for (const std::string& r : rejected) std::fprintf(stderr, "error: %s\n", r.c_str());
+  if (accepted.episodes.empty()) throw synil::InputError(o.input + ": no episode left to score");
+
+  synil::NormalizationStats stats;
+  if (!o.statsIn.empty()) {
+    stats = synil::loadStats(o.statsIn);
+    synil::checkStatsMatch(stats, accepted, o.statsIn, o.input);
+  } else {
+    stats = synil::computeStats(accepted);
+  }
+
+  synil::SynergyScorer scorer(accepted.dims(), o.params.horizon, o.params.eta);
+  std::vector<synil::EpisodeWindowScores> scores;
+  std::vector<EpisodeSummary> rows;
+  std::vector<std::string> tooShort;
+  for (const synil::Episode& e : accepted.episodes) {
+    synil::RowMatrix rowsOfEpisode = synil::stateActionRows(e);
+    stats.normalizeRows(rowsOfEpisode);
+    scores.push_back({e.name, {}});
+    synil::scoreEpisodeWindows(scorer, rowsOfEpisode, o.params.stride, scores.back().windows);
+    rows.push_back(summarize(e.name, e.steps(), scores.back().windows));
+    if (e.steps() < o.params.horizon)
+      tooShort.push_back("'" + e.name + "' (" + std::to_string(e.steps()) + " steps)");
+  }
+
+  synil::writeWindowScoresCsv(o.output, scores);
+  synil::ScoreMetadata meta{o.input, o.params, stats, static_cast<long>(accepted.episodes.size()),
+                            static_cast<long>(rejected.size())};
+  synil::saveScoreMetadata(o.output + ".meta.yaml", meta);
+  if (!o.statsOut.empty()) synil::saveStats(o.statsOut, stats);
+
+  if (!o.quiet) printTable(o, accepted, stats, rows);
+  long windows = 0, invalid = 0;
+  for (const EpisodeSummary& r : rows) windows += r.windows, invalid += r.invalid;
+  std::printf("\n%ld windows (%ld invalid: no movement) written to %s\n", windows, invalid,
+              o.output.c_str());
+  if (!tooShort.empty()) {
+    std::string list;
+    for (const std::string& s : tooShort) list += (list.empty() ? "" : ", ") + s;
+    std::printf("episodes shorter than the horizon %d (no window): %s\n", o.params.horizon,
+                list.c_str());
+  }
+  if (!rejected.empty()) {
+    std::fprintf(stderr, "error: %zu episode(s) rejected for non-finite values (listed above)\n",
+                 rejected.size());
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(parseOptions(argc, argv));
+  } catch (const synil::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return kExitInternal;
+  }
+}
