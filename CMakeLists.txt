@@ -10,21 +10,23 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp rospy rosbag std_msgs sensor_msgs geometry_msgs visualization_msgs diagnostic_msgs
-  diagnostic_updater message_generation)
+  diagnostic_updater message_generation roslib rosgraph_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(mujoco REQUIRED)
 
 add_message_files(FILES
-  StateAction.msg SynergyScore.msg Transition.msg ArmCommand.msg EpisodeMetadata.msg)
+  StateAction.msg SynergyScore.msg Transition.msg ArmCommand.msg ArmObservation.msg
+  EpisodeMetadata.msg)
 add_service_files(FILES
   AnnotateTransitions.srv StartEpisode.srv StopEpisode.srv ResetArm.srv)
 generate_messages(DEPENDENCIES std_msgs sensor_msgs geometry_msgs visualization_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES synil_synergy synil_data
+  LIBRARIES synil_synergy synil_data synil_sim
   CATKIN_DEPENDS roscpp rospy rosbag std_msgs sensor_msgs geometry_msgs visualization_msgs
-                 diagnostic_msgs diagnostic_updater message_runtime
+                 diagnostic_msgs diagnostic_updater message_runtime roslib rosgraph_msgs
   DEPENDS EIGEN3)
 
 # The package version and git commit, baked into every artefact synil writes.
@@ -53,6 +55,21 @@ target_compile_definitions(synil_synergy PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 add_library(synil_data src/data/csv_io.cpp src/data/stats_io.cpp)
 target_link_libraries(synil_data synil_synergy yaml-cpp)
 
+# sim: the MuJoCo arm task and the scripted operators (MuJoCo stays out of public headers).
+add_library(synil_sim
+  src/sim/arm_task.cpp src/sim/demonstrator.cpp src/sim/operator_config.cpp
+  src/sim/command_check.cpp)
+target_link_libraries(synil_sim PRIVATE mujoco::mujoco yaml-cpp)
+
+# ---- ROS nodes (thin shells) ------------------------------------------------------------
+add_executable(arm_bridge src/nodes/arm_bridge_node.cpp)
+target_link_libraries(arm_bridge synil_sim ${catkin_LIBRARIES})
+add_executable(demonstrator src/nodes/demonstrator_node.cpp)
+target_link_libraries(demonstrator synil_sim ${catkin_LIBRARIES})
+foreach(node arm_bridge demonstrator)
+  add_dependencies(${node} ${PROJECT_NAME}_generate_messages_cpp)
+endforeach()
+
 # ---- tools ---------------------------------------------------------------------------------
 add_executable(synil_score src/tools/synil_score.cpp)
 target_link_libraries(synil_score synil_data)
@@ -60,7 +77,12 @@ target_link_libraries(synil_score synil_data)
 add_executable(synil_bench_synergy src/tools/synil_bench_synergy.cpp)
 target_link_libraries(synil_bench_synergy synil_data)
 
-install(TARGETS synil_synergy synil_data synil_score synil_bench_synergy
+add_executable(synil_bench_sim src/tools/synil_bench_sim.cpp)
+target_link_libraries(synil_bench_sim synil_sim)
+target_compile_definitions(synil_bench_sim PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+install(TARGETS synil_synergy synil_data synil_sim synil_score synil_bench_synergy synil_bench_sim
+  arm_bridge demonstrator
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -88,4 +110,23 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_normalizer synil_data)
   synil_add_unit_test(test_synil_score_cli synil_data)
   add_dependencies(test_synil_score_cli synil_score)
+  synil_add_unit_test(test_arm_task synil_sim)
+  synil_add_unit_test(test_demonstrator synil_sim)
+  synil_add_unit_test(test_command_check synil_sim)
+
+  # Node behaviour: one .test per behaviour, real topics and services.
+  add_rostest_gtest(test_arm_bridge test/rostest/arm_bridge_reject.test
+    test/rostest/test_arm_bridge.cpp)
+  target_link_libraries(test_arm_bridge synil_sim ${catkin_LIBRARIES})
+  add_dependencies(test_arm_bridge arm_bridge ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest(test/rostest/arm_bridge_clamp.test DEPENDENCIES test_arm_bridge)
+  add_rostest_gtest(test_arm_bridge_realtime test/rostest/arm_bridge_realtime.test
+    test/rostest/test_arm_bridge_realtime.cpp)
+  target_link_libraries(test_arm_bridge_realtime ${catkin_LIBRARIES})
+  add_dependencies(test_arm_bridge_realtime arm_bridge ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest_gtest(test_demonstrator_node test/rostest/demonstrator.test
+    test/rostest/test_demonstrator_node.cpp)
+  target_link_libraries(test_demonstrator_node ${catkin_LIBRARIES})
+  add_dependencies(test_demonstrator_node arm_bridge demonstrator
+    ${PROJECT_NAME}_generate_messages_cpp)
 endif()

@@ -16,7 +16,7 @@ help:
 	@echo "make demo   - set up, build and run the main job on the built-in example"
 	@echo "make test   - build and run every gtest and rostest; last line 'N passed, N failed'"
 	@echo "make build  - install missing Debian packages and build the catkin workspace"
-	@echo "make bench  - benchmarks (synergy scorer vs a NumPy reference)"
+	@echo "make bench  - benchmarks (synergy scorer vs NumPy; sim speed and 300-demo generation)"
 	@echo "make clean  - remove build/"
 
 deps:
@@ -33,6 +33,8 @@ demo: build
 
 bench: build
 	@$(RUN) /usr/bin/python3 scripts/bench_synergy.py --bench-bin $(BIN)/synil_bench_synergy
+	@echo
+	@$(BIN)/synil_bench_sim
 
 clean:
 	rm -rf build

@@ -12,6 +12,8 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <depend>roscpp</depend>
+  <depend>roslib</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>rospy</depend>
   <depend>rosbag</depend>
   <depend>std_msgs</depend>

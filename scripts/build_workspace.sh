@@ -3,8 +3,18 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 ws="$root/build/ws"
-mkdir -p "$ws/src"
-ln -sfn ../../.. "$ws/src/synil"
+# build/ws/src/synil is a directory of links to this repository's entries, all but build/ and
+# results/: a link to the repository root itself would contain build/ws again, and ROS's file
+# lookups (rostest, roslaunch $(find)) would walk that loop.
+pkg="$ws/src/synil"
+[[ -L "$pkg" ]] && rm "$pkg"
+mkdir -p "$pkg"
+find "$pkg" -maxdepth 1 -type l -delete
+for entry in "$root"/* "$root"/.clang-format; do
+  name=$(basename "$entry")
+  case "$name" in build|results) continue ;; esac
+  ln -s "$entry" "$pkg/$name"
+done
 # catkin's Python tools must be Debian's, whatever python3 is first on PATH (e.g. pyenv).
 export PATH=/usr/bin:$PATH
 cd "$ws"

@@ -1,0 +1,20 @@
+<launch>
+  <!-- The multi-human stand-in: six scripted operators (two better, two okay, two worse) x
+       `episodes` kept (successful) demonstrations each, on the lockstep bridge. With a recorder
+       running (record.launch), every attempt is bracketed by StartEpisode / StopEpisode and
+       failed attempts are discarded. Prints a progress line per attempt and a per-operator
+       table at the end; the launch ends when the demonstrator does. -->
+  <arg name="episodes" default="50"/>
+  <arg name="operator" default="all"/>
+  <arg name="first_seed" default="0"/>
+  <arg name="use_recorder" default="auto"/>
+  <include file="$(find synil)/launch/sim.launch">
+    <arg name="mode" value="lockstep"/>
+  </include>
+  <node pkg="synil" type="demonstrator" name="demonstrator" output="screen" required="true">
+    <param name="operator" value="$(arg operator)"/>
+    <param name="episodes" value="$(arg episodes)"/>
+    <param name="first_seed" value="$(arg first_seed)"/>
+    <param name="use_recorder" value="$(arg use_recorder)"/>
+  </node>
+</launch>

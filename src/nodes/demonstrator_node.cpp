@@ -1,0 +1,254 @@
+// demonstrator: drives the arm bridge as scripted operators, episode after episode, keeping the
+// successful attempts as Robomimic MH does, and brackets each attempt with the recorder's
+// StartEpisode / StopEpisode services when a recorder is present.
+#include <ros/callback_queue.h>
+#include <ros/package.h>
+#include <ros/ros.h>
+
+#include <chrono>
+#include <iomanip>
+#include <sstream>
+
+#include "synil/ArmCommand.h"
+#include "synil/ArmObservation.h"
+#include "synil/ResetArm.h"
+#include "synil/StartEpisode.h"
+#include "synil/StopEpisode.h"
+#include "synil/demonstrator.h"
+
+namespace {
+
+struct DemonstratorParams {
+  std::string operatorsFile;
+  std::vector<std::string> operators;
+  int episodes = 50;  // kept (successful) demonstrations per operator
+  int maxAttemptsPerOperator = 150;
+  int maxSteps = synil::kHorizon;
+  int firstSeed = 0;
+  std::string useRecorder = "auto";
+  double observationTimeout = 5.0;
+  std::string task = "arm_can";
+};
+
+bool readParams(ros::NodeHandle& pnh, DemonstratorParams* p) {
+  pnh.param<std::string>("operators_file", p->operatorsFile,
+                         ros::package::getPath("synil") + "/config/operators.yaml");
+  std::string which;
+  pnh.param<std::string>("operator", which, "all");
+  pnh.param("episodes", p->episodes, 50);
+  pnh.param("max_attempts_per_operator", p->maxAttemptsPerOperator, 3 * p->episodes);
+  pnh.param("max_steps", p->maxSteps, synil::kHorizon);
+  pnh.param("first_seed", p->firstSeed, 0);
+  pnh.param<std::string>("use_recorder", p->useRecorder, "auto");
+  pnh.param("observation_timeout", p->observationTimeout, 5.0);
+  if (which == "all") {
+    p->operators = synil::operatorNames();
+  } else {
+    std::stringstream list(which);
+    for (std::string name; std::getline(list, name, ',');) p->operators.push_back(name);
+  }
+  std::string problem;
+  if (p->episodes < 1)
+    problem = "~episodes must be >= 1, got " + std::to_string(p->episodes);
+  else if (p->maxAttemptsPerOperator < p->episodes)
+    problem = "~max_attempts_per_operator (" + std::to_string(p->maxAttemptsPerOperator) +
+              ") must be >= ~episodes (" + std::to_string(p->episodes) + ")";
+  else if (p->maxSteps < 1)
+    problem = "~max_steps must be >= 1";
+  else if (p->firstSeed < 0)
+    problem = "~first_seed must be >= 0";
+  else if (p->useRecorder != "auto" && p->useRecorder != "true" && p->useRecorder != "false")
+    problem = "~use_recorder is '" + p->useRecorder + "'; use auto, true or false";
+  else if (!(p->observationTimeout > 0.0))
+    problem = "~observation_timeout must be > 0 s";
+  else if (p->operators.empty())
+    problem = "~operator names no operator";
+  if (!problem.empty()) {
+    ROS_FATAL("demonstrator: %s", problem.c_str());
+    return false;
+  }
+  return true;
+}
+
+struct OperatorTally {
+  std::string name;
+  int attempts = 0, kept = 0;
+  long keptSteps = 0;
+};
+
+class Demonstrator {
+ public:
+  Demonstrator(ros::NodeHandle& nh, DemonstratorParams params) : params_(std::move(params)) {
+    commandPub_ = nh.advertise<synil::ArmCommand>("arm/command", 10);
+    observationSub_ = nh.subscribe("arm/observation", 10, &Demonstrator::onObservation, this);
+    resetClient_ = nh.serviceClient<synil::ResetArm>("arm/reset");
+    startClient_ = nh.serviceClient<synil::StartEpisode>("recorder/start_episode");
+    stopClient_ = nh.serviceClient<synil::StopEpisode>("recorder/stop_episode");
+  }
+
+  // Returns the process exit status.
+  int run() {
+    const auto all = synil::loadOperatorParams(params_.operatorsFile);
+    for (const std::string& name : params_.operators) synil::findOperator(all, name);  // validate
+    if (!resetClient_.waitForExistence(ros::Duration(15.0))) {
+      ROS_FATAL("demonstrator: no arm bridge: service %s not available after 15 s",
+                resetClient_.getService().c_str());
+      return 1;
+    }
+    // Commands published before the bridge has connected would be lost.
+    const ros::WallTime connectDeadline = ros::WallTime::now() + ros::WallDuration(15.0);
+    while (ros::ok() &&
+           (commandPub_.getNumSubscribers() == 0 || observationSub_.getNumPublishers() == 0)) {
+      if (ros::WallTime::now() > connectDeadline) {
+        ROS_FATAL("demonstrator: the arm bridge did not connect to %s / %s within 15 s",
+                  commandPub_.getTopic().c_str(), observationSub_.getTopic().c_str());
+        return 1;
+      }
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
+    }
+    recorder_ =
+        params_.useRecorder == "true" ||
+        (params_.useRecorder == "auto" && startClient_.waitForExistence(ros::Duration(2.0)));
+    if (params_.useRecorder == "true" && !startClient_.waitForExistence(ros::Duration(15.0))) {
+      ROS_FATAL("demonstrator: ~use_recorder is true but %s is not available",
+                startClient_.getService().c_str());
+      return 1;
+    }
+    ROS_INFO("demonstrator: %zu operator(s) x %d kept demos, recorder %s", params_.operators.size(),
+             params_.episodes, recorder_ ? "in use" : "absent (not recording)");
+    const auto start = std::chrono::steady_clock::now();
+    const int totalWanted = params_.episodes * static_cast<int>(params_.operators.size());
+    int totalKept = 0;
+    uint32_t seed = static_cast<uint32_t>(params_.firstSeed);
+    std::vector<OperatorTally> tallies;
+    for (const std::string& name : params_.operators) {
+      synil::ScriptedOperator op(synil::findOperator(all, name));
+      OperatorTally tally{name};
+      while (tally.kept < params_.episodes && tally.attempts < params_.maxAttemptsPerOperator &&
+             ros::ok()) {
+        ++tally.attempts;
+        int steps = 0;
+        const int outcome = attempt(op, seed++, &steps);
+        if (outcome < 0) return 1;
+        if (outcome == 1) {
+          ++tally.kept;
+          ++totalKept;
+          tally.keptSteps += steps;
+        }
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double eta = totalKept > 0 ? elapsed / totalKept * (totalWanted - totalKept) : 0.0;
+        ROS_INFO(
+            "[%s] attempt %d: %s in %d steps | kept %d/%d (%.0f%% success) | all %d/%d, "
+            "%.0f s elapsed, ETA %.0f s",
+            name.c_str(), tally.attempts, outcome == 1 ? "success" : "failed", steps, tally.kept,
+            params_.episodes, 100.0 * tally.kept / tally.attempts, totalKept, totalWanted, elapsed,
+            eta);
+      }
+      tallies.push_back(tally);
+    }
+    std::ostringstream table;
+    table << "\noperator             attempts  kept  success  mean_length\n";
+    for (const OperatorTally& t : tallies)
+      table << std::left << std::setw(20) << t.name << std::right << std::setw(9) << t.attempts
+            << std::setw(6) << t.kept << std::setw(8) << std::fixed << std::setprecision(0)
+            << (t.attempts ? 100.0 * t.kept / t.attempts : 0.0) << "%" << std::setw(13)
+            << std::setprecision(1) << (t.kept ? double(t.keptSteps) / t.kept : 0.0) << "\n";
+    ROS_INFO("demonstrator: done%s", table.str().c_str());
+    return totalKept == totalWanted ? 0 : 2;
+  }
+
+ private:
+  void onObservation(const synil::ArmObservation::ConstPtr& msg) { latest_ = msg; }
+
+  // Waits for an observation of `episode` at step >= minStep. False on timeout or shutdown.
+  bool waitObservation(uint32_t episode, uint32_t minStep) {
+    const ros::WallTime deadline =
+        ros::WallTime::now() + ros::WallDuration(params_.observationTimeout);
+    while (ros::ok() && ros::WallTime::now() < deadline) {
+      if (latest_ && latest_->episode_id == episode && latest_->step >= minStep &&
+          latest_->observation.size() == synil::kObservationDim)
+        return true;
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.002));
+    }
+    return false;
+  }
+
+  // One attempt; 1 success, 0 failure, -1 fatal (bridge gone).
+  int attempt(synil::ScriptedOperator& op, uint32_t seed, int* steps) {
+    if (recorder_) {
+      synil::StartEpisode start;
+      start.request.operator_id = op.name();
+      start.request.task = params_.task;
+      start.request.seed = seed;
+      if (!startClient_.call(start) || !start.response.success) {
+        ROS_FATAL("demonstrator: the recorder refused to start an episode: %s",
+                  start.response.message.c_str());
+        return -1;
+      }
+    }
+    synil::ResetArm reset;
+    reset.request.seed = seed;
+    if (!resetClient_.call(reset) || !reset.response.success) {
+      ROS_FATAL("demonstrator: arm/reset failed: %s", reset.response.message.c_str());
+      return -1;
+    }
+    op.reset(seed);
+    const uint32_t episode = reset.response.episode_id;
+    synil::Observation obs{};
+    std::copy(reset.response.observation.begin(), reset.response.observation.end(), obs.begin());
+    bool success = false;
+    uint32_t step = 0;
+    for (; static_cast<int>(step) < params_.maxSteps && ros::ok(); ++step) {
+      const synil::Action action = op.act(obs);
+      synil::ArmCommand command;
+      command.header.stamp = ros::Time::now();
+      command.action.assign(action.begin(), action.end());
+      commandPub_.publish(command);
+      if (!waitObservation(episode, step + 1)) {
+        ROS_FATAL("demonstrator: no observation of episode %u step %u on %s within %.1f s", episode,
+                  step + 1, observationSub_.getTopic().c_str(), params_.observationTimeout);
+        return -1;
+      }
+      std::copy(latest_->observation.begin(), latest_->observation.end(), obs.begin());
+      if (latest_->success) {
+        success = true;
+        ++step;
+        break;
+      }
+    }
+    *steps = static_cast<int>(step);
+    if (recorder_) {
+      synil::StopEpisode stop;
+      stop.request.task_success = success;
+      stop.request.discard = !success;  // only successful demonstrations are kept (Robomimic MH)
+      if (!stopClient_.call(stop) || !stop.response.success)
+        ROS_ERROR("demonstrator: the recorder could not stop the episode: %s",
+                  stop.response.message.c_str());
+    }
+    return success ? 1 : 0;
+  }
+
+  DemonstratorParams params_;
+  bool recorder_ = false;
+  synil::ArmObservation::ConstPtr latest_;
+  ros::Publisher commandPub_;
+  ros::Subscriber observationSub_;
+  ros::ServiceClient resetClient_, startClient_, stopClient_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "demonstrator");
+  ros::NodeHandle nh, pnh("~");
+  DemonstratorParams params;
+  if (!readParams(pnh, &params)) return 1;
+  try {
+    Demonstrator demonstrator(nh, params);
+    return demonstrator.run();
+  } catch (const std::exception& e) {
+    ROS_FATAL("demonstrator: %s", e.what());
+    return 1;
+  }
+}

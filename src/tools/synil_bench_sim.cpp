@@ -1,0 +1,124 @@
+// synil_bench_sim: headless speed of the arm task (control steps/s with the IK controller, ratio
+// to 20 Hz real time) and the cost of generating the MH-style demo set (6 operators × N kept
+// successful demos), with a per-operator motion table.
+// Usage: synil_bench_sim [--model arm_can.xml] [--operators operators.yaml] [--demos 50]
+//                        [--steps 5000] [--max-attempts 200]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+#include "synil/demonstrator.h"
+
+namespace {
+
+#ifdef SYNIL_SOURCE_DIR
+const std::string kDefaultDir = SYNIL_SOURCE_DIR;
+#else
+const std::string kDefaultDir = ".";
+#endif
+
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+int usage(const char* msg) {
+  std::fprintf(stderr,
+               "%s\nusage: synil_bench_sim [--model FILE] [--operators FILE] [--demos N] "
+               "[--steps N] [--max-attempts N]\n",
+               msg);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string model = kDefaultDir + "/config/mujoco/arm_can.xml";
+  std::string operators = kDefaultDir + "/config/operators.yaml";
+  int demos = 50, steps = 5000, max_attempts = 200;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help") {
+      std::printf(
+          "usage: synil_bench_sim [--model FILE] [--operators FILE] [--demos N] [--steps N] "
+          "[--max-attempts N]\n\nHeadless sim speed (control steps/s with the IK controller) and "
+          "the "
+          "time to generate N kept demos per operator (default 50: the 300-demo set), with a\n"
+          "per-operator table of attempts, success rate, length, jerk and path length.\n");
+      return 0;
+    }
+    if (i + 1 >= argc) return usage(("missing value after " + arg).c_str());
+    const char* v = argv[++i];
+    if (arg == "--model")
+      model = v;
+    else if (arg == "--operators")
+      operators = v;
+    else if (arg == "--demos")
+      demos = std::atoi(v);
+    else if (arg == "--steps")
+      steps = std::atoi(v);
+    else if (arg == "--max-attempts")
+      max_attempts = std::atoi(v);
+    else
+      return usage(("unknown option " + arg).c_str());
+  }
+  if (demos < 0 || steps < 1 || max_attempts < 1) return usage("counts must be positive");
+  try {
+    synil::ArmTask task(model);
+    // 1. Raw speed: a smooth action sequence, controller running, resets every 500 steps.
+    task.reset(0);
+    auto t0 = std::chrono::steady_clock::now();
+    for (int t = 0; t < steps; ++t) {
+      if (t % synil::kHorizon == 0) task.reset(t);
+      synil::Action a{};
+      for (int k = 0; k < 3; ++k) a[k] = 0.4 * std::sin(0.05 * t + 2.0 * k);
+      a[6] = (t / 40) % 2 ? 1.0 : -1.0;
+      task.step(a);
+    }
+    const double rate = steps / seconds(t0);
+    std::printf(
+        "sim: %d control steps (25 x 2 ms physics each, IK controller on) in %.2f s: "
+        "%.0f steps/s = %.0fx real time at %.0f Hz\n",
+        steps, steps / rate, rate, rate / synil::kControlHz, synil::kControlHz);
+
+    if (demos == 0) return 0;
+    // 2. Demo generation: per operator, attempts with seeds 0, 1, ... until `demos` successes.
+    const auto params = synil::loadOperatorParams(operators);
+    std::printf("\n%-18s %-6s %8s %8s %9s %12s %9s %7s\n", "operator", "tier", "attempts",
+                "success", "mean_len", "mean_sq_jerk", "path_m", "misses");
+    t0 = std::chrono::steady_clock::now();
+    long total_steps = 0;
+    int total_kept = 0;
+    for (const auto& name : synil::operatorNames()) {
+      synil::ScriptedOperator op(synil::findOperator(params, name));
+      int attempts = 0, kept = 0, misses = 0;
+      double len = 0, jerk = 0, path = 0;
+      while (kept < demos && attempts < max_attempts) {
+        const auto e = synil::runEpisode(task, op, attempts++, synil::kHorizon);
+        total_steps += e.length;
+        if (!e.success) continue;
+        ++kept;
+        len += e.length;
+        jerk += synil::meanSquaredJerk(e);
+        path += synil::eefPathLength(e);
+        misses += e.failed_grasps;
+      }
+      total_kept += kept;
+      const double n = kept > 0 ? kept : 1;
+      std::printf("%-18s %-6s %8d %7.1f%% %9.1f %12.0f %9.3f %7.2f\n", name.c_str(),
+                  op.params().tier.c_str(), attempts, 100.0 * kept / attempts, len / n, jerk / n,
+                  path / n, misses / n);
+    }
+    const double gen = seconds(t0);
+    std::printf(
+        "\n%d successful demos (%ld control steps incl. failed attempts) in %.1f s "
+        "(%.0f steps/s)\n",
+        total_kept, total_steps, gen, total_steps / gen);
+    return total_kept == demos * static_cast<int>(synil::operatorNames().size()) ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "synil_bench_sim: %s\n", e.what());
+    return 1;
+  }
+}
