@@ -52,7 +52,7 @@ add_library(synil_synergy
 target_compile_definitions(synil_synergy PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 
 # data: file formats (CSV, statistics YAML; bags and HDF5 come with the recorder issue).
-add_library(synil_data src/data/csv_io.cpp src/data/stats_io.cpp)
+add_library(synil_data src/data/csv_io.cpp src/data/stats_io.cpp src/data/dataset_io.cpp)
 target_link_libraries(synil_data synil_synergy yaml-cpp)
 
 # sim: the MuJoCo arm task and the scripted operators (MuJoCo stays out of public headers).

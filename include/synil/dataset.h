@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,13 +12,32 @@ namespace synil {
 // Row-major so that one step (one row) is contiguous: windows are blocks of consecutive rows.
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+// Who made an episode and how it ended. Labels (tier, success) are for evaluation only: SynIL
+// itself never reads them (SPEC §1).
+struct EpisodeInfo {
+  std::string operatorId;  // e.g. "better_operator_1"; empty if unknown
+  std::string tier;        // "better" | "okay" | "worse" | "" (unknown)
+  std::string task;        // e.g. "arm_can"
+  uint32_t seed = 0;       // the arm task's reset seed (lets evaluation replay the episode)
+  bool success = false;    // the task succeeded (done = 1 on the last transition, SPEC §6)
+  long dropped = 0;        // messages the recorder saw lost in this episode
+};
+
 struct Episode {
   std::string name;    // episode id as given by the source (CSV value, bag name, demo_N)
   RowMatrix states;    // T x dim(s), row t = s_t
   RowMatrix actions;   // T x dim(a), row t = a_t
   long firstLine = 0;  // where the episode starts in its source file (CSV line), 0 if unknown
+  EpisodeInfo info;
+  // s_T, the state after the last action, when the source has it (size 0 otherwise; then the
+  // next state of the last transition is taken as s_{T-1}).
+  Eigen::RowVectorXd finalState;
+  // The dataset's own per-step rewards (D4RL, robomimic "rewards"): size T, or 0 if none.
+  Eigen::VectorXd rewards;
 
   long steps() const { return static_cast<long>(states.rows()); }
+  // s_{t+1} (finalState for the last step).
+  Eigen::RowVectorXd nextState(long t) const;
 };
 
 struct Dataset {

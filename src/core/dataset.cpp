@@ -17,6 +17,11 @@ std::string Dataset::dimensionName(int d) const {
   return a < static_cast<int>(actionNames.size()) ? actionNames[a] : "a_" + std::to_string(a);
 }
 
+Eigen::RowVectorXd Episode::nextState(long t) const {
+  if (t + 1 < steps()) return states.row(t + 1);
+  return finalState.size() == states.cols() ? finalState : Eigen::RowVectorXd(states.row(t));
+}
+
 NonFiniteValue findNonFinite(const Episode& episode) {
   NonFiniteValue result;
   const long steps = episode.steps();

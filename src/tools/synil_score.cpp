@@ -9,10 +9,12 @@
 #include <cstring>
 #include <iostream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "synil/csv_io.h"
+#include "synil/dataset_io.h"
 #include "synil/errors.h"
 #include "synil/normalizer.h"
 #include "synil/stats_io.h"
@@ -24,15 +26,23 @@ constexpr int kExitOk = 0;
 constexpr int kExitInternal = 1;
 constexpr int kExitBadInput = 2;
 
-const char* kUsage = R"(usage: synil_score --input FILE.csv --output scores.csv
+const char* kUsage =
+    R"(usage: synil_score --input FILE.csv|DIR_OF_BAGS|FILE.bag|FILE.hdf5 --output scores.csv
                    [--horizon H] [--stride S] [--eta E]
                    [--stats-out stats.yaml | --stats-in stats.yaml]
+                   [--format auto|csv|bags|bag|robomimic|d4rl] [--obs-keys K1,K2,..]
+                   [--filter-key KEY] [--topics topics.yaml]
 
 Scores every window of H consecutive (state, action) steps of each episode by its motor
 synergy (SPEC section 4): xi = ln(zeta) + eta * ln(mean_std).
 
-  --input FILE.csv     header 'episode,s_0..s_{k-1},a_0..a_{m-1}', one row per step, an
-                       episode's rows contiguous and in time order
+  --input PATH         a CSV with header 'episode,s_0..s_{k-1},a_0..a_{m-1}' (one row per
+                       step, an episode's rows contiguous and in time order), a directory of
+                       synil bags, a bag with state/action topics, or a robomimic/D4RL HDF5
+  --format F           force the input format (default: by content)
+  --obs-keys K1,K2     robomimic: the obs/<key> datasets that form the state, in order
+  --filter-key KEY     robomimic: only the demos listed in mask/KEY
+  --topics FILE        bag with real-robot topics: the pairing config (config/topics.yaml)
   --output FILE.csv    'episode,window_start,valid,synergy_level,mean_std,score'; the run's
                        parameters and statistics go to FILE.csv.meta.yaml beside it
   --horizon H          window length in steps (default 20, the paper's Robomimic value)
@@ -49,6 +59,7 @@ exit status: 0 ok, 2 bad input, 1 internal error
 
 struct Options {
   std::string input, output, statsOut, statsIn;
+  synil::DatasetLoadOptions load;
   synil::SynergyParams params;
   bool strideGiven = false;
   bool quiet = false;
@@ -174,7 +185,7 @@ void printTable(const Options& o, const synil::Dataset& data,
 }
 
 int run(const Options& o) {
-  synil::Dataset data = synil::readDemonstrationCsv(o.input);
+  synil::Dataset data = synil::loadDataset(o.input, o.load);
 
   // SPEC §4: an episode with NaN/Inf is rejected by name; the rest of the run goes on.
   std::vector<std::string> rejected;
