@@ -11,3 +11,7 @@ time start_time
 time stop_time
 string synil_version
 string git_hash
+# the state after the last action (empty if unknown): next_state of the last transition
+float64[] final_state
+# topic the StateAction stream was recorded from
+string state_action_topic
