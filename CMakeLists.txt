@@ -47,7 +47,8 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 # synergy: Eigen only (SPEC §2–4). EIGEN_RUNTIME_NO_MALLOC lets the tests prove that scoring a
 # window allocates nothing; it costs one branch per (rare) allocation.
 add_library(synil_synergy
-  src/core/dataset.cpp src/core/normalizer.cpp src/core/symmetric_eigenvalues.cpp src/core/synergy.cpp
+  src/core/dataset.cpp src/core/normalizer.cpp src/core/running_stats.cpp
+  src/core/symmetric_eigenvalues.cpp src/core/synergy.cpp
   src/core/streaming_scorer.cpp)
 target_compile_definitions(synil_synergy PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 
@@ -66,7 +67,9 @@ add_executable(arm_bridge src/nodes/arm_bridge_node.cpp)
 target_link_libraries(arm_bridge synil_sim ${catkin_LIBRARIES})
 add_executable(demonstrator src/nodes/demonstrator_node.cpp)
 target_link_libraries(demonstrator synil_sim ${catkin_LIBRARIES})
-foreach(node arm_bridge demonstrator)
+add_executable(scoring src/nodes/scoring_node.cpp)
+target_link_libraries(scoring synil_data ${catkin_LIBRARIES})
+foreach(node arm_bridge demonstrator scoring)
   add_dependencies(${node} ${PROJECT_NAME}_generate_messages_cpp)
 endforeach()
 
@@ -124,6 +127,11 @@ if(CATKIN_ENABLE_TESTING)
     test/rostest/test_arm_bridge_realtime.cpp)
   target_link_libraries(test_arm_bridge_realtime ${catkin_LIBRARIES})
   add_dependencies(test_arm_bridge_realtime arm_bridge ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest_gtest(test_scoring_node test/rostest/scoring_live.test
+    test/rostest/test_scoring_node.cpp)
+  target_link_libraries(test_scoring_node synil_data ${catkin_LIBRARIES})
+  target_compile_definitions(test_scoring_node PRIVATE ${SYNIL_TEST_DEFINITIONS})
+  add_dependencies(test_scoring_node scoring synil_score ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest_gtest(test_demonstrator_node test/rostest/demonstrator.test
     test/rostest/test_demonstrator_node.cpp)
   target_link_libraries(test_demonstrator_node ${catkin_LIBRARIES})

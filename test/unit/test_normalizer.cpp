@@ -10,6 +10,7 @@
 #include "synil/csv_io.h"
 #include "synil/errors.h"
 #include "synil/normalizer.h"
+#include "synil/running_stats.h"
 #include "synil/stats_io.h"
 
 namespace {
@@ -175,4 +176,28 @@ TEST(DemonstrationCsv, NonFiniteValuesAreReadForTheCallerToReject) {
   ASSERT_TRUE(bad.found);
   EXPECT_EQ(bad.step, 1);
   EXPECT_EQ(bad.dimension, 0);
+}
+
+TEST(RunningStats, MatchesComputeStatsOverTheSameSamples) {
+  const synil::Dataset d = twoEpisodes();
+  synil::RunningStats running(2, 1);
+  for (const auto& e : d.episodes)
+    for (int t = 0; t < e.steps(); ++t) {
+      const double sample[3] = {e.states(t, 0), e.states(t, 1), e.actions(t, 0)};
+      running.add(sample);
+    }
+  const synil::NormalizationStats batch = synil::computeStats(d);
+  const synil::NormalizationStats online = running.snapshot();
+  EXPECT_EQ(online.count, batch.count);
+  for (int dim = 0; dim < 3; ++dim) {
+    EXPECT_NEAR(online.mean[dim], batch.mean[dim], 1e-9 * (1.0 + std::abs(batch.mean[dim])));
+    EXPECT_NEAR(online.std[dim], batch.std[dim], 1e-7);
+  }
+  EXPECT_EQ(online.constantDimensions, std::vector<int>{1});
+  double out[3];
+  const double in[3] = {batch.mean[0] + batch.std[0], 0.25, batch.mean[2]};
+  running.normalize(in, out);
+  EXPECT_NEAR(out[0], 1.0, 1e-7);
+  EXPECT_NEAR(out[1], 0.0, 1e-12);
+  EXPECT_NEAR(out[2], 0.0, 1e-7);
 }

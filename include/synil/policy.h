@@ -1,0 +1,75 @@
+// The trained actor (SPEC §6) as the policy node and the evaluator run it: raw observation in,
+// the Gaussian's mean action (through tanh, so in [-1, 1]) out. Inference is plain Eigen on
+// weights copied out of LibTorch, with every buffer allocated at load: act() allocates nothing.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "synil/learning_config.h"
+#include "synil/normalizer.h"
+
+namespace synil {
+
+using FloatMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic>;
+using FloatVector = Eigen::VectorXf;
+
+// The actor MLP: state -> hidden -> ReLU -> hidden -> ReLU -> action mean (pre-tanh).
+struct ActorWeights {
+  std::vector<FloatMatrix> weights;  // layer l: out x in (torch's Linear layout)
+  std::vector<FloatVector> biases;
+  FloatVector logStd;                // state-independent, already clipped
+};
+
+struct PolicyInfo {
+  int stateDim = 0;
+  int actionDim = 0;
+  std::string algo;          // "iql" | "bc"
+  std::string rewardSource;  // "synergy:PATH" | "sparse" | "dataset" | "none" (bc)
+  IqlConfig config;
+  uint64_t seed = 0;
+  long stepsTrained = 0;
+  std::string trainedOn;
+  std::string synilVersion;
+};
+
+class Policy {
+ public:
+  Policy(const NormalizationStats& stats, const PolicyInfo& info, const ActorWeights& actor);
+
+  // Mean action for one raw observation (stateDim values) into `action` (actionDim values).
+  // Not thread-safe (shared workspace); allocation-free.
+  void act(const double* observation, double* action);
+  // Rows of raw observations -> rows of actions (convenience for tests and evaluation).
+  RowMatrix actBatch(const RowMatrix& observations);
+
+  // One file: actor weights + full [s; a] statistics + dims + hyperparameters + reward source +
+  // synil version.
+  void save(const std::string& path) const;
+  // Throws InputError naming the file when it is missing or not a synil policy.
+  static Policy load(const std::string& path);
+  // A TorchScript module (normalisation baked in): forward(obs [B, stateDim], any float dtype)
+  // -> mean action [B, actionDim] float32. Loadable by torch.jit.load / torch::jit::load.
+  void exportTorchScript(const std::string& path) const;
+
+  // Throws InputError naming both dims when they differ from the policy's.
+  void checkCompatible(int stateDim, int actionDim, const std::string& what) const;
+
+  int stateDim() const { return info_.stateDim; }
+  int actionDim() const { return info_.actionDim; }
+  const PolicyInfo& info() const { return info_; }
+  const NormalizationStats& stats() const { return stats_; }
+  const ActorWeights& actor() const { return actor_; }
+
+ private:
+  NormalizationStats stats_;
+  PolicyInfo info_;
+  ActorWeights actor_;
+  FloatVector stateMean_, stateScale_;
+  FloatVector input_;                   // workspace: normalised observation
+  std::vector<FloatVector> activation_;  // workspace: per-layer outputs
+};
+
+}  // namespace synil

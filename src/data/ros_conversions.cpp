@@ -1,0 +1,162 @@
+#include "synil/ros_conversions.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "synil/errors.h"
+
+namespace synil {
+namespace {
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+bool contains(const std::vector<std::string>& items, const std::string& item) {
+  return std::find(items.begin(), items.end(), item) != items.end();
+}
+
+// Reads node[key] as T; InputError naming file and key on a conversion failure.
+template <typename T>
+T get(const YAML::Node& node, const std::string& key, const std::string& where, const T& fallback,
+      bool required = false) {
+  const YAML::Node value = node[key];
+  if (!value) {
+    if (required) throw InputError(where + ": missing key '" + key + "'");
+    return fallback;
+  }
+  try {
+    return value.as<T>();
+  } catch (const YAML::Exception&) {
+    throw InputError(where + ": key '" + key + "' has a value of the wrong type");
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& supportedStateTypes() {
+  static const std::vector<std::string> types = {"sensor_msgs/JointState",
+                                                 "std_msgs/Float64MultiArray"};
+  return types;
+}
+
+const std::vector<std::string>& supportedActionTypes() {
+  static const std::vector<std::string> types = {
+      "std_msgs/Float64MultiArray", "geometry_msgs/Twist", "geometry_msgs/TwistStamped",
+      "sensor_msgs/Joy"};
+  return types;
+}
+
+TopicsConfig loadTopicsConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path + ": cannot open the topics config for reading");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": not valid YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw InputError(path + ": expected a map with keys state, action, rate_hz");
+  TopicsConfig config;
+  config.source = path;
+
+  const YAML::Node state = root["state"];
+  if (!state || !state.IsMap()) throw InputError(path + ": missing map 'state'");
+  const std::string sw = path + ": state";
+  config.state.topic = get<std::string>(state, "topic", sw, "", true);
+  config.state.type = get<std::string>(state, "type", sw, "", true);
+  if (!contains(supportedStateTypes(), config.state.type))
+    throw InputError(sw + ".type '" + config.state.type + "' is not supported (" +
+                     joined(supportedStateTypes()) + ")");
+  config.state.velocities = get<bool>(state, "velocities", sw, false);
+  config.state.joints = get<std::vector<std::string>>(state, "joints", sw, {});
+  if (config.state.type != "sensor_msgs/JointState" &&
+      (config.state.velocities || !config.state.joints.empty()))
+    throw InputError(sw + ": 'velocities' and 'joints' apply to sensor_msgs/JointState only");
+
+  const YAML::Node action = root["action"];
+  if (!action || !action.IsMap()) throw InputError(path + ": missing map 'action'");
+  const std::string aw = path + ": action";
+  config.action.topic = get<std::string>(action, "topic", aw, "", true);
+  config.action.type = get<std::string>(action, "type", aw, "", true);
+  if (!contains(supportedActionTypes(), config.action.type))
+    throw InputError(aw + ".type '" + config.action.type + "' is not supported (" +
+                     joined(supportedActionTypes()) + ")");
+  config.action.buttons = get<bool>(action, "buttons", aw, false);
+  if (config.action.buttons && config.action.type != "sensor_msgs/Joy")
+    throw InputError(aw + ": 'buttons' applies to sensor_msgs/Joy only");
+  if (config.state.topic == config.action.topic)
+    throw InputError(path + ": state and action use the same topic '" + config.state.topic + "'");
+
+  config.pairing.rateHz = get<double>(root, "rate_hz", path, 0.0, true);
+  config.pairing.stalenessS = get<double>(root, "staleness_s", path, 0.1);
+  if (!(config.pairing.rateHz > 0.0) || !std::isfinite(config.pairing.rateHz))
+    throw InputError(path + ": rate_hz must be > 0");
+  if (!(config.pairing.stalenessS >= 0.0) || !std::isfinite(config.pairing.stalenessS))
+    throw InputError(path + ": staleness_s must be >= 0");
+
+  const std::string stamp = get<std::string>(root, "stamp", path, "receipt");
+  if (stamp == "receipt") {
+    config.stamp = StampSource::kReceipt;
+  } else if (stamp == "header") {
+    config.stamp = StampSource::kHeader;
+    for (const std::string& type : {config.state.type, config.action.type})
+      if (type == "std_msgs/Float64MultiArray" || type == "geometry_msgs/Twist")
+        throw InputError(path + ": stamp: header, but " + type + " has no header");
+  } else {
+    throw InputError(path + ": stamp must be 'receipt' or 'header', got '" + stamp + "'");
+  }
+  return config;
+}
+
+std::vector<double> jointStateToVector(const sensor_msgs::JointState& msg,
+                                       const StateTopicConfig& config) {
+  const size_t n = msg.position.size();
+  if (config.velocities && msg.velocity.size() != n)
+    throw InputError("JointState: velocities requested but the message has " +
+                     std::to_string(msg.velocity.size()) + " velocities for " +
+                     std::to_string(n) + " positions");
+  std::vector<size_t> index;
+  if (config.joints.empty()) {
+    for (size_t i = 0; i < n; ++i) index.push_back(i);
+  } else {
+    if (msg.name.size() != n)
+      throw InputError("JointState: " + std::to_string(msg.name.size()) + " names for " +
+                       std::to_string(n) + " positions, cannot select joints by name");
+    for (const std::string& joint : config.joints) {
+      const auto it = std::find(msg.name.begin(), msg.name.end(), joint);
+      if (it == msg.name.end())
+        throw InputError("JointState: joint '" + joint + "' is not in the message (it has " +
+                         joined(msg.name) + ")");
+      index.push_back(static_cast<size_t>(it - msg.name.begin()));
+    }
+  }
+  std::vector<double> out;
+  out.reserve(index.size() * (config.velocities ? 2 : 1));
+  for (size_t i : index) out.push_back(msg.position[i]);
+  if (config.velocities)
+    for (size_t i : index) out.push_back(msg.velocity[i]);
+  return out;
+}
+
+std::vector<double> float64ArrayToVector(const std_msgs::Float64MultiArray& msg) {
+  const size_t offset = std::min<size_t>(msg.layout.data_offset, msg.data.size());
+  return std::vector<double>(msg.data.begin() + static_cast<long>(offset), msg.data.end());
+}
+
+std::vector<double> twistToVector(const geometry_msgs::Twist& msg) {
+  return {msg.linear.x, msg.linear.y, msg.linear.z, msg.angular.x, msg.angular.y, msg.angular.z};
+}
+
+std::vector<double> joyToVector(const sensor_msgs::Joy& msg, bool buttons) {
+  std::vector<double> out(msg.axes.begin(), msg.axes.end());
+  if (buttons)
+    for (int b : msg.buttons) out.push_back(static_cast<double>(b));
+  return out;
+}
+
+}  // namespace synil

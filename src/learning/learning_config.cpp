@@ -1,0 +1,112 @@
+#include "synil/learning_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <functional>
+
+#include "synil/errors.h"
+
+namespace synil {
+namespace {
+
+class SectionReader {
+ public:
+  SectionReader(const YAML::Node& root, const std::string& section, const std::string& path)
+      : node_(root[section]), section_(section), path_(path) {
+    if (!node_ || !node_.IsMap())
+      throw InputError(path + ": missing section '" + section + ":' (a map of parameters)");
+  }
+
+  template <typename T>
+  T get(const std::string& key, const std::function<bool(T)>& valid, const std::string& rule) {
+    const YAML::Node value = node_[key];
+    const std::string field = section_ + "." + key;
+    if (!value) throw InputError(path_ + ": missing field '" + field + "'");
+    T parsed{};
+    try {
+      parsed = value.as<T>();
+    } catch (const YAML::Exception&) {
+      throw InputError(path_ + ": field '" + field + "' is not a valid number: '" +
+                       YAML::Dump(value) + "'");
+    }
+    if (!valid(parsed))
+      throw InputError(path_ + ": field '" + field + "' must be " + rule + ", got '" +
+                       YAML::Dump(value) + "'");
+    return parsed;
+  }
+
+  int positiveInt(const std::string& key) {
+    return get<int>(key, [](int v) { return v > 0; }, "an integer > 0");
+  }
+  long nonNegativeLong(const std::string& key) {
+    return get<long>(key, [](long v) { return v >= 0; }, "an integer >= 0");
+  }
+  double positive(const std::string& key) {
+    return get<double>(key, [](double v) { return std::isfinite(v) && v > 0; }, "finite and > 0");
+  }
+  double nonNegative(const std::string& key) {
+    return get<double>(key, [](double v) { return std::isfinite(v) && v >= 0; }, "finite and >= 0");
+  }
+  double openUnit(const std::string& key) {
+    return get<double>(key, [](double v) { return v > 0 && v < 1; }, "in (0, 1)");
+  }
+  double any(const std::string& key) {
+    return get<double>(key, [](double v) { return std::isfinite(v); }, "finite");
+  }
+
+ private:
+  YAML::Node node_;
+  std::string section_;
+  std::string path_;
+};
+
+}  // namespace
+
+LearningConfig loadLearningConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path + ": cannot open the config file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": not valid YAML: " + e.what());
+  }
+  LearningConfig c;
+  c.path = path;
+
+  SectionReader synergy(root, "synergy", path);
+  c.synergy.horizon = synergy.get<int>("horizon", [](int v) { return v >= 2; }, "an integer >= 2");
+  c.synergy.stride = synergy.positiveInt("stride");
+  c.synergy.eta = synergy.nonNegative("eta");
+
+  SectionReader reward(root, "reward", path);
+  c.reward.hidden = reward.positiveInt("hidden");
+  c.reward.epochs = reward.positiveInt("epochs");
+  c.reward.batchWindows = reward.positiveInt("batch_windows");
+  c.reward.lr = reward.positive("lr");
+  c.reward.weightDecay = reward.nonNegative("weight_decay");
+  c.reward.threads = reward.positiveInt("threads");
+
+  SectionReader policy(root, "policy", path);
+  IqlConfig& p = c.policy;
+  p.steps = policy.get<long>("steps", [](long v) { return v > 0; }, "an integer > 0");
+  p.batch = policy.positiveInt("batch");
+  p.hidden = policy.positiveInt("hidden");
+  p.lr = policy.positive("lr");
+  p.gamma = policy.openUnit("gamma");
+  p.expectile = policy.openUnit("expectile");
+  p.beta = policy.nonNegative("beta");
+  p.weightClip = policy.positive("weight_clip");
+  p.polyak = policy.get<double>("polyak", [](double v) { return v > 0 && v <= 1; }, "in (0, 1]");
+  p.logStdMin = policy.any("log_std_min");
+  p.logStdMax = policy.any("log_std_max");
+  if (!(p.logStdMin < p.logStdMax))
+    throw InputError(path + ": field 'policy.log_std_min' must be below 'policy.log_std_max'");
+  p.evalEvery = policy.nonNegativeLong("eval_every");
+  p.checkpointEvery = policy.nonNegativeLong("checkpoint_every");
+  p.threads = policy.positiveInt("threads");
+  return c;
+}
+
+}  // namespace synil

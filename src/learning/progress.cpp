@@ -1,0 +1,65 @@
+#include "progress.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace synil {
+namespace detail {
+namespace {
+
+constexpr double kRefreshPerSecond = 2.0;
+constexpr int kBarWidth = 24;
+
+}  // namespace
+
+Progress::Progress(std::string label, long total, bool enabled)
+    : label_(std::move(label)),
+      total_(total),
+      enabled_(enabled),
+      terminal_(isatty(fileno(stderr)) != 0),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_ - std::chrono::hours(1)) {}
+
+double Progress::elapsedSeconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+bool Progress::due() const {
+  return enabled_ && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_)
+                             .count() >= 1.0 / kRefreshPerSecond;
+}
+
+std::string formatDuration(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  char text[32];
+  if (s >= 3600)
+    std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else
+    std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
+  return text;
+}
+
+void Progress::update(long done, const std::string& detail, bool force) {
+  if (!enabled_ || (!force && !due())) return;
+  last_ = std::chrono::steady_clock::now();
+  const double fraction = total_ > 0 ? static_cast<double>(done) / total_ : 1.0;
+  const int filled = static_cast<int>(fraction * kBarWidth);
+  const double elapsed = elapsedSeconds();
+  const double eta = done > 0 ? elapsed * (total_ - done) / done : 0.0;
+  std::string bar(filled, '#');
+  bar.resize(kBarWidth, '.');
+  std::fprintf(stderr, "%s%s [%s] %ld/%ld %s ETA %s%s", terminal_ ? "\r\033[K" : "",
+               label_.c_str(), bar.c_str(), done, total_, detail.c_str(),
+               formatDuration(eta).c_str(), terminal_ ? "" : "\n");
+  std::fflush(stderr);
+}
+
+void Progress::finish(const std::string& detail) {
+  if (!enabled_) return;
+  update(total_, detail, true);
+  if (terminal_) std::fputc('\n', stderr);
+}
+
+}  // namespace detail
+}  // namespace synil

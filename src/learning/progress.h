@@ -1,0 +1,32 @@
+// Private: a throttled one-line progress display on stderr (at most kRefreshPerSecond updates a
+// second, carriage-return redrawn on a terminal, one line per update otherwise).
+#pragma once
+
+#include <chrono>
+#include <string>
+
+namespace synil {
+namespace detail {
+
+class Progress {
+ public:
+  Progress(std::string label, long total, bool enabled);
+  // Redraws if enough time has passed (or `force`); `detail` is appended after the bar.
+  void update(long done, const std::string& detail, bool force = false);
+  void finish(const std::string& detail);
+  double elapsedSeconds() const;
+  // Whether update() would draw now (lets callers skip building an expensive detail string).
+  bool due() const;
+
+ private:
+  std::string label_;
+  long total_;
+  bool enabled_;
+  bool terminal_;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+std::string formatDuration(double seconds);
+
+}  // namespace detail
+}  // namespace synil

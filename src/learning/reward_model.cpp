@@ -1,0 +1,170 @@
+#include "synil/reward_model.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include "reward_model_impl.h"
+#include "synil/errors.h"
+#include "synil/version.h"
+
+namespace synil {
+namespace {
+
+constexpr const char* kKind = "synil_reward_model";
+constexpr int kFormatVersion = 1;
+
+std::string metaYaml(const RewardModelInfo& info) {
+  YAML::Node n;
+  n["kind"] = kKind;
+  n["format"] = kFormatVersion;
+  n["state_dim"] = info.stateDim;
+  n["action_dim"] = info.actionDim;
+  n["synergy"]["horizon"] = info.synergy.horizon;
+  n["synergy"]["stride"] = info.synergy.stride;
+  n["synergy"]["eta"] = info.synergy.eta;
+  n["reward"]["hidden"] = info.training.hidden;
+  n["reward"]["epochs"] = info.training.epochs;
+  n["reward"]["batch_windows"] = info.training.batchWindows;
+  n["reward"]["lr"] = info.training.lr;
+  n["reward"]["weight_decay"] = info.training.weightDecay;
+  n["seed"] = info.seed;
+  n["trained_on"] = info.trainedOn;
+  n["synil_version"] = info.synilVersion;
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << n;
+  return out.c_str();
+}
+
+template <typename T>
+T field(const YAML::Node& root, const std::string& a, const std::string& b,
+        const std::string& path) {
+  const YAML::Node node = b.empty() ? root[a] : root[a][b];
+  const std::string name = b.empty() ? a : a + "." + b;
+  if (!node) throw InputError(path + ": reward model metadata lacks '" + name + "'");
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    throw InputError(path + ": reward model metadata field '" + name + "' is malformed");
+  }
+}
+
+RewardModelInfo parseMeta(const std::string& text, const std::string& path) {
+  YAML::Node n;
+  try {
+    n = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": unreadable reward model metadata: " + e.what());
+  }
+  if (field<std::string>(n, "kind", "", path) != kKind)
+    throw InputError(path + ": not a synil reward model (kind '" +
+                     field<std::string>(n, "kind", "", path) + "')");
+  RewardModelInfo info;
+  info.stateDim = field<int>(n, "state_dim", "", path);
+  info.actionDim = field<int>(n, "action_dim", "", path);
+  info.synergy.horizon = field<int>(n, "synergy", "horizon", path);
+  info.synergy.stride = field<int>(n, "synergy", "stride", path);
+  info.synergy.eta = field<double>(n, "synergy", "eta", path);
+  info.training.hidden = field<int>(n, "reward", "hidden", path);
+  info.training.epochs = field<int>(n, "reward", "epochs", path);
+  info.training.batchWindows = field<int>(n, "reward", "batch_windows", path);
+  info.training.lr = field<double>(n, "reward", "lr", path);
+  info.training.weightDecay = field<double>(n, "reward", "weight_decay", path);
+  info.seed = field<uint64_t>(n, "seed", "", path);
+  info.trainedOn = field<std::string>(n, "trained_on", "", path);
+  info.synilVersion = field<std::string>(n, "synil_version", "", path);
+  return info;
+}
+
+}  // namespace
+
+std::string synilVersionString() {
+  return std::string("synil ") + kSynilVersion + " (" + kSynilGitHash + ")";
+}
+
+void RewardModel::Impl::setStats(const NormalizationStats& s) {
+  stats = s;
+  mean = torch::from_blob(stats.mean.data(), {stats.dims()}, torch::kFloat64).to(torch::kFloat32);
+  scale = torch::from_blob(stats.scale.data(), {stats.dims()}, torch::kFloat64).to(torch::kFloat32);
+}
+
+RewardModel::RewardModel(const NormalizationStats& stats, const RewardModelInfo& info)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->info = info;
+  impl_->info.stateDim = stats.stateDim;
+  impl_->info.actionDim = stats.actionDim;
+  if (impl_->info.synilVersion.empty()) impl_->info.synilVersion = synilVersionString();
+  impl_->setStats(stats);
+  torch::manual_seed(info.seed);
+  impl_->net = detail::makeMlp(stats.dims(), info.training.hidden, 1);
+}
+
+RewardModel::RewardModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+RewardModel::~RewardModel() = default;
+RewardModel::RewardModel(RewardModel&&) noexcept = default;
+RewardModel& RewardModel::operator=(RewardModel&&) noexcept = default;
+
+int RewardModel::stateDim() const { return impl_->info.stateDim; }
+int RewardModel::actionDim() const { return impl_->info.actionDim; }
+const NormalizationStats& RewardModel::stats() const { return impl_->stats; }
+const RewardModelInfo& RewardModel::info() const { return impl_->info; }
+RewardModelInfo& RewardModel::mutableInfo() { return impl_->info; }
+
+Eigen::VectorXd RewardModel::predict(const RowMatrix& states, const RowMatrix& actions) const {
+  if (states.cols() != stateDim() || actions.cols() != actionDim())
+    throw InputError("reward model: expects state dim " + std::to_string(stateDim()) +
+                     " and action dim " + std::to_string(actionDim()) + ", got " +
+                     std::to_string(states.cols()) + " and " + std::to_string(actions.cols()));
+  if (states.rows() != actions.rows())
+    throw InputError("reward model: " + std::to_string(states.rows()) + " states but " +
+                     std::to_string(actions.rows()) + " actions");
+  RowMatrix rows(states.rows(), stateDim() + actionDim());
+  rows << states, actions;
+  torch::NoGradGuard noGrad;
+  torch::Tensor r = impl_->net->forward(impl_->normalize(detail::toFloatTensor(rows)))
+                        .reshape({-1})
+                        .to(torch::kFloat64)
+                        .contiguous();
+  return Eigen::Map<const Eigen::VectorXd>(r.data_ptr<double>(), r.size(0));
+}
+
+Eigen::VectorXd RewardModel::predictEpisode(const Episode& episode) const {
+  return predict(episode.states, episode.actions);
+}
+
+double RewardModel::predictOne(const double* state, const double* action) const {
+  RowMatrix s = Eigen::Map<const RowMatrix>(state, 1, stateDim());
+  RowMatrix a = Eigen::Map<const RowMatrix>(action, 1, actionDim());
+  return predict(s, a)[0];
+}
+
+void RewardModel::save(const std::string& path) const {
+  torch::serialize::OutputArchive archive;
+  detail::writeString(archive, "meta", metaYaml(impl_->info));
+  detail::writeStats(archive, impl_->stats);
+  detail::writeModule(archive, "net", *impl_->net);
+  detail::saveArchive(archive, path);
+}
+
+RewardModel RewardModel::load(const std::string& path) {
+  torch::serialize::InputArchive archive;
+  detail::openArchive(archive, path);
+  auto impl = std::make_unique<Impl>();
+  impl->info = parseMeta(detail::readString(archive, "meta", path), path);
+  impl->setStats(detail::readStats(archive, path));
+  if (impl->stats.stateDim != impl->info.stateDim || impl->stats.actionDim != impl->info.actionDim)
+    throw InputError(path + ": statistics and metadata disagree on the dims");
+  impl->net = detail::makeMlp(impl->stats.dims(), impl->info.training.hidden, 1);
+  detail::readModule(archive, "net", *impl->net, path);
+  return RewardModel(std::move(impl));
+}
+
+void RewardModel::checkCompatible(const Dataset& dataset, const std::string& dataPath) const {
+  if (dataset.stateDim == stateDim() && dataset.actionDim == actionDim()) return;
+  throw InputError((dataPath.empty() ? std::string("dataset") : dataPath) + " has state dim " +
+                   std::to_string(dataset.stateDim) + " and action dim " +
+                   std::to_string(dataset.actionDim) + ", but the reward model was trained on " +
+                   "state dim " + std::to_string(stateDim()) + " and action dim " +
+                   std::to_string(actionDim()));
+}
+
+}  // namespace synil

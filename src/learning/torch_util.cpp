@@ -1,0 +1,136 @@
+#include "torch_util.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "synil/errors.h"
+
+namespace synil {
+namespace detail {
+
+torch::nn::Sequential makeMlp(int in, int hidden, int out) {
+  torch::nn::Sequential net;
+  int width = in;
+  for (int layer = 0; layer < kHiddenLayers; ++layer) {
+    net->push_back(torch::nn::Linear(width, hidden));
+    net->push_back(torch::nn::ReLU());
+    width = hidden;
+  }
+  net->push_back(torch::nn::Linear(width, out));
+  return net;
+}
+
+torch::Tensor toFloatTensor(const RowMatrix& rows) {
+  torch::Tensor t = torch::from_blob(const_cast<double*>(rows.data()), {rows.rows(), rows.cols()},
+                                     torch::kFloat64);
+  return t.to(torch::kFloat32).contiguous();
+}
+
+namespace {
+
+torch::Tensor doubleTensor(const Eigen::VectorXd& v) {
+  return torch::from_blob(const_cast<double*>(v.data()), {v.size()}, torch::kFloat64).clone();
+}
+
+Eigen::VectorXd fromDoubleTensor(const torch::Tensor& t, long expected, const std::string& what,
+                                 const std::string& path) {
+  if (t.dim() != 1 || t.size(0) != expected || t.scalar_type() != torch::kFloat64)
+    throw InputError(path + ": '" + what + "' is not " + std::to_string(expected) +
+                     " float64 values");
+  torch::Tensor c = t.contiguous();
+  return Eigen::Map<const Eigen::VectorXd>(c.data_ptr<double>(), expected);
+}
+
+}  // namespace
+
+void writeStats(torch::serialize::OutputArchive& archive, const NormalizationStats& stats) {
+  archive.write("stats/mean", doubleTensor(stats.mean));
+  archive.write("stats/std", doubleTensor(stats.std));
+  archive.write("stats/scale", doubleTensor(stats.scale));
+  archive.write("stats/dims", torch::tensor({static_cast<int64_t>(stats.stateDim),
+                                             static_cast<int64_t>(stats.actionDim),
+                                             static_cast<int64_t>(stats.count)}));
+  std::string names;
+  for (const std::string& n : stats.names) names += n + "\n";
+  writeString(archive, "stats/names", names);
+}
+
+NormalizationStats readStats(torch::serialize::InputArchive& archive, const std::string& path) {
+  NormalizationStats stats;
+  torch::Tensor dims;
+  if (!archive.try_read("stats/dims", dims) || dims.numel() != 3)
+    throw InputError(path + ": no normalisation statistics ('stats/dims') in the file");
+  stats.stateDim = static_cast<int>(dims[0].item<int64_t>());
+  stats.actionDim = static_cast<int>(dims[1].item<int64_t>());
+  stats.count = dims[2].item<int64_t>();
+  for (const char* key : {"mean", "std", "scale"}) {
+    torch::Tensor t;
+    if (!archive.try_read(std::string("stats/") + key, t))
+      throw InputError(path + ": missing 'stats/" + key + "'");
+    Eigen::VectorXd v = fromDoubleTensor(t, stats.dims(), std::string("stats/") + key, path);
+    if (std::string(key) == "mean") stats.mean = v;
+    if (std::string(key) == "std") stats.std = v;
+    if (std::string(key) == "scale") stats.scale = v;
+  }
+  std::istringstream names(readString(archive, "stats/names", path));
+  for (std::string line; std::getline(names, line);) stats.names.push_back(line);
+  for (int d = 0; d < stats.dims(); ++d)
+    if (stats.std[d] < kConstantDimensionStd) stats.constantDimensions.push_back(d);
+  return stats;
+}
+
+void writeString(torch::serialize::OutputArchive& archive, const std::string& key,
+                 const std::string& value) {
+  archive.write(key, c10::IValue(value));
+}
+
+std::string readString(torch::serialize::InputArchive& archive, const std::string& key,
+                       const std::string& path) {
+  c10::IValue value;
+  if (!archive.try_read(key, value) || !value.isString())
+    throw InputError(path + ": missing field '" + key + "' (not a synil artefact of this kind?)");
+  return value.toStringRef();
+}
+
+void openArchive(torch::serialize::InputArchive& archive, const std::string& path) {
+  try {
+    archive.load_from(path);
+  } catch (const c10::Error& e) {
+    throw InputError(path + ": cannot read as a synil/torch archive (" +
+                     std::string(e.what_without_backtrace()) + ")");
+  }
+}
+
+void saveArchive(torch::serialize::OutputArchive& archive, const std::string& path) {
+  const std::string partial = path + ".partial";
+  try {
+    archive.save_to(partial);
+  } catch (const c10::Error& e) {
+    throw std::runtime_error(partial + ": cannot write (" +
+                             std::string(e.what_without_backtrace()) + ")");
+  }
+  if (std::rename(partial.c_str(), path.c_str()) != 0)
+    throw std::runtime_error(path + ": cannot rename " + partial + " into place");
+}
+
+void writeModule(torch::serialize::OutputArchive& archive, const std::string& key,
+                 const torch::nn::Module& module) {
+  torch::serialize::OutputArchive sub;
+  module.save(sub);
+  archive.write(key, sub);
+}
+
+void readModule(torch::serialize::InputArchive& archive, const std::string& key,
+                torch::nn::Module& module, const std::string& path) {
+  torch::serialize::InputArchive sub;
+  if (!archive.try_read(key, sub)) throw InputError(path + ": missing network '" + key + "'");
+  try {
+    module.load(sub);
+  } catch (const c10::Error& e) {
+    throw InputError(path + ": network '" + key + "' does not match its recorded shape (" +
+                     std::string(e.what_without_backtrace()) + ")");
+  }
+}
+
+}  // namespace detail
+}  // namespace synil

@@ -1,0 +1,292 @@
+// scoring: live synergy feedback. Subscribes arm/state_action (synil/StateAction), keeps one
+// streaming window per episode (restarting at a new episode_id) and publishes, for every
+// completed window, synergy_score (synil/SynergyScore) and synergy_score/value (std_msgs/Float64),
+// an end-effector trail coloured by score (synergy_score/trail, visualization_msgs/Marker) and
+// /diagnostics. Normalisation statistics come from `synil_score --stats-out` (~stats), or from
+// running statistics with ~stats: online (said on every diagnostics message).
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/ros.h>
+#include <std_msgs/Float64.h>
+#include <visualization_msgs/Marker.h>
+
+#include <cmath>
+#include <deque>
+#include <memory>
+
+#include "synil/StateAction.h"
+#include "synil/SynergyScore.h"
+#include "synil/errors.h"
+#include "synil/running_stats.h"
+#include "synil/stats_io.h"
+#include "synil/streaming_scorer.h"
+
+namespace {
+
+struct ScoringParams {
+  std::string statsPath;  // "online" for running statistics
+  synil::SynergyParams synergy{20, 1, synil::kPaperEta};
+  std::vector<int> eefIndices{0, 1, 2};    // state entries drawn as the trail; empty: no trail
+  double scoreMin = -0.6, scoreMax = 0.0;  // colour scale of the trail (red .. green)
+  int trailLength = 2000;
+  double markerRate = 10.0;
+  std::string frameId = "world";
+};
+
+bool readParams(ros::NodeHandle& pnh, ScoringParams* p) {
+  std::string problem;
+  if (!pnh.getParam("stats", p->statsPath))
+    problem = "~stats is required: a statistics file from `synil_score --stats-out`, or 'online'";
+  pnh.param("horizon", p->synergy.horizon, 20);
+  pnh.param("stride", p->synergy.stride, 1);
+  pnh.param("eta", p->synergy.eta, synil::kPaperEta);
+  pnh.param("eef_indices", p->eefIndices, p->eefIndices);
+  pnh.param("score_min", p->scoreMin, p->scoreMin);
+  pnh.param("score_max", p->scoreMax, p->scoreMax);
+  pnh.param("trail_length", p->trailLength, p->trailLength);
+  pnh.param("marker_rate", p->markerRate, p->markerRate);
+  pnh.param<std::string>("frame_id", p->frameId, p->frameId);
+  if (!problem.empty()) {
+  } else if (p->synergy.horizon < 2) {
+    problem = "~horizon must be >= 2, got " + std::to_string(p->synergy.horizon);
+  } else if (p->synergy.stride < 1) {
+    problem = "~stride must be >= 1, got " + std::to_string(p->synergy.stride);
+  } else if (!std::isfinite(p->synergy.eta) || p->synergy.eta < 0.0) {
+    problem = "~eta must be a finite number >= 0";
+  } else if (!(p->scoreMax > p->scoreMin)) {
+    problem = "~score_max must be > ~score_min";
+  } else if (p->trailLength < 2) {
+    problem = "~trail_length must be >= 2";
+  } else if (!(p->markerRate > 0.0)) {
+    problem = "~marker_rate must be > 0";
+  } else if (p->eefIndices.size() != 0 && p->eefIndices.size() != 3) {
+    problem = "~eef_indices must list 3 state indices (x, y, z) or be empty";
+  }
+  for (int i : p->eefIndices)
+    if (i < 0) problem = "~eef_indices must be >= 0";
+  if (!problem.empty()) {
+    ROS_FATAL("scoring: %s", problem.c_str());
+    return false;
+  }
+  return true;
+}
+
+class ScoringNode {
+ public:
+  ScoringNode(ros::NodeHandle& nh, const ScoringParams& params) : params_(params) {
+    if (params_.statsPath != "online") {
+      stats_ = synil::loadStats(params_.statsPath);  // InputError: fatal in main
+      makeScorer(stats_);
+      for (int i : params_.eefIndices)
+        if (i >= stats_.stateDim)
+          throw synil::InputError("~eef_indices: index " + std::to_string(i) +
+                                  " is past the state dimension " +
+                                  std::to_string(stats_.stateDim) + " of " + params_.statsPath);
+    }
+    scorePub_ = nh.advertise<synil::SynergyScore>("synergy_score", 100);
+    valuePub_ = nh.advertise<std_msgs::Float64>("synergy_score/value", 100);
+    markerPub_ = nh.advertise<visualization_msgs::Marker>("synergy_score/trail", 2);
+    sub_ = nh.subscribe("arm/state_action", 1000, &ScoringNode::onSample, this,
+                        ros::TransportHints().tcpNoDelay());
+    updater_.setHardwareID("synil_scoring");
+    updater_.add("synergy scoring", this, &ScoringNode::diagnose);
+    diagnosticsTimer_ =
+        nh.createSteadyTimer(ros::WallDuration(1.0), &ScoringNode::onDiagnostics, this);
+    markerTimer_ = nh.createSteadyTimer(ros::WallDuration(1.0 / params_.markerRate),
+                                        &ScoringNode::publishTrail, this);
+    ROS_INFO("scoring: horizon %d, stride %d, eta %g, statistics %s", params_.synergy.horizon,
+             params_.synergy.stride, params_.synergy.eta,
+             online() ? "online (running)" : params_.statsPath.c_str());
+  }
+
+ private:
+  bool online() const { return params_.statsPath == "online"; }
+
+  void makeScorer(const synil::NormalizationStats& stats) {
+    scorer_ = std::make_unique<synil::StreamingScorer>(stats, params_.synergy);
+    sample_.resize(stats.dims());
+    normalized_.resize(stats.dims());
+  }
+
+  void onSample(const synil::StateAction::ConstPtr& msg) {
+    ++received_;
+    if (!scorer_) {  // online: dimensions come from the first message
+      running_ = std::make_unique<synil::RunningStats>(msg->state.size(), msg->action.size());
+      stats_ = running_->snapshot();
+      makeScorer(stats_);
+    }
+    if (static_cast<int>(msg->state.size()) != stats_.stateDim ||
+        static_cast<int>(msg->action.size()) != stats_.actionDim) {
+      ++droppedWrongDims_;
+      ROS_WARN_THROTTLE(2.0,
+                        "scoring: dropped a sample with %zu state / %zu action values; the "
+                        "statistics are for %d / %d",
+                        msg->state.size(), msg->action.size(), stats_.stateDim, stats_.actionDim);
+      return;
+    }
+    std::copy(msg->state.begin(), msg->state.end(), sample_.begin());
+    std::copy(msg->action.begin(), msg->action.end(), sample_.begin() + stats_.stateDim);
+    for (double v : sample_)
+      if (!std::isfinite(v)) {
+        ++droppedNonFinite_;
+        ROS_WARN_THROTTLE(2.0,
+                          "scoring: dropped a sample with a non-finite value (episode %u, "
+                          "step %u)",
+                          msg->episode_id, msg->step);
+        return;
+      }
+    if (!haveEpisode_ || msg->episode_id != episode_) {
+      scorer_->reset();
+      trail_.clear();
+      episode_ = msg->episode_id;
+      haveEpisode_ = true;
+      ++episodes_;
+    }
+    synil::WindowScore score;
+    bool completed;
+    if (running_) {
+      running_->add(sample_.data());
+      running_->normalize(sample_.data(), normalized_.data());
+      completed = scorer_->pushNormalized(normalized_.data(), &score);
+    } else {
+      completed = scorer_->push(sample_.data(), sample_.data() + stats_.stateDim, &score);
+    }
+    if (completed) publishScore(*msg, score);
+    if (!params_.eefIndices.empty()) {
+      geometry_msgs::Point p;
+      p.x = msg->state[params_.eefIndices[0]];
+      p.y = msg->state[params_.eefIndices[1]];
+      p.z = msg->state[params_.eefIndices[2]];
+      trail_.push_back({p, lastScoreValid_ ? lastScore_ : std::nan("")});
+      if (static_cast<int>(trail_.size()) > params_.trailLength) trail_.pop_front();
+    }
+  }
+
+  void publishScore(const synil::StateAction& last, const synil::WindowScore& score) {
+    ++windows_;
+    if (!score.valid) ++invalidWindows_;
+    synil::SynergyScore out;
+    out.header.stamp = last.header.stamp;  // the sample that completed the window: latency origin
+    out.episode_id = last.episode_id;
+    out.window_start = static_cast<uint32_t>(score.windowStart);
+    out.horizon = static_cast<uint32_t>(params_.synergy.horizon);
+    out.valid = score.valid;
+    out.synergy_level = score.synergyLevel;
+    out.mean_std = score.meanStd;
+    out.score = score.score;
+    const Eigen::VectorXd& r2 = scorer_->lastR2();
+    out.r2.assign(r2.data(), r2.data() + r2.size());
+    scorePub_.publish(out);
+    if (score.valid) {
+      std_msgs::Float64 value;
+      value.data = score.score;
+      valuePub_.publish(value);
+      lastScore_ = score.score;
+      lastScoreValid_ = true;
+    }
+  }
+
+  void publishTrail(const ros::SteadyTimerEvent&) {
+    if (trail_.size() < 2 || markerPub_.getNumSubscribers() == 0) return;
+    visualization_msgs::Marker m;
+    m.header.frame_id = params_.frameId;
+    m.header.stamp = ros::Time::now();
+    m.ns = "synergy_trail";
+    m.id = 0;
+    m.type = visualization_msgs::Marker::LINE_STRIP;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = 0.006;
+    for (const TrailPoint& tp : trail_) {
+      m.points.push_back(tp.point);
+      std_msgs::ColorRGBA c;
+      c.a = 1.0;
+      if (std::isnan(tp.score)) {
+        c.r = c.g = c.b = 0.6f;  // grey until the first window completes
+      } else {
+        const double u = std::clamp(
+            (tp.score - params_.scoreMin) / (params_.scoreMax - params_.scoreMin), 0.0, 1.0);
+        c.r = static_cast<float>(1.0 - u);  // red = low synergy, green = high
+        c.g = static_cast<float>(u);
+        c.b = 0.1f;
+      }
+      m.colors.push_back(c);
+    }
+    markerPub_.publish(m);
+  }
+
+  void onDiagnostics(const ros::SteadyTimerEvent& event) {
+    const double dt = (event.current_real - event.last_real).toSec();
+    if (dt > 0) {
+      inputRate_ = (received_ - receivedAtLast_) / dt;
+      windowRate_ = (windows_ - windowsAtLast_) / dt;
+    }
+    receivedAtLast_ = received_;
+    windowsAtLast_ = windows_;
+    updater_.force_update();
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+    const long dropped = droppedWrongDims_ + droppedNonFinite_;
+    if (online())
+      status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                     "online statistics: scores use running normalisation, not a training "
+                     "dataset's (start with ~stats FILE for comparable scores)");
+    else if (dropped > 0)
+      status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%ld input samples dropped",
+                      dropped);
+    else
+      status.summary(diagnostic_msgs::DiagnosticStatus::OK, "scoring");
+    status.add("statistics", online() ? "online" : params_.statsPath);
+    status.add("horizon", params_.synergy.horizon);
+    status.add("stride", params_.synergy.stride);
+    status.add("input_rate_hz", inputRate_);
+    status.add("windows_per_s", windowRate_);
+    status.add("samples_received", received_);
+    status.add("windows_published", windows_);
+    status.add("invalid_windows", invalidWindows_);
+    status.add("dropped_wrong_dimensions", droppedWrongDims_);
+    status.add("dropped_non_finite", droppedNonFinite_);
+    status.add("episodes", episodes_);
+  }
+
+  struct TrailPoint {
+    geometry_msgs::Point point;
+    double score;
+  };
+
+  ScoringParams params_;
+  synil::NormalizationStats stats_;
+  std::unique_ptr<synil::StreamingScorer> scorer_;
+  std::unique_ptr<synil::RunningStats> running_;
+  std::vector<double> sample_, normalized_;
+  std::deque<TrailPoint> trail_;
+  uint32_t episode_ = 0;
+  bool haveEpisode_ = false;
+  double lastScore_ = 0.0;
+  bool lastScoreValid_ = false;
+  long received_ = 0, windows_ = 0, invalidWindows_ = 0, droppedWrongDims_ = 0,
+       droppedNonFinite_ = 0, episodes_ = 0, receivedAtLast_ = 0, windowsAtLast_ = 0;
+  double inputRate_ = 0.0, windowRate_ = 0.0;
+  ros::Publisher scorePub_, valuePub_, markerPub_;
+  ros::Subscriber sub_;
+  ros::SteadyTimer diagnosticsTimer_, markerTimer_;
+  diagnostic_updater::Updater updater_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "scoring");
+  ros::NodeHandle nh, pnh("~");
+  ScoringParams params;
+  if (!readParams(pnh, &params)) return 1;
+  std::unique_ptr<ScoringNode> node;
+  try {
+    node = std::make_unique<ScoringNode>(nh, params);
+  } catch (const std::exception& e) {
+    ROS_FATAL("scoring: %s", e.what());
+    return 1;
+  }
+  ros::spin();
+  return 0;
+}
