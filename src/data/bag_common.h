@@ -1,0 +1,31 @@
+// Private helpers shared by the bag readers and writers (src/data only; includes rosbag).
+#pragma once
+
+#include <rosbag/bag.h>
+
+#include <string>
+
+namespace synil {
+namespace bag_detail {
+
+// Opens for reading; translates rosbag's exceptions into InputError naming the file, with the
+// reindex hint for an unindexed or truncated bag.
+void openForReading(rosbag::Bag& bag, const std::string& path);
+
+// The InputError text for a bag that cannot be read (truncated, corrupt): names the file and
+// suggests `synil_convert --reindex`.
+std::string unreadableMessage(const std::string& path, const std::string& what);
+
+// "  /topic [type] N messages" lines for every connection of the bag.
+std::string describeTopics(const rosbag::Bag& bag);
+
+// Renames `from` to `to` without ever replacing an existing `to` (link + unlink).
+// Throws InputError if `to` exists, std::runtime_error on another failure.
+void renameNoReplace(const std::string& from, const std::string& to);
+
+bool endsWith(const std::string& text, const std::string& suffix);
+// File name without directories and without `suffix` (if it ends with it).
+std::string stem(const std::string& path, const std::string& suffix);
+
+}  // namespace bag_detail
+}  // namespace synil

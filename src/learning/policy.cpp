@@ -1,0 +1,236 @@
+#include "synil/policy.h"
+
+#include <torch/script.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "synil/errors.h"
+#include "synil/reward_model.h"
+#include "torch_util.h"
+
+namespace synil {
+namespace {
+
+constexpr const char* kKind = "synil_policy";
+constexpr int kFormatVersion = 1;
+
+std::string metaYaml(const PolicyInfo& info) {
+  YAML::Node n;
+  n["kind"] = kKind;
+  n["format"] = kFormatVersion;
+  n["state_dim"] = info.stateDim;
+  n["action_dim"] = info.actionDim;
+  n["algo"] = info.algo;
+  n["reward_source"] = info.rewardSource;
+  const IqlConfig& c = info.config;
+  YAML::Node p = n["policy"];
+  p["steps"] = c.steps;
+  p["batch"] = c.batch;
+  p["hidden"] = c.hidden;
+  p["lr"] = c.lr;
+  p["gamma"] = c.gamma;
+  p["expectile"] = c.expectile;
+  p["beta"] = c.beta;
+  p["weight_clip"] = c.weightClip;
+  p["polyak"] = c.polyak;
+  p["log_std_min"] = c.logStdMin;
+  p["log_std_max"] = c.logStdMax;
+  p["eval_every"] = c.evalEvery;
+  p["checkpoint_every"] = c.checkpointEvery;
+  p["threads"] = c.threads;
+  n["seed"] = info.seed;
+  n["steps_trained"] = info.stepsTrained;
+  n["trained_on"] = info.trainedOn;
+  n["synil_version"] = info.synilVersion;
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << n;
+  return out.c_str();
+}
+
+template <typename T>
+T field(const YAML::Node& node, const std::string& name, const std::string& path) {
+  if (!node) throw InputError(path + ": policy metadata lacks '" + name + "'");
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    throw InputError(path + ": policy metadata field '" + name + "' is malformed");
+  }
+}
+
+PolicyInfo parseMeta(const std::string& text, const std::string& path) {
+  YAML::Node n;
+  try {
+    n = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": unreadable policy metadata: " + e.what());
+  }
+  if (field<std::string>(n["kind"], "kind", path) != kKind)
+    throw InputError(path + ": not a synil policy (kind '" + n["kind"].as<std::string>() + "')");
+  PolicyInfo info;
+  info.stateDim = field<int>(n["state_dim"], "state_dim", path);
+  info.actionDim = field<int>(n["action_dim"], "action_dim", path);
+  info.algo = field<std::string>(n["algo"], "algo", path);
+  info.rewardSource = field<std::string>(n["reward_source"], "reward_source", path);
+  const YAML::Node p = n["policy"];
+  IqlConfig& c = info.config;
+  c.steps = field<long>(p["steps"], "policy.steps", path);
+  c.batch = field<int>(p["batch"], "policy.batch", path);
+  c.hidden = field<int>(p["hidden"], "policy.hidden", path);
+  c.lr = field<double>(p["lr"], "policy.lr", path);
+  c.gamma = field<double>(p["gamma"], "policy.gamma", path);
+  c.expectile = field<double>(p["expectile"], "policy.expectile", path);
+  c.beta = field<double>(p["beta"], "policy.beta", path);
+  c.weightClip = field<double>(p["weight_clip"], "policy.weight_clip", path);
+  c.polyak = field<double>(p["polyak"], "policy.polyak", path);
+  c.logStdMin = field<double>(p["log_std_min"], "policy.log_std_min", path);
+  c.logStdMax = field<double>(p["log_std_max"], "policy.log_std_max", path);
+  c.evalEvery = field<long>(p["eval_every"], "policy.eval_every", path);
+  c.checkpointEvery = field<long>(p["checkpoint_every"], "policy.checkpoint_every", path);
+  c.threads = field<int>(p["threads"], "policy.threads", path);
+  info.seed = field<uint64_t>(n["seed"], "seed", path);
+  info.stepsTrained = field<long>(n["steps_trained"], "steps_trained", path);
+  info.trainedOn = field<std::string>(n["trained_on"], "trained_on", path);
+  info.synilVersion = field<std::string>(n["synil_version"], "synil_version", path);
+  return info;
+}
+
+torch::Tensor toTensor(const FloatMatrix& m) {
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = m;
+  return torch::from_blob(rows.data(), {rows.rows(), rows.cols()}, torch::kFloat32).clone();
+}
+
+torch::Tensor toTensor(const FloatVector& v) {
+  return torch::from_blob(const_cast<float*>(v.data()), {v.size()}, torch::kFloat32).clone();
+}
+
+FloatMatrix matrixFrom(const torch::Tensor& t) {
+  torch::Tensor c = t.to(torch::kFloat32).contiguous();
+  return Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      c.data_ptr<float>(), c.size(0), c.size(1));
+}
+
+FloatVector vectorFrom(const torch::Tensor& t) {
+  torch::Tensor c = t.to(torch::kFloat32).contiguous();
+  return Eigen::Map<const FloatVector>(c.data_ptr<float>(), c.numel());
+}
+
+torch::Tensor readTensor(torch::serialize::InputArchive& archive, const std::string& key,
+                         const std::string& path) {
+  torch::Tensor t;
+  if (!archive.try_read(key, t)) throw InputError(path + ": missing '" + key + "'");
+  return t;
+}
+
+}  // namespace
+
+Policy::Policy(const NormalizationStats& stats, const PolicyInfo& info, const ActorWeights& actor)
+    : stats_(stats), info_(info), actor_(actor) {
+  if (info_.synilVersion.empty()) info_.synilVersion = synilVersionString();
+  const size_t layers = actor_.weights.size();
+  if (layers == 0 || actor_.biases.size() != layers)
+    throw std::invalid_argument("Policy: actor needs matching weights and biases");
+  if (actor_.weights.front().cols() != info_.stateDim ||
+      actor_.weights.back().rows() != info_.actionDim || stats_.stateDim != info_.stateDim ||
+      stats_.actionDim != info_.actionDim)
+    throw std::invalid_argument("Policy: actor, statistics and dims disagree");
+  stateMean_ = stats_.mean.head(info_.stateDim).cast<float>();
+  stateScale_ = stats_.scale.head(info_.stateDim).cast<float>();
+  input_.resize(info_.stateDim);
+  for (const FloatMatrix& w : actor_.weights) activation_.emplace_back(w.rows());
+}
+
+void Policy::act(const double* observation, double* action) {
+  for (int d = 0; d < info_.stateDim; ++d)
+    input_[d] = (static_cast<float>(observation[d]) - stateMean_[d]) / stateScale_[d];
+  const FloatVector* x = &input_;
+  const size_t layers = actor_.weights.size();
+  for (size_t l = 0; l < layers; ++l) {
+    FloatVector& y = activation_[l];
+    y.noalias() = actor_.weights[l] * *x;
+    y += actor_.biases[l];
+    if (l + 1 < layers) y = y.cwiseMax(0.0f);
+    x = &y;
+  }
+  for (int d = 0; d < info_.actionDim; ++d) action[d] = std::tanh(static_cast<double>((*x)[d]));
+}
+
+RowMatrix Policy::actBatch(const RowMatrix& observations) {
+  checkCompatible(static_cast<int>(observations.cols()), info_.actionDim, "observations");
+  RowMatrix actions(observations.rows(), info_.actionDim);
+  for (Eigen::Index r = 0; r < observations.rows(); ++r)
+    act(observations.row(r).data(), actions.row(r).data());
+  return actions;
+}
+
+void Policy::save(const std::string& path) const {
+  torch::serialize::OutputArchive archive;
+  detail::writeString(archive, "meta", metaYaml(info_));
+  detail::writeStats(archive, stats_);
+  archive.write("actor/layers", torch::tensor({static_cast<int64_t>(actor_.weights.size())}));
+  for (size_t l = 0; l < actor_.weights.size(); ++l) {
+    archive.write("actor/w" + std::to_string(l), toTensor(actor_.weights[l]));
+    archive.write("actor/b" + std::to_string(l), toTensor(actor_.biases[l]));
+  }
+  archive.write("actor/log_std", toTensor(actor_.logStd));
+  detail::saveArchive(archive, path);
+}
+
+Policy Policy::load(const std::string& path) {
+  torch::serialize::InputArchive archive;
+  detail::openArchive(archive, path);
+  const PolicyInfo info = parseMeta(detail::readString(archive, "meta", path), path);
+  const NormalizationStats stats = detail::readStats(archive, path);
+  ActorWeights actor;
+  const long layers = readTensor(archive, "actor/layers", path).item<int64_t>();
+  for (long l = 0; l < layers; ++l) {
+    actor.weights.push_back(matrixFrom(readTensor(archive, "actor/w" + std::to_string(l), path)));
+    actor.biases.push_back(vectorFrom(readTensor(archive, "actor/b" + std::to_string(l), path)));
+  }
+  actor.logStd = vectorFrom(readTensor(archive, "actor/log_std", path));
+  try {
+    return Policy(stats, info, actor);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path + ": inconsistent policy file: " + e.what());
+  }
+}
+
+void Policy::exportTorchScript(const std::string& path) const {
+  // Written as TorchScript source compiled by Module::define, with the weights registered as
+  // buffers: no tracing, and the module needs nothing from synil to run.
+  torch::jit::Module module("SynilActor");
+  module.register_buffer("state_mean", toTensor(stateMean_));
+  module.register_buffer("state_scale", toTensor(stateScale_));
+  std::ostringstream body;
+  body << "def forward(self, obs: Tensor) -> Tensor:\n"
+       << "    x = (obs.to(torch.float32) - self.state_mean) / self.state_scale\n";
+  const size_t layers = actor_.weights.size();
+  for (size_t l = 0; l < layers; ++l) {
+    const std::string w = "w" + std::to_string(l), b = "b" + std::to_string(l);
+    module.register_buffer(w, toTensor(actor_.weights[l]));
+    module.register_buffer(b, toTensor(actor_.biases[l]));
+    body << "    x = torch.matmul(x, self." << w << ".t()) + self." << b << "\n";
+    if (l + 1 < layers) body << "    x = torch.relu(x)\n";
+  }
+  body << "    return torch.tanh(x)\n\n"
+       << "def dims(self) -> Tuple[int, int]:\n"
+       << "    return (" << info_.stateDim << ", " << info_.actionDim << ")\n";
+  try {
+    module.define(body.str());
+    module.save(path);
+  } catch (const c10::Error& e) {
+    throw std::runtime_error(path + ": TorchScript export failed: " + e.what_without_backtrace());
+  }
+}
+
+void Policy::checkCompatible(int stateDim, int actionDim, const std::string& what) const {
+  if (stateDim == info_.stateDim && actionDim == info_.actionDim) return;
+  throw InputError(what + " has state dim " + std::to_string(stateDim) + " and action dim " +
+                   std::to_string(actionDim) + ", but the policy expects state dim " +
+                   std::to_string(info_.stateDim) + " and action dim " +
+                   std::to_string(info_.actionDim));
+}
+
+}  // namespace synil
