@@ -91,7 +91,7 @@ install(TARGETS synil_synergy synil_data synil_sim synil_score synil_bench_syner
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/synil/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
   FILES_MATCHING PATTERN "*.h")
-install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch rviz scripts DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---- tests ---------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -116,6 +116,7 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_arm_task synil_sim)
   synil_add_unit_test(test_demonstrator synil_sim)
   synil_add_unit_test(test_command_check synil_sim)
+  synil_add_unit_test(test_robot_description synil_sim)
 
   # Node behaviour: one .test per behaviour, real topics and services.
   add_rostest_gtest(test_arm_bridge test/rostest/arm_bridge_reject.test

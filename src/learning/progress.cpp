@@ -61,5 +61,11 @@ void Progress::finish(const std::string& detail) {
   if (terminal_) std::fputc('\n', stderr);
 }
 
+void Progress::message(const std::string& text) {
+  if (!enabled_) return;
+  std::fprintf(stderr, "%s%s\n", terminal_ ? "\r\033[K" : "", text.c_str());
+  last_ = std::chrono::steady_clock::now() - std::chrono::hours(1);  // redraw the bar next
+}
+
 }  // namespace detail
 }  // namespace synil

@@ -14,6 +14,8 @@ class Progress {
   // Redraws if enough time has passed (or `force`); `detail` is appended after the bar.
   void update(long done, const std::string& detail, bool force = false);
   void finish(const std::string& detail);
+  // A line of its own (e.g. an evaluation result) that the bar does not overwrite.
+  void message(const std::string& text);
   double elapsedSeconds() const;
   // Whether update() would draw now (lets callers skip building an expensive detail string).
   bool due() const;

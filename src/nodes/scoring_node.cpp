@@ -212,6 +212,22 @@ class ScoringNode {
       m.colors.push_back(c);
     }
     markerPub_.publish(m);
+    // The latest score as text above the end effector, so rviz shows the number too.
+    visualization_msgs::Marker text;
+    text.header = m.header;
+    text.ns = "synergy_score";
+    text.id = 1;
+    text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    text.action = visualization_msgs::Marker::ADD;
+    text.pose.position = trail_.back().point;
+    text.pose.position.z += 0.12;
+    text.pose.orientation.w = 1.0;
+    text.scale.z = 0.04;
+    text.color = m.colors.back();
+    char label[64];
+    std::snprintf(label, sizeof(label), lastScoreValid_ ? "synergy %.3f" : "synergy -", lastScore_);
+    text.text = label;
+    markerPub_.publish(text);
   }
 
   void onDiagnostics(const ros::SteadyTimerEvent& event) {

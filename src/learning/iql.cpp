@@ -1,0 +1,295 @@
+#include "synil/iql.h"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "progress.h"
+#include "synil/errors.h"
+#include "torch_util.h"
+
+namespace synil {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const double kHalfLogTwoPi = 0.5 * std::log(2.0 * kPi);
+
+// mean |tau - 1[u < 0]| u^2 (SPEC §6: V regresses the tau-expectile of Q_target).
+torch::Tensor expectile(const torch::Tensor& u, double tau) {
+  const torch::Tensor weight = torch::abs(tau - (u < 0).to(u.scalar_type()));
+  return (weight * u.pow(2)).mean();
+}
+
+torch::Tensor weightsFrom(const torch::Tensor& advantage, double beta, double clip) {
+  return torch::exp(beta * advantage).clamp_max(clip);
+}
+
+// log N(a; mean, exp(logStd)) summed over action dims, per row.
+torch::Tensor gaussianLogProb(const torch::Tensor& mean, const torch::Tensor& logStd,
+                              const torch::Tensor& action) {
+  const torch::Tensor z = (action - mean) * torch::exp(-logStd);
+  return (-0.5 * z.pow(2) - logStd - kHalfLogTwoPi).sum(-1);
+}
+
+torch::Tensor toTensor(const std::vector<double>& v) {
+  return torch::tensor(v, torch::kFloat64);
+}
+
+std::vector<double> toVector(const torch::Tensor& t) {
+  torch::Tensor c = t.to(torch::kFloat64).contiguous();
+  return std::vector<double>(c.data_ptr<double>(), c.data_ptr<double>() + c.numel());
+}
+
+void polyak(torch::nn::Module& target, const torch::nn::Module& source, double rate) {
+  torch::NoGradGuard noGrad;
+  const auto from = source.parameters();
+  auto to = target.parameters();
+  for (size_t i = 0; i < to.size(); ++i) to[i].mul_(1.0 - rate).add_(from[i], rate);
+}
+
+torch::nn::Sequential cloneNet(const torch::nn::Sequential& net) {
+  return std::dynamic_pointer_cast<torch::nn::SequentialImpl>(net->clone());
+}
+
+}  // namespace
+
+double expectileLoss(const std::vector<double>& u, double tau) {
+  return expectile(toTensor(u), tau).item<double>();
+}
+
+std::vector<double> advantageWeights(const std::vector<double>& advantage, double beta,
+                                     double clip) {
+  return toVector(weightsFrom(toTensor(advantage), beta, clip));
+}
+
+struct IqlLearner::Impl {
+  IqlConfig config;
+  PolicyInfo info;
+  NormalizationStats stats;
+  bool critics = true;  // false for BC
+  long steps = 0;
+  std::mt19937_64 sampler;
+
+  // The dataset as float32 tensors; states normalised with the stored statistics.
+  torch::Tensor states, actions, rewards, nextStates, dones;
+
+  torch::nn::Sequential actor{nullptr}, value{nullptr}, q1{nullptr}, q2{nullptr};
+  torch::nn::Sequential q1Target{nullptr}, q2Target{nullptr};
+  torch::Tensor logStd;
+  std::unique_ptr<torch::optim::Adam> actorOpt, valueOpt, qOpt;
+
+  torch::Tensor sampleIndex() {
+    torch::Tensor index = torch::empty({config.batch}, torch::kInt64);
+    int64_t* p = index.data_ptr<int64_t>();
+    const uint64_t m = static_cast<uint64_t>(states.size(0));
+    for (int i = 0; i < config.batch; ++i) p[i] = static_cast<int64_t>(sampler() % m);
+    return index;
+  }
+
+  torch::Tensor clippedLogStd() const { return logStd.clamp(config.logStdMin, config.logStdMax); }
+
+  // Cosine decay of the actor's learning rate over the run (CosineAnnealingLR, T_max = steps).
+  void setActorLr() {
+    const double progress = std::min(1.0, static_cast<double>(steps) / config.steps);
+    const double lr = config.lr * 0.5 * (1.0 + std::cos(kPi * progress));
+    for (auto& group : actorOpt->param_groups())
+      static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+  }
+
+  IqlLosses update(const torch::Tensor& index, bool apply) {
+    const torch::Tensor s = states.index_select(0, index), a = actions.index_select(0, index);
+    const torch::Tensor sa = torch::cat({s, a}, 1);
+    IqlLosses out;
+    torch::Tensor advantage;
+    if (critics) {
+      torch::Tensor targetQ, nextV;
+      {
+        torch::NoGradGuard noGrad;
+        targetQ = torch::min(q1Target->forward(sa), q2Target->forward(sa)).reshape({-1});
+        nextV = value->forward(nextStates.index_select(0, index)).reshape({-1});
+      }
+      // V: expectile regression towards min of the target Qs.
+      const torch::Tensor v = value->forward(s).reshape({-1});
+      advantage = (targetQ - v).detach();
+      torch::Tensor valueLoss = expectile(targetQ - v, config.expectile);
+      // Q: MSE towards r + gamma (1 - done) V(s').
+      const torch::Tensor target =
+          rewards.index_select(0, index) +
+          config.gamma * (1.0 - dones.index_select(0, index)) * nextV;
+      torch::Tensor qLoss = 0.5 * (torch::mse_loss(q1->forward(sa).reshape({-1}), target) +
+                                   torch::mse_loss(q2->forward(sa).reshape({-1}), target));
+      if (apply) {
+        valueOpt->zero_grad();
+        valueLoss.backward();
+        valueOpt->step();
+        qOpt->zero_grad();
+        qLoss.backward();
+        qOpt->step();
+      }
+      out.value = valueLoss.item<double>();
+      out.q = qLoss.item<double>();
+    }
+    // Actor: advantage-weighted log-likelihood of the dataset actions (weights 1 for BC).
+    const torch::Tensor weights = critics ? weightsFrom(advantage, config.beta, config.weightClip)
+                                          : torch::ones({index.size(0)});
+    const torch::Tensor mean = torch::tanh(actor->forward(s));
+    torch::Tensor actorLoss = -(weights * gaussianLogProb(mean, clippedLogStd(), a)).mean();
+    if (apply) {
+      setActorLr();
+      actorOpt->zero_grad();
+      actorLoss.backward();
+      actorOpt->step();
+      if (critics) {
+        polyak(*q1Target, *q1, config.polyak);
+        polyak(*q2Target, *q2, config.polyak);
+      }
+      ++steps;
+    }
+    out.actor = actorLoss.item<double>();
+    return out;
+  }
+};
+
+IqlLearner::IqlLearner(const Transitions& data, const NormalizationStats& stats,
+                       const IqlConfig& config, const PolicyInfo& info, uint64_t seed)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.config = config;
+  m.info = info;
+  m.info.config = config;
+  m.info.seed = seed;
+  m.stats = stats;
+  m.critics = info.algo != "bc";
+  if (!m.critics) m.config.beta = m.info.config.beta = 0.0;
+  m.sampler.seed(seed);
+  const int ds = stats.stateDim, da = stats.actionDim;
+  if (data.states.cols() != ds || data.actions.cols() != da)
+    throw InputError("IQL: transitions have state dim " + std::to_string(data.states.cols()) +
+                     " and action dim " + std::to_string(data.actions.cols()) +
+                     ", statistics are for state dim " + std::to_string(ds) +
+                     " and action dim " + std::to_string(da));
+  if (data.size() == 0) throw InputError("IQL: no transitions to learn from");
+  torch::set_num_threads(config.threads);
+  torch::manual_seed(seed);
+
+  const torch::Tensor mean = torch::from_blob(const_cast<double*>(stats.mean.data()), {ds},
+                                              torch::kFloat64).to(torch::kFloat32);
+  const torch::Tensor scale = torch::from_blob(const_cast<double*>(stats.scale.data()), {ds},
+                                               torch::kFloat64).to(torch::kFloat32);
+  m.states = (detail::toFloatTensor(data.states) - mean) / scale;
+  m.nextStates = (detail::toFloatTensor(data.nextStates) - mean) / scale;
+  m.actions = detail::toFloatTensor(data.actions);
+  m.rewards = torch::from_blob(const_cast<double*>(data.rewards.data()), {data.size()},
+                               torch::kFloat64).to(torch::kFloat32);
+  m.dones = torch::from_blob(const_cast<double*>(data.dones.data()), {data.size()},
+                             torch::kFloat64).to(torch::kFloat32);
+
+  const int h = config.hidden;
+  m.actor = detail::makeMlp(ds, h, da);
+  m.logStd = torch::zeros({da}, torch::requires_grad());
+  std::vector<torch::Tensor> actorParams = m.actor->parameters();
+  actorParams.push_back(m.logStd);
+  m.actorOpt = std::make_unique<torch::optim::Adam>(actorParams, torch::optim::AdamOptions(config.lr));
+  if (m.critics) {
+    m.value = detail::makeMlp(ds, h, 1);
+    m.q1 = detail::makeMlp(ds + da, h, 1);
+    m.q2 = detail::makeMlp(ds + da, h, 1);
+    m.q1Target = cloneNet(m.q1);
+    m.q2Target = cloneNet(m.q2);
+    for (auto& p : m.q1Target->parameters()) p.set_requires_grad(false);
+    for (auto& p : m.q2Target->parameters()) p.set_requires_grad(false);
+    m.valueOpt = std::make_unique<torch::optim::Adam>(m.value->parameters(),
+                                                      torch::optim::AdamOptions(config.lr));
+    std::vector<torch::Tensor> qParams = m.q1->parameters();
+    for (const auto& p : m.q2->parameters()) qParams.push_back(p);
+    m.qOpt = std::make_unique<torch::optim::Adam>(qParams, torch::optim::AdamOptions(config.lr));
+  }
+}
+
+IqlLearner::~IqlLearner() = default;
+
+IqlLosses IqlLearner::step() { return impl_->update(impl_->sampleIndex(), true); }
+
+IqlLosses IqlLearner::evaluateLosses(long first, long count) {
+  if (first < 0 || count <= 0 || first + count > impl_->states.size(0))
+    throw std::invalid_argument("evaluateLosses: range outside the transitions");
+  torch::NoGradGuard noGrad;
+  return impl_->update(torch::arange(first, first + count, torch::kInt64), false);
+}
+
+long IqlLearner::stepsDone() const { return impl_->steps; }
+
+Policy IqlLearner::policy() const {
+  const Impl& m = *impl_;
+  torch::NoGradGuard noGrad;
+  ActorWeights weights;
+  for (const auto& child : m.actor->children()) {
+    const auto* linear = child->as<torch::nn::Linear>();
+    if (linear == nullptr) continue;
+    const torch::Tensor w = linear->weight.contiguous(), b = linear->bias.contiguous();
+    weights.weights.push_back(Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic,
+                                                             Eigen::RowMajor>>(
+        w.data_ptr<float>(), w.size(0), w.size(1)));
+    weights.biases.push_back(Eigen::Map<const FloatVector>(b.data_ptr<float>(), b.numel()));
+  }
+  const torch::Tensor logStd = m.clippedLogStd().contiguous();
+  weights.logStd = Eigen::Map<const FloatVector>(logStd.data_ptr<float>(), logStd.numel());
+  PolicyInfo info = m.info;
+  info.stepsTrained = m.steps;
+  return Policy(m.stats, info, weights);
+}
+
+std::vector<float> IqlLearner::allWeights() const {
+  const Impl& m = *impl_;
+  std::vector<torch::Tensor> all = m.actor->parameters();
+  all.push_back(m.logStd);
+  if (m.critics)
+    for (const auto* net : {&m.value, &m.q1, &m.q2, &m.q1Target, &m.q2Target})
+      for (const auto& p : (*net)->parameters()) all.push_back(p);
+  std::vector<float> out;
+  for (const torch::Tensor& t : all) {
+    const torch::Tensor c = t.detach().contiguous();
+    out.insert(out.end(), c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+  }
+  return out;
+}
+
+std::vector<IqlLosses> IqlLearner::train(const IqlTrainOptions& options) {
+  const IqlConfig& config = impl_->config;
+  detail::Progress progress(impl_->critics ? "iql" : "bc", config.steps, options.progress);
+  std::vector<IqlLosses> history;
+  IqlLosses sum;
+  long inSum = 0;
+  std::string evalText;
+  while (impl_->steps < config.steps) {
+    const IqlLosses l = step();
+    sum.value += l.value, sum.q += l.q, sum.actor += l.actor, ++inSum;
+    const long done = impl_->steps;
+    if (inSum == kHistoryEvery || done == config.steps) {
+      history.push_back({sum.value / inSum, sum.q / inSum, sum.actor / inSum});
+      sum = IqlLosses{};
+      inSum = 0;
+    }
+    if (config.checkpointEvery > 0 && done % config.checkpointEvery == 0 &&
+        !options.checkpointPath.empty())
+      policy().save(options.checkpointPath);
+    if (options.evaluate && config.evalEvery > 0 && done % config.evalEvery == 0) {
+      Policy current = policy();
+      evalText = "  eval@" + std::to_string(done) + ": " + options.evaluate(done, current);
+      progress.message(evalText.substr(2));
+    }
+    if (progress.due() || done == config.steps) {
+      char detail[160];
+      const double elapsed = progress.elapsedSeconds();
+      std::snprintf(detail, sizeof detail, "V %.4f Q %.4f actor %.4f  %.0f steps/s", l.value, l.q,
+                    l.actor, elapsed > 0 ? done / elapsed : 0.0);
+      if (done == config.steps)
+        progress.finish(detail + evalText);
+      else
+        progress.update(done, detail + evalText);
+    }
+  }
+  return history;
+}
+
+}  // namespace synil

@@ -1,0 +1,101 @@
+#include "synil/transitions.h"
+
+#include "synil/errors.h"
+#include "synil/reward_model.h"
+
+namespace synil {
+
+std::string RewardSource::describe() const {
+  switch (kind) {
+    case RewardKind::kSynergy:
+      return "synergy:" + modelPath;
+    case RewardKind::kSparse:
+      return "sparse";
+    case RewardKind::kDataset:
+      return "dataset";
+    case RewardKind::kNone:
+      break;
+  }
+  return "none";
+}
+
+RewardSource parseRewardSource(const std::string& text) {
+  const std::string synergyPrefix = "synergy:";
+  RewardSource source;
+  if (text.rfind(synergyPrefix, 0) == 0) {
+    source.kind = RewardKind::kSynergy;
+    source.modelPath = text.substr(synergyPrefix.size());
+    if (source.modelPath.empty())
+      throw InputError("--reward synergy:PATH needs the reward model's path after 'synergy:'");
+  } else if (text == "sparse") {
+    source.kind = RewardKind::kSparse;
+  } else if (text == "dataset") {
+    source.kind = RewardKind::kDataset;
+  } else if (text == "none") {
+    source.kind = RewardKind::kNone;
+  } else {
+    throw InputError("--reward: '" + text + "' is not one of synergy:PATH, sparse, dataset, none");
+  }
+  return source;
+}
+
+std::vector<Eigen::VectorXd> episodeRewards(const Dataset& dataset, const RewardSource& source,
+                                            const std::string& dataPath) {
+  std::vector<Eigen::VectorXd> out;
+  if (source.kind == RewardKind::kSynergy) {
+    const RewardModel model = RewardModel::load(source.modelPath);
+    model.checkCompatible(dataset, dataPath);
+    for (const Episode& e : dataset.episodes) out.push_back(model.predictEpisode(e));
+    return out;
+  }
+  for (const Episode& e : dataset.episodes) {
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(e.steps());
+    if (source.kind == RewardKind::kSparse && e.info.success && e.steps() > 0) r[e.steps() - 1] = 1;
+    if (source.kind == RewardKind::kDataset) {
+      if (e.rewards.size() != e.steps())
+        throw InputError(dataPath + ": episode '" + e.name + "' has " +
+                         std::to_string(e.rewards.size()) + " rewards for " +
+                         std::to_string(e.steps()) +
+                         " steps (--reward dataset needs the dataset's own rewards)");
+      r = e.rewards;
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+Transitions buildTransitions(const Dataset& dataset, const std::vector<Eigen::VectorXd>& rewards) {
+  if (rewards.size() != dataset.episodes.size())
+    throw std::invalid_argument("buildTransitions: one reward vector per episode needed");
+  const long m = dataset.totalSteps();
+  Transitions t;
+  t.states.resize(m, dataset.stateDim);
+  t.actions.resize(m, dataset.actionDim);
+  t.nextStates.resize(m, dataset.stateDim);
+  t.rewards.resize(m);
+  t.dones = Eigen::VectorXd::Zero(m);
+  long row = 0;
+  for (size_t i = 0; i < dataset.episodes.size(); ++i) {
+    const Episode& e = dataset.episodes[i];
+    const long steps = e.steps();
+    if (rewards[i].size() != steps)
+      throw std::invalid_argument("buildTransitions: episode '" + e.name + "' reward size");
+    t.states.middleRows(row, steps) = e.states;
+    t.actions.middleRows(row, steps) = e.actions;
+    for (long s = 0; s < steps; ++s) t.nextStates.row(row + s) = e.nextState(s);
+    t.rewards.segment(row, steps) = rewards[i];
+    // SPEC §6: terminal only where the episode ended in success; timeouts are not terminals.
+    if (e.info.success && steps > 0) t.dones[row + steps - 1] = 1.0;
+    row += steps;
+  }
+  return t;
+}
+
+long actionsOutsideUnitRange(const Dataset& dataset) {
+  long count = 0;
+  for (const Episode& e : dataset.episodes)
+    count += (e.actions.array().abs() > 1.0).count();
+  return count;
+}
+
+}  // namespace synil

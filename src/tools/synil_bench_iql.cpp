@@ -1,0 +1,133 @@
+// synil_bench_iql: IQL gradient steps per second (batch 256, obs 23, act 7, 2 x 256 networks, as
+// SPEC §6) at given torch thread counts, and the actor's per-action inference latency.
+// scripts/bench_iql.py runs this and the same step in PyTorch and prints the ratio.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "synil/errors.h"
+#include "synil/iql.h"
+#include "synil/normalizer.h"
+
+namespace {
+
+constexpr int kStateDim = 23;   // the arm task's / Robomimic Can's low-dim observation
+constexpr int kActionDim = 7;
+constexpr long kTransitions = 20000;
+constexpr long kInferenceCalls = 20000;
+constexpr uint64_t kSeed = 1;
+
+const char* kUsage =
+    R"(usage: synil_bench_iql [--threads 1,2] [--steps N] [--warmup N]
+
+Prints, per torch thread count, IQL gradient steps/s (batch 256, obs 23, act 7, twin Q + V +
+actor, 2 x 256 ReLU), then Policy::act latency p50/p99 over 20000 calls. Lines starting with
+'RESULT' are machine-readable (scripts/bench_iql.py parses them).
+)";
+
+synil::Dataset randomDataset(std::mt19937_64& rng) {
+  std::normal_distribution<double> normal;
+  synil::Dataset d;
+  d.stateDim = kStateDim;
+  d.actionDim = kActionDim;
+  synil::Episode e;
+  e.name = "random";
+  e.states = synil::RowMatrix(kTransitions, kStateDim);
+  e.actions = synil::RowMatrix(kTransitions, kActionDim);
+  for (long i = 0; i < e.states.size(); ++i) e.states.data()[i] = normal(rng);
+  for (long i = 0; i < e.actions.size(); ++i) e.actions.data()[i] = std::tanh(normal(rng));
+  e.info.success = true;
+  e.rewards = Eigen::VectorXd::Zero(kTransitions);
+  d.episodes.push_back(e);
+  return d;
+}
+
+double stepsPerSecond(const synil::Transitions& t, const synil::NormalizationStats& stats,
+                      int threads, long steps, long warmup) {
+  synil::IqlConfig config;
+  config.threads = threads;
+  config.steps = steps + warmup;
+  synil::PolicyInfo info;
+  info.stateDim = kStateDim;
+  info.actionDim = kActionDim;
+  info.algo = "iql";
+  synil::IqlLearner learner(t, stats, config, info, kSeed);
+  for (long i = 0; i < warmup; ++i) learner.step();
+  const auto start = std::chrono::steady_clock::now();
+  for (long i = 0; i < steps; ++i) learner.step();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return steps / seconds;
+}
+
+void inferenceLatency(synil::Policy& policy, const synil::Transitions& t) {
+  std::vector<double> micros(kInferenceCalls);
+  std::vector<double> action(kActionDim);
+  for (long i = 0; i < kInferenceCalls; ++i) {
+    const double* obs = t.states.row(i % t.size()).data();
+    const auto start = std::chrono::steady_clock::now();
+    policy.act(obs, action.data());
+    micros[i] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                    .count();
+  }
+  std::sort(micros.begin(), micros.end());
+  const double p50 = micros[kInferenceCalls / 2], p99 = micros[kInferenceCalls * 99 / 100];
+  std::printf("actor inference (Policy::act, one action): p50 %.1f us, p99 %.1f us, max %.1f us\n",
+              p50, p99, micros.back());
+  std::printf("RESULT inference_p50_us %.3f\nRESULT inference_p99_us %.3f\n", p50, p99);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::vector<int> threads = {1, 2};
+    long steps = 300, warmup = 30;
+    for (int i = 1; i < argc; ++i) {
+      const std::string flag = argv[i];
+      if (flag == "-h" || flag == "--help") {
+        std::cout << kUsage;
+        return 0;
+      }
+      if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
+      const std::string value = argv[++i];
+      if (flag == "--threads") {
+        threads.clear();
+        std::stringstream list(value);
+        for (std::string item; std::getline(list, item, ',');) threads.push_back(std::stoi(item));
+      } else if (flag == "--steps") {
+        steps = std::stol(value);
+      } else if (flag == "--warmup") {
+        warmup = std::stol(value);
+      } else {
+        throw synil::InputError("unknown option '" + flag + "' (see --help)");
+      }
+    }
+    std::mt19937_64 rng(kSeed);
+    const synil::Dataset data = randomDataset(rng);
+    const synil::NormalizationStats stats = synil::computeStats(data);
+    const synil::Transitions t = synil::buildTransitions(
+        data, synil::episodeRewards(data, synil::RewardSource{synil::RewardKind::kSparse, ""}, ""));
+    for (int n : threads) {
+      const double rate = stepsPerSecond(t, stats, n, steps, warmup);
+      std::printf("synil IQL step, %d thread(s): %.1f steps/s (%.2f ms/step)\n", n, rate,
+                  1000.0 / rate);
+      std::printf("RESULT synil_steps_per_s_threads_%d %.3f\n", n, rate);
+    }
+    synil::IqlConfig config;
+    config.steps = 1;
+    synil::PolicyInfo info{kStateDim, kActionDim, "iql", "sparse", config, kSeed, 0, "", ""};
+    synil::IqlLearner learner(t, stats, config, info, kSeed);
+    synil::Policy policy = learner.policy();
+    inferenceLatency(policy, t);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,191 @@
+// synil_train_reward: SSRR reward regression on synergy scores (SPEC §5).
+//
+// Exit codes: 0 ok; 2 bad input (the message names file and field/episode/step); 1 internal
+// error. Progress (epoch, loss, windows/s, ETA) on stderr; the summary on stdout.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "synil/dataset_io.h"
+#include "synil/errors.h"
+#include "synil/learning_config.h"
+#include "synil/normalizer.h"
+#include "synil/reward_model.h"
+#include "synil/ssrr_trainer.h"
+#include "synil/stats_io.h"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kCurvePoints = 10;  // loss values printed in the summary
+
+const char* kUsage =
+    R"(usage: synil_train_reward --input PATH --config FILE --out reward.pt
+                          [--format auto|csv|bags|bag|robomimic|d4rl] [--stats-in stats.yaml]
+                          [--seed N] [--quiet]
+
+Trains the SSRR reward model r(s, a) (SPEC section 5): the sum of its rewards over every window
+of H steps (stride S) is regressed onto the window's synergy score xi.
+
+  --input PATH       the demonstrations (any format synil_score reads)
+  --format F         force the input format (default: by content)
+  --config FILE      sections synergy: (horizon, stride, eta) and reward: (hidden, epochs,
+                     batch_windows, lr, weight_decay, threads); see config/*.yaml
+  --out FILE         the reward model: weights, normalisation statistics, dims,
+                     hyperparameters, synergy parameters and synil version in one file
+  --stats-in FILE    normalise with saved statistics (synil_score --stats-out) instead of
+                     statistics of this input
+  --seed N           seed of initialisation and shuffling (default 0)
+  --quiet            no progress bar
+  -h, --help         this text
+
+exit status: 0 ok, 2 bad input, 1 internal error
+)";
+
+struct Options {
+  std::string input, config, out, statsIn;
+  synil::DatasetLoadOptions load;
+  uint64_t seed = 0;
+  bool quiet = false;
+};
+
+uint64_t parseSeed(const std::string& text) {
+  size_t used = 0;
+  unsigned long long value = 0;
+  try {
+    value = std::stoull(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || text[0] == '-')
+    throw synil::InputError("--seed: '" + text + "' is not a non-negative integer");
+  return value;
+}
+
+Options parseOptions(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "-h" || flag == "--help") {
+      std::cout << kUsage;
+      std::exit(kExitOk);
+    }
+    if (flag == "--quiet") {
+      o.quiet = true;
+      continue;
+    }
+    if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
+    const std::string value = argv[++i];
+    if (flag == "--input")
+      o.input = value;
+    else if (flag == "--config")
+      o.config = value;
+    else if (flag == "--out")
+      o.out = value;
+    else if (flag == "--stats-in")
+      o.statsIn = value;
+    else if (flag == "--format")
+      o.load.format = synil::parseDatasetFormat(value);
+    else if (flag == "--seed")
+      o.seed = parseSeed(value);
+    else
+      throw synil::InputError("unknown option '" + flag + "' (see --help)");
+  }
+  for (const auto& [name, value] : {std::pair<const char*, const std::string&>{"--input", o.input},
+                                    {"--config", o.config},
+                                    {"--out", o.out}})
+    if (value.empty()) throw synil::InputError(std::string(name) + " is required (see --help)");
+  return o;
+}
+
+// SPEC §4: an episode with NaN/Inf is rejected by name; the others are used.
+synil::Dataset acceptFinite(synil::Dataset data, const std::string& path, long& rejected) {
+  synil::Dataset accepted = data;
+  accepted.episodes.clear();
+  for (synil::Episode& e : data.episodes) {
+    const synil::NonFiniteValue bad = synil::findNonFinite(e);
+    if (!bad.found) {
+      accepted.episodes.push_back(std::move(e));
+      continue;
+    }
+    ++rejected;
+    std::fprintf(stderr, "error: %s: episode '%s' rejected: %g at step %ld, column %s\n",
+                 path.c_str(), e.name.c_str(), bad.value, bad.step,
+                 data.dimensionName(bad.dimension).c_str());
+  }
+  if (accepted.episodes.empty()) throw synil::InputError(path + ": no episode left to train on");
+  return accepted;
+}
+
+int run(const Options& o) {
+  const synil::LearningConfig config = synil::loadLearningConfig(o.config);
+  long rejected = 0;
+  const synil::Dataset data = acceptFinite(synil::loadDataset(o.input, o.load), o.input, rejected);
+  synil::NormalizationStats stats;
+  if (!o.statsIn.empty()) {
+    stats = synil::loadStats(o.statsIn);
+    synil::checkStatsMatch(stats, data, o.statsIn, o.input);
+  } else {
+    stats = synil::computeStats(data);
+  }
+  std::string constant;
+  for (int d : stats.constantDimensions)
+    constant += (constant.empty() ? "" : ", ") + stats.names[d];
+  std::printf("synil_train_reward: %s: %zu episodes, %ld steps, state dim %d, action dim %d\n",
+              o.input.c_str(), data.episodes.size(), data.totalSteps(), data.stateDim,
+              data.actionDim);
+  std::printf("constant dimensions (centred, not scaled): %s\n",
+              constant.empty() ? "none" : constant.c_str());
+
+  const synil::SynergyParams& sp = config.synergy;
+  const synil::SsrrWindows windows = synil::synergyWindows(data, stats, sp);
+  std::printf("windows: H %d, stride %d, eta %g: %zu valid, %ld invalid (no movement, excluded)\n",
+              sp.horizon, sp.stride, sp.eta, windows.windows.size(), windows.invalid);
+  if (!windows.shortEpisodes.empty()) {
+    std::string list;
+    for (const std::string& s : windows.shortEpisodes) list += (list.empty() ? "" : ", ") + s;
+    std::printf("episodes shorter than H = %d (no window): %s\n", sp.horizon, list.c_str());
+  }
+  if (windows.windows.empty())
+    throw synil::InputError(o.input + ": no valid window of " + std::to_string(sp.horizon) +
+                            " steps to train on");
+
+  synil::RewardModelInfo info;
+  info.synergy = sp;
+  info.training = config.reward;
+  info.seed = o.seed;
+  info.trainedOn = o.input;
+  synil::RewardModel model(stats, info);
+  const synil::SsrrResult result =
+      synil::trainSsrr(model, data, windows.windows, sp.horizon, config.reward, {o.seed, !o.quiet});
+  model.save(o.out);
+
+  const std::vector<double>& curve = result.lossHistory;
+  std::printf("trained %ld steps (%d epochs x batches of %d windows) in %.1f s\n", result.steps,
+              config.reward.epochs, config.reward.batchWindows, result.seconds);
+  std::printf("loss by epoch:");
+  for (int k = 0; k <= kCurvePoints; ++k) {
+    const size_t e = std::min(curve.size() - 1, k * (curve.size() - 1) / kCurvePoints);
+    std::printf(" %zu:%.5g", e + 1, curve[e]);
+  }
+  std::printf("\nreward model written to %s\n", o.out.c_str());
+  return rejected > 0 ? kExitBadInput : kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(parseOptions(argc, argv));
+  } catch (const synil::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return kExitInternal;
+  }
+}
