@@ -7,7 +7,7 @@ PACKAGES=(
   libroscpp-dev python3-rospy librosbag-dev python3-rosbag python3-rostest librostest-dev
   python3-roslaunch rosbash ros-message-generation ros-message-runtime
   libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
-  libdiagnostic-msgs-dev libdiagnostic-updater-dev
+  libdiagnostic-msgs-dev libdiagnostic-updater-dev ros-robot-state-publisher rviz
   python3-std-msgs python3-sensor-msgs python3-geometry-msgs python3-diagnostic-msgs
   libeigen3-dev libyaml-cpp-dev libhdf5-dev libtorch-dev libmujoco-dev libqhull-dev
   libopenblas0-pthread libgtest-dev libgmock-dev googletest libbenchmark-dev

@@ -26,9 +26,9 @@ std::vector<double> advantageWeights(const std::vector<double>& advantage, doubl
                                      double clip);
 
 struct IqlLosses {
-  double value = 0.0;   // expectile loss of V
-  double q = 0.0;       // mean of the twin Q MSEs
-  double actor = 0.0;   // advantage-weighted negative log-likelihood
+  double value = 0.0;  // expectile loss of V
+  double q = 0.0;      // mean of the twin Q MSEs
+  double actor = 0.0;  // advantage-weighted negative log-likelihood
 };
 
 struct IqlTrainOptions {

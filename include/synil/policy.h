@@ -20,7 +20,7 @@ using FloatVector = Eigen::VectorXf;
 struct ActorWeights {
   std::vector<FloatMatrix> weights;  // layer l: out x in (torch's Linear layout)
   std::vector<FloatVector> biases;
-  FloatVector logStd;                // state-independent, already clipped
+  FloatVector logStd;  // state-independent, already clipped
 };
 
 struct PolicyInfo {
@@ -68,7 +68,7 @@ class Policy {
   PolicyInfo info_;
   ActorWeights actor_;
   FloatVector stateMean_, stateScale_;
-  FloatVector input_;                   // workspace: normalised observation
+  FloatVector input_;                    // workspace: normalised observation
   std::vector<FloatVector> activation_;  // workspace: per-layer outputs
 };
 

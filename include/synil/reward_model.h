@@ -19,11 +19,11 @@ namespace synil {
 struct RewardModelInfo {
   int stateDim = 0;
   int actionDim = 0;
-  SynergyParams synergy;        // H, S, eta of the targets it regressed
-  SsrrConfig training;          // hidden size, epochs, batch, lr, weight decay
+  SynergyParams synergy;  // H, S, eta of the targets it regressed
+  SsrrConfig training;    // hidden size, epochs, batch, lr, weight decay
   uint64_t seed = 0;
-  std::string trainedOn;        // dataset path, for provenance
-  std::string synilVersion;     // version + git hash of the synil that trained it
+  std::string trainedOn;     // dataset path, for provenance
+  std::string synilVersion;  // version + git hash of the synil that trained it
 };
 
 class RewardModel {

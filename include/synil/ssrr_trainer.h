@@ -22,8 +22,8 @@ struct SsrrWindow {
 };
 
 struct SsrrWindows {
-  std::vector<SsrrWindow> windows;  // the valid ones
-  long invalid = 0;                 // degenerate windows (no movement): excluded, counted
+  std::vector<SsrrWindow> windows;         // the valid ones
+  long invalid = 0;                        // degenerate windows (no movement): excluded, counted
   std::vector<std::string> shortEpisodes;  // episodes shorter than H: no window (named)
 };
 
@@ -40,7 +40,7 @@ struct SsrrOptions {
 struct SsrrResult {
   std::vector<double> lossHistory;  // mean batch loss of each epoch
   long windows = 0;
-  long steps = 0;                   // gradient steps taken
+  long steps = 0;  // gradient steps taken
   double seconds = 0.0;
 };
 

@@ -19,7 +19,7 @@ enum class RewardKind {
 
 struct RewardSource {
   RewardKind kind = RewardKind::kSparse;
-  std::string modelPath;  // kSynergy only
+  std::string modelPath;         // kSynergy only
   std::string describe() const;  // "synergy:PATH" | "sparse" | "dataset" | "none"
 };
 
@@ -32,9 +32,9 @@ std::vector<Eigen::VectorXd> episodeRewards(const Dataset& dataset, const Reward
                                             const std::string& dataPath);
 
 struct Transitions {
-  RowMatrix states;      // M x dim(s), raw
-  RowMatrix actions;     // M x dim(a), raw (the actor's range is [-1, 1])
-  RowMatrix nextStates;  // M x dim(s), raw
+  RowMatrix states;         // M x dim(s), raw
+  RowMatrix actions;        // M x dim(a), raw (the actor's range is [-1, 1])
+  RowMatrix nextStates;     // M x dim(s), raw
   Eigen::VectorXd rewards;  // M
   Eigen::VectorXd dones;    // M: 1 only on the last transition of a successful episode
   long size() const { return static_cast<long>(states.rows()); }

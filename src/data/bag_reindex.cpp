@@ -135,6 +135,9 @@ ReindexResult reindexBag(const std::string& input, const std::string& outputArg)
                        messages);
     }
     bag.close();
+    if (result.messages == 0)
+      throw InputError(input + ": nothing could be recovered (no complete chunk before the end of "
+                       "the file)");
     bag_detail::renameNoReplace(recovered, output);
   } catch (...) {
     removeTemp(tmp, tempFiles);

@@ -31,9 +31,7 @@ torch::Tensor gaussianLogProb(const torch::Tensor& mean, const torch::Tensor& lo
   return (-0.5 * z.pow(2) - logStd - kHalfLogTwoPi).sum(-1);
 }
 
-torch::Tensor toTensor(const std::vector<double>& v) {
-  return torch::tensor(v, torch::kFloat64);
-}
+torch::Tensor toTensor(const std::vector<double>& v) { return torch::tensor(v, torch::kFloat64); }
 
 std::vector<double> toVector(const torch::Tensor& t) {
   torch::Tensor c = t.to(torch::kFloat64).contiguous();
@@ -113,9 +111,8 @@ struct IqlLearner::Impl {
       advantage = (targetQ - v).detach();
       torch::Tensor valueLoss = expectile(targetQ - v, config.expectile);
       // Q: MSE towards r + gamma (1 - done) V(s').
-      const torch::Tensor target =
-          rewards.index_select(0, index) +
-          config.gamma * (1.0 - dones.index_select(0, index)) * nextV;
+      const torch::Tensor target = rewards.index_select(0, index) +
+                                   config.gamma * (1.0 - dones.index_select(0, index)) * nextV;
       torch::Tensor qLoss = 0.5 * (torch::mse_loss(q1->forward(sa).reshape({-1}), target) +
                                    torch::mse_loss(q2->forward(sa).reshape({-1}), target));
       if (apply) {
@@ -166,30 +163,34 @@ IqlLearner::IqlLearner(const Transitions& data, const NormalizationStats& stats,
   if (data.states.cols() != ds || data.actions.cols() != da)
     throw InputError("IQL: transitions have state dim " + std::to_string(data.states.cols()) +
                      " and action dim " + std::to_string(data.actions.cols()) +
-                     ", statistics are for state dim " + std::to_string(ds) +
-                     " and action dim " + std::to_string(da));
+                     ", statistics are for state dim " + std::to_string(ds) + " and action dim " +
+                     std::to_string(da));
   if (data.size() == 0) throw InputError("IQL: no transitions to learn from");
   torch::set_num_threads(config.threads);
   torch::manual_seed(seed);
 
-  const torch::Tensor mean = torch::from_blob(const_cast<double*>(stats.mean.data()), {ds},
-                                              torch::kFloat64).to(torch::kFloat32);
-  const torch::Tensor scale = torch::from_blob(const_cast<double*>(stats.scale.data()), {ds},
-                                               torch::kFloat64).to(torch::kFloat32);
+  const torch::Tensor mean =
+      torch::from_blob(const_cast<double*>(stats.mean.data()), {ds}, torch::kFloat64)
+          .to(torch::kFloat32);
+  const torch::Tensor scale =
+      torch::from_blob(const_cast<double*>(stats.scale.data()), {ds}, torch::kFloat64)
+          .to(torch::kFloat32);
   m.states = (detail::toFloatTensor(data.states) - mean) / scale;
   m.nextStates = (detail::toFloatTensor(data.nextStates) - mean) / scale;
   m.actions = detail::toFloatTensor(data.actions);
-  m.rewards = torch::from_blob(const_cast<double*>(data.rewards.data()), {data.size()},
-                               torch::kFloat64).to(torch::kFloat32);
-  m.dones = torch::from_blob(const_cast<double*>(data.dones.data()), {data.size()},
-                             torch::kFloat64).to(torch::kFloat32);
+  m.rewards =
+      torch::from_blob(const_cast<double*>(data.rewards.data()), {data.size()}, torch::kFloat64)
+          .to(torch::kFloat32);
+  m.dones = torch::from_blob(const_cast<double*>(data.dones.data()), {data.size()}, torch::kFloat64)
+                .to(torch::kFloat32);
 
   const int h = config.hidden;
   m.actor = detail::makeMlp(ds, h, da);
   m.logStd = torch::zeros({da}, torch::requires_grad());
   std::vector<torch::Tensor> actorParams = m.actor->parameters();
   actorParams.push_back(m.logStd);
-  m.actorOpt = std::make_unique<torch::optim::Adam>(actorParams, torch::optim::AdamOptions(config.lr));
+  m.actorOpt =
+      std::make_unique<torch::optim::Adam>(actorParams, torch::optim::AdamOptions(config.lr));
   if (m.critics) {
     m.value = detail::makeMlp(ds, h, 1);
     m.q1 = detail::makeMlp(ds + da, h, 1);
@@ -227,9 +228,9 @@ Policy IqlLearner::policy() const {
     const auto* linear = child->as<torch::nn::Linear>();
     if (linear == nullptr) continue;
     const torch::Tensor w = linear->weight.contiguous(), b = linear->bias.contiguous();
-    weights.weights.push_back(Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic,
-                                                             Eigen::RowMajor>>(
-        w.data_ptr<float>(), w.size(0), w.size(1)));
+    weights.weights.push_back(
+        Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+            w.data_ptr<float>(), w.size(0), w.size(1)));
     weights.biases.push_back(Eigen::Map<const FloatVector>(b.data_ptr<float>(), b.numel()));
   }
   const torch::Tensor logStd = m.clippedLogStd().contiguous();

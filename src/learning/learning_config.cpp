@@ -37,22 +37,28 @@ class SectionReader {
   }
 
   int positiveInt(const std::string& key) {
-    return get<int>(key, [](int v) { return v > 0; }, "an integer > 0");
+    return get<int>(
+        key, [](int v) { return v > 0; }, "an integer > 0");
   }
   long nonNegativeLong(const std::string& key) {
-    return get<long>(key, [](long v) { return v >= 0; }, "an integer >= 0");
+    return get<long>(
+        key, [](long v) { return v >= 0; }, "an integer >= 0");
   }
   double positive(const std::string& key) {
-    return get<double>(key, [](double v) { return std::isfinite(v) && v > 0; }, "finite and > 0");
+    return get<double>(
+        key, [](double v) { return std::isfinite(v) && v > 0; }, "finite and > 0");
   }
   double nonNegative(const std::string& key) {
-    return get<double>(key, [](double v) { return std::isfinite(v) && v >= 0; }, "finite and >= 0");
+    return get<double>(
+        key, [](double v) { return std::isfinite(v) && v >= 0; }, "finite and >= 0");
   }
   double openUnit(const std::string& key) {
-    return get<double>(key, [](double v) { return v > 0 && v < 1; }, "in (0, 1)");
+    return get<double>(
+        key, [](double v) { return v > 0 && v < 1; }, "in (0, 1)");
   }
   double any(const std::string& key) {
-    return get<double>(key, [](double v) { return std::isfinite(v); }, "finite");
+    return get<double>(
+        key, [](double v) { return std::isfinite(v); }, "finite");
   }
 
  private:
@@ -76,7 +82,8 @@ LearningConfig loadLearningConfig(const std::string& path) {
   c.path = path;
 
   SectionReader synergy(root, "synergy", path);
-  c.synergy.horizon = synergy.get<int>("horizon", [](int v) { return v >= 2; }, "an integer >= 2");
+  c.synergy.horizon = synergy.get<int>(
+      "horizon", [](int v) { return v >= 2; }, "an integer >= 2");
   c.synergy.stride = synergy.positiveInt("stride");
   c.synergy.eta = synergy.nonNegative("eta");
 
@@ -90,7 +97,8 @@ LearningConfig loadLearningConfig(const std::string& path) {
 
   SectionReader policy(root, "policy", path);
   IqlConfig& p = c.policy;
-  p.steps = policy.get<long>("steps", [](long v) { return v > 0; }, "an integer > 0");
+  p.steps = policy.get<long>(
+      "steps", [](long v) { return v > 0; }, "an integer > 0");
   p.batch = policy.positiveInt("batch");
   p.hidden = policy.positiveInt("hidden");
   p.lr = policy.positive("lr");
@@ -98,7 +106,8 @@ LearningConfig loadLearningConfig(const std::string& path) {
   p.expectile = policy.openUnit("expectile");
   p.beta = policy.nonNegative("beta");
   p.weightClip = policy.positive("weight_clip");
-  p.polyak = policy.get<double>("polyak", [](double v) { return v > 0 && v <= 1; }, "in (0, 1]");
+  p.polyak = policy.get<double>(
+      "polyak", [](double v) { return v > 0 && v <= 1; }, "in (0, 1]");
   p.logStdMin = policy.any("log_std_min");
   p.logStdMax = policy.any("log_std_max");
   if (!(p.logStdMin < p.logStdMax))

@@ -26,8 +26,9 @@ double Progress::elapsedSeconds() const {
 }
 
 bool Progress::due() const {
-  return enabled_ && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_)
-                             .count() >= 1.0 / kRefreshPerSecond;
+  return enabled_ &&
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >=
+             1.0 / kRefreshPerSecond;
 }
 
 std::string formatDuration(double seconds) {
@@ -49,9 +50,9 @@ void Progress::update(long done, const std::string& detail, bool force) {
   const double eta = done > 0 ? elapsed * (total_ - done) / done : 0.0;
   std::string bar(filled, '#');
   bar.resize(kBarWidth, '.');
-  std::fprintf(stderr, "%s%s [%s] %ld/%ld %s ETA %s%s", terminal_ ? "\r\033[K" : "",
-               label_.c_str(), bar.c_str(), done, total_, detail.c_str(),
-               formatDuration(eta).c_str(), terminal_ ? "" : "\n");
+  std::fprintf(stderr, "%s%s [%s] %ld/%ld %s ETA %s%s", terminal_ ? "\r\033[K" : "", label_.c_str(),
+               bar.c_str(), done, total_, detail.c_str(), formatDuration(eta).c_str(),
+               terminal_ ? "" : "\n");
   std::fflush(stderr);
 }
 

@@ -30,9 +30,9 @@ StackedRows stackEpisodes(const RewardModel::Impl& model, const Dataset& dataset
 }
 
 // Row indices [B, H] and targets [B] of windows[order[first .. first + count)].
-void gatherBatch(const std::vector<SsrrWindow>& windows, const std::vector<long>& order,
-                 long first, long count, int horizon, const std::vector<long>& offsets,
-                 torch::Tensor& index, torch::Tensor& target) {
+void gatherBatch(const std::vector<SsrrWindow>& windows, const std::vector<long>& order, long first,
+                 long count, int horizon, const std::vector<long>& offsets, torch::Tensor& index,
+                 torch::Tensor& target) {
   index = torch::empty({count, horizon}, torch::kInt64);
   target = torch::empty({count}, torch::kFloat32);
   int64_t* idx = index.data_ptr<int64_t>();

@@ -93,8 +93,7 @@ Transitions buildTransitions(const Dataset& dataset, const std::vector<Eigen::Ve
 
 long actionsOutsideUnitRange(const Dataset& dataset) {
   long count = 0;
-  for (const Episode& e : dataset.episodes)
-    count += (e.actions.array().abs() > 1.0).count();
+  for (const Episode& e : dataset.episodes) count += (e.actions.array().abs() > 1.0).count();
   return count;
 }
 

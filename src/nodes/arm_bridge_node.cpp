@@ -10,6 +10,7 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
+#include <visualization_msgs/Marker.h>
 
 #include <memory>
 
@@ -74,6 +75,7 @@ class ArmBridge {
     observationPub_ = nh.advertise<synil::ArmObservation>("arm/observation", 10);
     stateActionPub_ = nh.advertise<synil::StateAction>("arm/state_action", 100);
     jointStatePub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+    canMarkerPub_ = nh.advertise<visualization_msgs::Marker>("arm/can_marker", 2);
     if (params_.publishClock) clockPub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     updater_.setHardwareID("synil_mujoco_arm");
     updater_.add("arm bridge", this, &ArmBridge::diagnose);
@@ -196,6 +198,30 @@ class ArmBridge {
     joints.name = synil::ArmTask::jointNames();
     joints.position = task_.jointPositions();
     jointStatePub_.publish(joints);
+    if (canMarkerPub_.getNumSubscribers() > 0) publishCanMarker(obs.header.stamp);
+  }
+
+  // The can is a free body, not part of robot_description: rviz gets it as a marker.
+  void publishCanMarker(const ros::Time& stamp) {
+    visualization_msgs::Marker m;
+    m.header.frame_id = "world";
+    m.header.stamp = stamp;
+    m.ns = "can";
+    m.type = visualization_msgs::Marker::CYLINDER;
+    m.pose.position.x = current_[synil::obs::kCanPos + 0];
+    m.pose.position.y = current_[synil::obs::kCanPos + 1];
+    m.pose.position.z = current_[synil::obs::kCanPos + 2];
+    m.pose.orientation.w = current_[synil::obs::kCanQuat + 0];
+    m.pose.orientation.x = current_[synil::obs::kCanQuat + 1];
+    m.pose.orientation.y = current_[synil::obs::kCanQuat + 2];
+    m.pose.orientation.z = current_[synil::obs::kCanQuat + 3];
+    m.scale.x = m.scale.y = 2.0 * synil::kCanRadius;
+    m.scale.z = 2.0 * synil::kCanHalfHeight;
+    m.color.r = 0.8f;
+    m.color.g = 0.1f;
+    m.color.b = 0.1f;
+    m.color.a = 1.0f;
+    canMarkerPub_.publish(m);
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -231,7 +257,7 @@ class ArmBridge {
   long received_ = 0, clamped_ = 0, rejectedLength_ = 0, rejectedNonFinite_ = 0, rejectedRange_ = 0,
        holdSteps_ = 0;
   std::string lastProblem_;
-  ros::Publisher observationPub_, stateActionPub_, jointStatePub_, clockPub_;
+  ros::Publisher observationPub_, stateActionPub_, jointStatePub_, clockPub_, canMarkerPub_;
   ros::Subscriber commandSub_;
   ros::ServiceServer resetService_;
   ros::SteadyTimer timer_, diagnosticsTimer_;

@@ -16,7 +16,7 @@
 
 namespace {
 
-constexpr int kStateDim = 23;   // the arm task's / Robomimic Can's low-dim observation
+constexpr int kStateDim = 23;  // the arm task's / Robomimic Can's low-dim observation
 constexpr int kActionDim = 7;
 constexpr long kTransitions = 20000;
 constexpr long kInferenceCalls = 20000;
@@ -72,8 +72,8 @@ void inferenceLatency(synil::Policy& policy, const synil::Transitions& t) {
     const double* obs = t.states.row(i % t.size()).data();
     const auto start = std::chrono::steady_clock::now();
     policy.act(obs, action.data());
-    micros[i] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-                    .count();
+    micros[i] =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
   }
   std::sort(micros.begin(), micros.end());
   const double p50 = micros[kInferenceCalls / 2], p99 = micros[kInferenceCalls * 99 / 100];

@@ -152,9 +152,9 @@ int run(const Options& o) {
   }
   const synil::Transitions transitions =
       synil::buildTransitions(data, synil::episodeRewards(data, source, o.input));
-  std::printf("synil_train_policy: %s: %zu episodes, %ld transitions, state dim %d, action dim %d\n",
-              o.input.c_str(), data.episodes.size(), transitions.size(), data.stateDim,
-              data.actionDim);
+  std::printf(
+      "synil_train_policy: %s: %zu episodes, %ld transitions, state dim %d, action dim %d\n",
+      o.input.c_str(), data.episodes.size(), transitions.size(), data.stateDim, data.actionDim);
   std::printf("algo %s, reward %s: mean %.6g, min %.6g, max %.6g; %.0f terminal transitions\n",
               o.algo.c_str(), source.describe().c_str(), transitions.rewards.mean(),
               transitions.rewards.minCoeff(), transitions.rewards.maxCoeff(),

@@ -1,0 +1,119 @@
+#!/usr/bin/env python3
+"""One IQL gradient step in synil (LibTorch, C++) and in PyTorch, side by side.
+
+The PyTorch step is CORL's single-file IQL update with SPEC section 6's settings: twin Q, V and a
+Gaussian actor (mean through tanh, state-independent log-std clipped to [-5, 2]), all 2 x 256 ReLU
+MLPs, Adam 3e-4, batch 256, expectile 0.7, beta 3, weight clip 100, gamma 0.99, Polyak 0.005,
+cosine decay of the actor's learning rate; obs 23, act 7. Both use Debian's torch 1.13 backend.
+
+usage: scripts/bench_iql.py --synil-bin BUILD/synil_bench_iql [--threads 1,2] [--steps 300]
+Prints steps/s of each per thread count, the synil/PyTorch ratio, and synil's actor latency.
+"""
+import argparse
+import copy
+import re
+import subprocess
+import time
+
+import torch
+from torch import nn
+
+STATE_DIM, ACTION_DIM, HIDDEN, BATCH = 23, 7, 256, 256
+TRANSITIONS = 20000
+LR, GAMMA, TAU, BETA, WEIGHT_CLIP, POLYAK = 3e-4, 0.99, 0.7, 3.0, 100.0, 0.005
+LOG_STD_MIN, LOG_STD_MAX = -5.0, 2.0
+
+
+def mlp(inp, out):
+    return nn.Sequential(nn.Linear(inp, HIDDEN), nn.ReLU(), nn.Linear(HIDDEN, HIDDEN), nn.ReLU(),
+                         nn.Linear(HIDDEN, out))
+
+
+class Iql:
+    def __init__(self, total_steps):
+        self.q1, self.q2 = mlp(STATE_DIM + ACTION_DIM, 1), mlp(STATE_DIM + ACTION_DIM, 1)
+        self.q1_t, self.q2_t = copy.deepcopy(self.q1).requires_grad_(False), copy.deepcopy(
+            self.q2).requires_grad_(False)
+        self.v = mlp(STATE_DIM, 1)
+        self.actor = mlp(STATE_DIM, ACTION_DIM)
+        self.log_std = nn.Parameter(torch.zeros(ACTION_DIM))
+        self.q_opt = torch.optim.Adam(list(self.q1.parameters()) + list(self.q2.parameters()), LR)
+        self.v_opt = torch.optim.Adam(self.v.parameters(), LR)
+        self.a_opt = torch.optim.Adam(list(self.actor.parameters()) + [self.log_std], LR)
+        self.a_sched = torch.optim.lr_scheduler.CosineAnnealingLR(self.a_opt, total_steps)
+
+    def step(self, s, a, r, s2, d):
+        sa = torch.cat([s, a], 1)
+        with torch.no_grad():
+            tq = torch.min(self.q1_t(sa), self.q2_t(sa)).squeeze(-1)
+            next_v = self.v(s2).squeeze(-1)
+        v = self.v(s).squeeze(-1)
+        adv = tq - v
+        v_loss = (torch.abs(TAU - (adv < 0).float()) * adv**2).mean()
+        self.v_opt.zero_grad(set_to_none=True)
+        v_loss.backward()
+        self.v_opt.step()
+        target = r + GAMMA * (1.0 - d) * next_v
+        q_loss = 0.5 * (nn.functional.mse_loss(self.q1(sa).squeeze(-1), target) +
+                        nn.functional.mse_loss(self.q2(sa).squeeze(-1), target))
+        self.q_opt.zero_grad(set_to_none=True)
+        q_loss.backward()
+        self.q_opt.step()
+        weights = torch.exp(BETA * adv.detach()).clamp(max=WEIGHT_CLIP)
+        mean = torch.tanh(self.actor(s))
+        std = torch.exp(self.log_std.clamp(LOG_STD_MIN, LOG_STD_MAX))
+        log_prob = torch.distributions.Normal(mean, std).log_prob(a).sum(-1)
+        a_loss = -(weights * log_prob).mean()
+        self.a_opt.zero_grad(set_to_none=True)
+        a_loss.backward()
+        self.a_opt.step()
+        self.a_sched.step()
+        with torch.no_grad():
+            for t, p in zip(list(self.q1_t.parameters()) + list(self.q2_t.parameters()),
+                            list(self.q1.parameters()) + list(self.q2.parameters())):
+                t.mul_(1.0 - POLYAK).add_(p, alpha=POLYAK)
+
+
+def pytorch_steps_per_second(threads, steps, warmup):
+    torch.set_num_threads(threads)
+    torch.manual_seed(1)
+    s, s2 = torch.randn(TRANSITIONS, STATE_DIM), torch.randn(TRANSITIONS, STATE_DIM)
+    a = torch.tanh(torch.randn(TRANSITIONS, ACTION_DIM))
+    r, d = torch.zeros(TRANSITIONS), torch.zeros(TRANSITIONS)
+    iql = Iql(steps + warmup)
+    for i in range(steps + warmup):
+        if i == warmup:
+            start = time.perf_counter()
+        idx = torch.randint(0, TRANSITIONS, (BATCH,))
+        iql.step(s[idx], a[idx], r[idx], s2[idx], d[idx])
+    return steps / (time.perf_counter() - start)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--synil-bin", required=True, help="path of synil_bench_iql")
+    parser.add_argument("--threads", default="1,2")
+    parser.add_argument("--steps", type=int, default=300)
+    parser.add_argument("--warmup", type=int, default=30)
+    args = parser.parse_args()
+    threads = [int(t) for t in args.threads.split(",")]
+
+    out = subprocess.run([args.synil_bin, "--threads", args.threads, "--steps", str(args.steps),
+                          "--warmup", str(args.warmup)], check=True, capture_output=True,
+                         text=True).stdout
+    results = dict((m.group(1), float(m.group(2)))
+                   for m in re.finditer(r"^RESULT (\S+) (\S+)$", out, re.MULTILINE))
+    print(f"IQL gradient step: batch {BATCH}, obs {STATE_DIM}, act {ACTION_DIM}, "
+          f"2 x {HIDDEN} ReLU; torch {torch.__version__}; {args.steps} timed steps")
+    print(f"{'threads':>7} {'synil steps/s':>14} {'PyTorch steps/s':>16} {'ratio':>6}")
+    for n in threads:
+        ours = results[f"synil_steps_per_s_threads_{n}"]
+        theirs = pytorch_steps_per_second(n, args.steps, args.warmup)
+        print(f"{n:>7} {ours:>14.1f} {theirs:>16.1f} {ours / theirs:>6.2f}")
+    print(f"synil actor inference (Policy::act): p50 {results['inference_p50_us']:.1f} us, "
+          f"p99 {results['inference_p99_us']:.1f} us per action")
+
+
+if __name__ == "__main__":
+    main()

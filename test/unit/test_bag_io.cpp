@@ -1,0 +1,307 @@
+// Synil bags: writer, readers, recovery, bad input. No ROS master (rosbag file IO only).
+#include <geometry_msgs/Twist.h>
+#include <gtest/gtest.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/String.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "synil/bag_io.h"
+#include "synil/errors.h"
+
+namespace synil {
+namespace {
+
+bool exists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+std::string tempDir() {
+  std::string t = "/tmp/synil_bag_test_XXXXXX";
+  if (!::mkdtemp(t.data())) std::abort();
+  return t;
+}
+
+Episode makeEpisode(const std::string& name, long steps, int seed) {
+  Episode e;
+  e.name = name;
+  e.states.resize(steps, 5);
+  e.actions.resize(steps, 3);
+  for (long t = 0; t < steps; ++t) {
+    for (int d = 0; d < 5; ++d) e.states(t, d) = 0.1 * t + d + seed + 1.0 / 3.0;
+    for (int d = 0; d < 3; ++d) e.actions(t, d) = std::sin(0.3 * t + d) * (seed + 1) / 7.0;
+  }
+  e.finalState = e.states.row(steps - 1) * 1.000001;
+  e.info.operatorId = "okay_operator_" + std::to_string(seed);
+  e.info.tier = "okay";
+  e.info.task = "arm_can";
+  e.info.seed = 1000u + static_cast<uint32_t>(seed);
+  e.info.success = seed % 2 == 0;
+  e.info.dropped = seed;
+  return e;
+}
+
+StateAction message(const Episode& e, long t) {
+  StateAction m;
+  m.step = static_cast<uint32_t>(t);
+  m.state.assign(e.states.row(t).data(), e.states.row(t).data() + e.states.cols());
+  m.action.assign(e.actions.row(t).data(), e.actions.row(t).data() + e.actions.cols());
+  return m;
+}
+
+void expectSame(const Episode& a, const Episode& b) {
+  EXPECT_EQ(a.name, b.name);
+  ASSERT_EQ(a.states.rows(), b.states.rows());
+  ASSERT_EQ(a.states.cols(), b.states.cols());
+  ASSERT_EQ(a.actions.cols(), b.actions.cols());
+  EXPECT_TRUE((a.states.array() == b.states.array()).all());  // bit-exact
+  EXPECT_TRUE((a.actions.array() == b.actions.array()).all());
+  ASSERT_EQ(a.finalState.size(), b.finalState.size());
+  EXPECT_TRUE((a.finalState.array() == b.finalState.array()).all());
+  EXPECT_EQ(a.info.operatorId, b.info.operatorId);
+  EXPECT_EQ(a.info.tier, b.info.tier);
+  EXPECT_EQ(a.info.task, b.info.task);
+  EXPECT_EQ(a.info.seed, b.info.seed);
+  EXPECT_EQ(a.info.success, b.info.success);
+  EXPECT_EQ(a.info.dropped, b.info.dropped);
+}
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+TEST(BagIo, WriterRoundTrip) {
+  const std::string dir = tempDir();
+  const Episode e = makeEpisode("ep_0", 40, 2);
+  for (BagCompression c : {BagCompression::kNone, BagCompression::kLz4}) {
+    const std::string base = c == BagCompression::kNone ? "plain" : "lz4";
+    SynilBagWriter w;
+    w.open(dir, base, c);
+    EXPECT_TRUE(exists(dir + "/" + base + ".bag.active"));
+    for (long t = 0; t < e.steps(); ++t) w.write(message(e, t), ros::Time(10.0 + 0.05 * t));
+    EXPECT_EQ(w.messages(), 40);
+    const std::string path = w.close(metadataFromEpisode(e));
+    EXPECT_EQ(path, dir + "/" + base + ".bag");
+    EXPECT_FALSE(exists(dir + "/" + base + ".bag.active"));
+    BagReadReport report;
+    Episode back = readSynilBag(path, &report);
+    EXPECT_TRUE(report.hasMetadata);
+    EXPECT_EQ(report.stateActionTopic, kDefaultStateActionTopic);
+    EXPECT_TRUE(report.warnings.empty());
+    back.name = e.name;
+    expectSame(e, back);
+  }
+}
+
+TEST(BagIo, DirectoryRoundTripAndNeverOverwrite) {
+  const std::string dir = tempDir();
+  Dataset d;
+  d.stateDim = 5;
+  d.actionDim = 3;
+  for (int i = 0; i < 3; ++i) d.episodes.push_back(makeEpisode("demo_" + std::to_string(i), 20 + i, i));
+  d.episodes[1].finalState.resize(0);  // no final state is kept as "none"
+  const auto paths = writeSynilBags(dir, d);
+  ASSERT_EQ(paths.size(), 3u);
+  const Dataset back = readSynilBagDirectory(dir);
+  ASSERT_EQ(back.episodes.size(), 3u);
+  for (int i = 0; i < 3; ++i) expectSame(d.episodes[i], back.episodes[i]);
+
+  // Never overwrite: neither writeSynilBags nor the writer.
+  const std::string message = errorOf([&] { writeSynilBags(dir, d); });
+  EXPECT_NE(message.find("demo_0.bag: already exists"), std::string::npos) << message;
+  SynilBagWriter w;
+  const std::string m2 = errorOf([&] { w.open(dir, "demo_1"); });
+  EXPECT_NE(m2.find(dir + "/demo_1.bag"), std::string::npos) << m2;
+  EXPECT_EQ(readSynilBag(dir + "/demo_1.bag").steps(), 21);
+}
+
+TEST(BagIo, DiscardLeavesNoFile) {
+  const std::string dir = tempDir();
+  const Episode e = makeEpisode("x", 5, 0);
+  SynilBagWriter w;
+  w.open(dir, "gone");
+  for (long t = 0; t < 5; ++t) w.write(message(e, t), ros::Time(1.0 + t));
+  w.discard();
+  EXPECT_FALSE(exists(dir + "/gone.bag.active"));
+  EXPECT_FALSE(exists(dir + "/gone.bag"));
+  EXPECT_FALSE(w.isOpen());
+}
+
+TEST(BagIo, StepGapIsCountedAsDropped) {
+  const std::string dir = tempDir();
+  const Episode e = makeEpisode("x", 10, 0);
+  SynilBagWriter w;
+  w.open(dir, "gaps");
+  for (long t : {0, 1, 2, 5, 6, 9}) w.write(message(e, t), ros::Time(1.0 + t));
+  EpisodeMetadata meta;  // recorder counted nothing itself
+  w.close(meta);
+  BagReadReport r;
+  const Episode back = readSynilBag(dir + "/gaps.bag", &r);
+  EXPECT_EQ(back.steps(), 6);
+  EXPECT_EQ(r.stepGaps, 4);
+  EXPECT_EQ(back.info.dropped, 4);
+  EXPECT_FALSE(r.warnings.empty());
+}
+
+TEST(BagIo, MissingMetadataIsNotAnError) {
+  const std::string dir = tempDir();
+  const Episode e = makeEpisode("x", 4, 0);
+  {
+    rosbag::Bag bag(dir + "/raw.bag", rosbag::bagmode::Write);
+    for (long t = 0; t < 4; ++t) bag.write("/arm/state_action", ros::Time(1.0 + t), message(e, t));
+  }
+  BagReadReport r;
+  const Episode back = readSynilBag(dir + "/raw.bag", &r);
+  EXPECT_FALSE(r.hasMetadata);
+  EXPECT_EQ(back.steps(), 4);
+  EXPECT_EQ(back.info.operatorId, "");
+  EXPECT_EQ(back.finalState.size(), 0);
+}
+
+// A recorder killed mid-episode: the child writes and _exit()s without closing the bag.
+std::string crashedRecording(const std::string& dir, const Episode& e, long messages) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    SynilBagWriter w;
+    w.open(dir, "crashed");
+    w.bag().setChunkThreshold(2048);  // small chunks: several complete ones reach the disk
+    for (long t = 0; t < messages; ++t) w.write(message(e, t), ros::Time(1.0 + t));
+    ::_exit(0);  // no destructor, no close, no stdio flush: like SIGKILL
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return dir + "/crashed.bag.active";
+}
+
+TEST(BagIo, CrashLeftoverGivesReindexHintAndReindexRecovers) {
+  const std::string dir = tempDir();
+  const Episode e = makeEpisode("x", 400, 1);
+  const std::string active = crashedRecording(dir, e, 400);
+  ASSERT_TRUE(exists(active));
+  const std::string m = errorOf([&] { readSynilBag(active); });
+  EXPECT_NE(m.find(active), std::string::npos) << m;
+  EXPECT_NE(m.find("synil_convert --reindex " + active), std::string::npos) << m;
+
+  // The directory reader skips it and says how to recover it.
+  std::vector<std::string> warnings;
+  const std::string m2 = errorOf([&] { readSynilBagDirectory(dir, &warnings); });
+  EXPECT_NE(m2.find("no *.bag files"), std::string::npos) << m2;
+  EXPECT_NE(m2.find("synil_convert --reindex " + active), std::string::npos) << m2;
+
+  const ReindexResult r = reindexBag(active, "");
+  EXPECT_EQ(r.output, dir + "/crashed.bag");
+  EXPECT_GT(r.stateActions, 300);  // all complete chunks
+  EXPECT_LE(r.stateActions, 400);
+  EXPECT_FALSE(r.hasMetadata);
+  EXPECT_TRUE(exists(active));  // the input is left as it was
+  BagReadReport report;
+  const Episode back = readSynilBag(r.output, &report);
+  EXPECT_EQ(back.steps(), r.stateActions);
+  EXPECT_EQ(report.firstStep, 0);
+  EXPECT_EQ(report.stepGaps, 0);
+  for (long t = 0; t < back.steps(); ++t) EXPECT_EQ(back.states(t, 0), e.states(t, 0));
+  // Never overwrites the output.
+  const std::string m3 = errorOf([&] { reindexBag(active, r.output); });
+  EXPECT_NE(m3.find("already exists"), std::string::npos) << m3;
+}
+
+TEST(BagIo, TruncatedClosedBagGivesReindexHint) {
+  const std::string dir = tempDir();
+  Dataset d;
+  d.stateDim = 5;
+  d.actionDim = 3;
+  d.episodes.push_back(makeEpisode("whole", 300, 0));
+  const std::string path = writeSynilBags(dir, d).front();
+  struct stat st;
+  ::stat(path.c_str(), &st);
+  ASSERT_EQ(::truncate(path.c_str(), st.st_size / 2), 0);
+  const std::string m = errorOf([&] { readSynilBag(path); });
+  EXPECT_NE(m.find(path), std::string::npos) << m;
+  EXPECT_NE(m.find("synil_convert --reindex"), std::string::npos) << m;
+  // Its only chunk is cut: nothing can be recovered, and that is said (no empty bag is left).
+  const std::string m2 = errorOf([&] { reindexBag(path, ""); });
+  EXPECT_NE(m2.find("nothing could be recovered"), std::string::npos) << m2;
+  EXPECT_FALSE(exists(dir + "/whole.reindexed.bag"));
+}
+
+TEST(BagIo, WrongTopicsListWhatWasFound) {
+  const std::string dir = tempDir();
+  {
+    rosbag::Bag bag(dir + "/other.bag", rosbag::bagmode::Write);
+    std_msgs::String s;
+    s.data = "hi";
+    bag.write("/chatter", ros::Time(1.0), s);
+    bag.write("/chatter", ros::Time(2.0), s);
+    geometry_msgs::Twist tw;
+    bag.write("/cmd_vel", ros::Time(1.5), tw);
+  }
+  const std::string m = errorOf([&] { readSynilBag(dir + "/other.bag"); });
+  EXPECT_NE(m.find("no synil/StateAction topic"), std::string::npos) << m;
+  EXPECT_NE(m.find("/chatter [std_msgs/String] 2 messages"), std::string::npos) << m;
+  EXPECT_NE(m.find("/cmd_vel [geometry_msgs/Twist] 1 messages"), std::string::npos) << m;
+
+  TopicsConfig config;  // defaults: /joint_states JointState + /cmd_vel Twist
+  const std::string m2 = errorOf([&] { readStateActionBag(dir + "/other.bag", config); });
+  EXPECT_NE(m2.find("has no topic /joint_states"), std::string::npos) << m2;
+  EXPECT_NE(m2.find("/chatter [std_msgs/String]"), std::string::npos) << m2;
+  config.state.topic = "/chatter";
+  const std::string m3 = errorOf([&] { readStateActionBag(dir + "/other.bag", config); });
+  EXPECT_NE(m3.find("has /chatter as std_msgs/String, not sensor_msgs/JointState"),
+            std::string::npos)
+      << m3;
+}
+
+TEST(BagIo, JointStateTwistBagIsPairedAtTheRate) {
+  const std::string dir = tempDir();
+  {
+    rosbag::Bag bag(dir + "/robot.bag", rosbag::bagmode::Write);
+    // Joint states at 100 Hz for 1 s, twists at 50 Hz but missing in [0.5, 0.7).
+    for (int i = 0; i <= 100; ++i) {
+      sensor_msgs::JointState js;
+      js.name = {"b", "a"};
+      js.position = {static_cast<double>(i), -static_cast<double>(i)};
+      bag.write("/joint_states", ros::Time(100.0 + 0.01 * i), js);
+    }
+    for (int i = 0; i <= 50; ++i) {
+      const double t = 0.02 * i;
+      if (t >= 0.5 - 1e-9 && t < 0.7 - 1e-9) continue;
+      geometry_msgs::Twist tw;
+      tw.linear.x = i;
+      bag.write("/cmd_vel", ros::Time(100.0 + t), tw);
+    }
+  }
+  TopicsConfig config;
+  config.state.joints = {"a", "b"};
+  config.pairing.rateHz = 10.0;
+  config.pairing.stalenessS = 0.05;
+  PairingCounts counts;
+  const Dataset d = readStateActionBag(dir + "/robot.bag", config, &counts);
+  ASSERT_EQ(d.episodes.size(), 1u);
+  const Episode& e = d.episodes[0];
+  EXPECT_EQ(d.stateDim, 2);
+  EXPECT_EQ(d.actionDim, 6);
+  // Ticks 0.0 .. 1.0 (11); ticks 0.6 and 0.7 have no action within 50 ms (0.48 is the latest).
+  EXPECT_EQ(counts.ticks, 11);
+  EXPECT_EQ(counts.action.stale, 1);  // 0.6: 0.48 is 120 ms old; 0.7 has its own sample
+  EXPECT_EQ(e.steps(), counts.paired);
+  EXPECT_EQ(e.info.dropped, counts.skipped);
+  EXPECT_EQ(e.states(0, 0), 0.0);   // joint a = -i at i = 0
+  EXPECT_EQ(e.states(1, 1), 10.0);  // joint b at t = 0.1
+  EXPECT_EQ(e.states(1, 0), -10.0);
+  EXPECT_EQ(e.actions(1, 0), 5.0);  // twist i = 5 at t = 0.1
+}
+
+}  // namespace
+}  // namespace synil
