@@ -10,10 +10,11 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp rospy rosbag std_msgs sensor_msgs geometry_msgs visualization_msgs diagnostic_msgs
-  diagnostic_updater message_generation roslib rosgraph_msgs)
+  diagnostic_updater message_generation roslib rosgraph_msgs topic_tools)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_message_files(FILES
   StateAction.msg SynergyScore.msg Transition.msg ArmCommand.msg ArmObservation.msg
@@ -26,7 +27,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES synil_synergy synil_data synil_sim
   CATKIN_DEPENDS roscpp rospy rosbag std_msgs sensor_msgs geometry_msgs visualization_msgs
-                 diagnostic_msgs diagnostic_updater message_runtime roslib rosgraph_msgs
+                 diagnostic_msgs diagnostic_updater message_runtime roslib rosgraph_msgs topic_tools
   DEPENDS EIGEN3)
 
 # The package version and git commit, baked into every artefact synil writes.
@@ -52,14 +53,21 @@ add_library(synil_synergy
   src/core/streaming_scorer.cpp)
 target_compile_definitions(synil_synergy PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 
-# data: file formats (CSV, statistics YAML; bags and HDF5 come with the recorder issue).
-add_library(synil_data src/data/csv_io.cpp src/data/stats_io.cpp src/data/dataset_io.cpp)
-target_link_libraries(synil_data synil_synergy yaml-cpp)
+# data: file formats — CSV, statistics YAML, synil bags and generic state/action bags (rosbag
+# API, no node handle), robomimic and D4RL HDF5 — and the real-robot topic pairing.
+add_library(synil_data
+  src/data/csv_io.cpp src/data/stats_io.cpp src/data/dataset_io.cpp
+  src/data/topic_pairing.cpp src/data/ros_conversions.cpp
+  src/data/bag_io.cpp src/data/bag_writer.cpp src/data/bag_state_action.cpp src/data/bag_reindex.cpp
+  src/data/hdf5_file.cpp src/data/hdf5_io.cpp src/data/d4rl_io.cpp)
+target_include_directories(synil_data SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(synil_data synil_synergy yaml-cpp ${catkin_LIBRARIES} ${HDF5_C_LIBRARIES})
+add_dependencies(synil_data ${PROJECT_NAME}_generate_messages_cpp)
 
 # sim: the MuJoCo arm task and the scripted operators (MuJoCo stays out of public headers).
 add_library(synil_sim
   src/sim/arm_task.cpp src/sim/demonstrator.cpp src/sim/operator_config.cpp
-  src/sim/command_check.cpp)
+  src/sim/command_check.cpp src/sim/arm_dataset.cpp)
 target_link_libraries(synil_sim PRIVATE mujoco::mujoco yaml-cpp)
 
 # ---- ROS nodes (thin shells) ------------------------------------------------------------
@@ -67,11 +75,14 @@ add_executable(arm_bridge src/nodes/arm_bridge_node.cpp)
 target_link_libraries(arm_bridge synil_sim ${catkin_LIBRARIES})
 add_executable(demonstrator src/nodes/demonstrator_node.cpp)
 target_link_libraries(demonstrator synil_sim ${catkin_LIBRARIES})
+add_executable(recorder src/nodes/recorder_node.cpp src/nodes/episode_recorder.cpp
+  src/nodes/paired_source.cpp)
+target_link_libraries(recorder synil_data ${catkin_LIBRARIES})
 add_executable(scoring src/nodes/scoring_node.cpp)
 target_link_libraries(scoring synil_data ${catkin_LIBRARIES})
 add_executable(synil_bench_scoring_latency src/tools/synil_bench_scoring_latency.cpp)
 target_link_libraries(synil_bench_scoring_latency ${catkin_LIBRARIES})
-foreach(node arm_bridge demonstrator scoring synil_bench_scoring_latency)
+foreach(node arm_bridge demonstrator recorder scoring synil_bench_scoring_latency)
   add_dependencies(${node} ${PROJECT_NAME}_generate_messages_cpp)
 endforeach()
 
@@ -82,11 +93,20 @@ target_link_libraries(synil_score synil_data)
 add_executable(synil_bench_synergy src/tools/synil_bench_synergy.cpp)
 target_link_libraries(synil_bench_synergy synil_data)
 
+add_executable(synil_convert src/tools/synil_convert.cpp)
+target_link_libraries(synil_convert synil_data)
+
+add_executable(synil_collect src/tools/synil_collect.cpp)
+target_link_libraries(synil_collect synil_sim synil_data)
+target_compile_definitions(synil_collect PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
 add_executable(synil_bench_sim src/tools/synil_bench_sim.cpp)
 target_link_libraries(synil_bench_sim synil_sim)
 target_compile_definitions(synil_bench_sim PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-install(TARGETS synil_synergy synil_data synil_sim synil_score synil_bench_synergy synil_bench_sim
+install(TARGETS synil_synergy synil_data synil_sim synil_score synil_convert synil_collect
+  synil_bench_synergy
+  synil_bench_sim
   arm_bridge demonstrator
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -101,7 +121,8 @@ if(CATKIN_ENABLE_TESTING)
   set(SYNIL_TEST_DEFINITIONS
     SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     SYNIL_SCORE_BIN="$<TARGET_FILE:synil_score>"
-    SYNIL_PYTHON="/usr/bin/python3")
+    SYNIL_PYTHON="/usr/bin/python3"
+    SYNIL_CONVERT_BIN="$<TARGET_FILE:synil_convert>")
 
   # A unit test: plain gtest, no ROS master.
   function(synil_add_unit_test name)
@@ -115,6 +136,11 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_normalizer synil_data)
   synil_add_unit_test(test_synil_score_cli synil_data)
   add_dependencies(test_synil_score_cli synil_score)
+  synil_add_unit_test(test_topic_pairing synil_data)
+  synil_add_unit_test(test_bag_io synil_data)
+  synil_add_unit_test(test_hdf5_io synil_data)
+  synil_add_unit_test(test_synil_convert_cli synil_data)
+  add_dependencies(test_synil_convert_cli synil_convert)
   synil_add_unit_test(test_arm_task synil_sim)
   synil_add_unit_test(test_demonstrator synil_sim)
   synil_add_unit_test(test_command_check synil_sim)
@@ -135,6 +161,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scoring_node synil_data ${catkin_LIBRARIES})
   target_compile_definitions(test_scoring_node PRIVATE ${SYNIL_TEST_DEFINITIONS})
   add_dependencies(test_scoring_node scoring synil_score ${PROJECT_NAME}_generate_messages_cpp)
+  foreach(case recorder recorder_sigint recorder_paired)
+    add_rostest_gtest(test_${case} test/rostest/${case}.test test/rostest/test_${case}.cpp)
+    target_link_libraries(test_${case} synil_data ${catkin_LIBRARIES})
+    add_dependencies(test_${case} recorder ${PROJECT_NAME}_generate_messages_cpp)
+  endforeach()
   add_rostest_gtest(test_demonstrator_node test/rostest/demonstrator.test
     test/rostest/test_demonstrator_node.cpp)
   target_link_libraries(test_demonstrator_node ${catkin_LIBRARIES})

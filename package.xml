@@ -14,6 +14,7 @@
   <depend>roscpp</depend>
   <depend>roslib</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>topic_tools</depend>
   <depend>rospy</depend>
   <depend>rosbag</depend>
   <depend>std_msgs</depend>

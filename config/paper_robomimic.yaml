@@ -28,4 +28,5 @@ policy:
   log_std_max: 2.0
   eval_every: 5000
   checkpoint_every: 50000
-  threads: 1
+  threads: 1         # torch intra-op threads (and OpenBLAS's); 1 is fastest on 2 shared cores
+  parallel_updates: true   # Q update on a 2nd thread beside V + actor: same result, ~1.5x faster

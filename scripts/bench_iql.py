@@ -11,8 +11,10 @@ Prints steps/s of each per thread count, the synil/PyTorch ratio, and synil's ac
 """
 import argparse
 import copy
+import os
 import re
 import subprocess
+import sys
 import time
 
 import torch
@@ -92,11 +94,18 @@ def pytorch_steps_per_second(threads, steps, warmup):
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--synil-bin", required=True, help="path of synil_bench_iql")
+    parser.add_argument("--synil-bin", help="path of synil_bench_iql")
+    parser.add_argument("--pytorch-only", type=int, metavar="THREADS",
+                        help=argparse.SUPPRESS)  # internal: one PyTorch measurement
     parser.add_argument("--threads", default="1,2")
     parser.add_argument("--steps", type=int, default=300)
     parser.add_argument("--warmup", type=int, default=30)
     args = parser.parse_args()
+    if args.pytorch_only:
+        print(pytorch_steps_per_second(args.pytorch_only, args.steps, args.warmup))
+        return
+    if not args.synil_bin:
+        parser.error("--synil-bin is required")
     threads = [int(t) for t in args.threads.split(",")]
 
     out = subprocess.run([args.synil_bin, "--threads", args.threads, "--steps", str(args.steps),
@@ -109,8 +118,17 @@ def main():
     print(f"{'threads':>7} {'synil steps/s':>14} {'PyTorch steps/s':>16} {'ratio':>6}")
     for n in threads:
         ours = results[f"synil_steps_per_s_threads_{n}"]
-        theirs = pytorch_steps_per_second(n, args.steps, args.warmup)
+        # A fresh interpreter per thread count, with OpenBLAS's own pool limited like synil
+        # limits it (OPENBLAS_NUM_THREADS must be set before torch loads).
+        env = dict(os.environ, OPENBLAS_NUM_THREADS=str(n), OMP_NUM_THREADS=str(n))
+        theirs = float(subprocess.run(
+            [sys.executable, __file__, "--pytorch-only", str(n), "--steps", str(args.steps),
+             "--warmup", str(args.warmup)], check=True, capture_output=True, text=True,
+            env=env).stdout.strip().splitlines()[-1])
         print(f"{n:>7} {ours:>14.1f} {theirs:>16.1f} {ours / theirs:>6.2f}")
+    parallel = results["synil_steps_per_s_parallel"]
+    print(f"synil with the Q update beside V + actor (2 threads, 1 intra-op each): "
+          f"{parallel:.1f} steps/s")
     print(f"synil actor inference (Policy::act): p50 {results['inference_p50_us']:.1f} us, "
           f"p99 {results['inference_p99_us']:.1f} us per action")
 

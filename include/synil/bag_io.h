@@ -105,9 +105,6 @@ Dataset readStateActionBag(const std::string& path, const TopicsConfig& config,
 Dataset readStateActionBag(const std::string& path, const std::string& topicsConfigPath,
                            PairingCounts* counts = nullptr);
 
-// True if the bag has a synil/StateAction topic (used by format detection).
-bool bagHasStateActionTopic(const std::string& path);
-
 // One bag per episode, DIR/<episode name>.bag (characters other than [A-Za-z0-9_.-] become
 // '_'), metadata included, steps 0..T-1 at 20 Hz synthetic record times. Existing bags are never
 // overwritten (InputError naming the first one, checked before anything is written).

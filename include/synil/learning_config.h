@@ -34,6 +34,9 @@ struct IqlConfig {
   long evalEvery = 5000;         // steps between evaluation callbacks (0 = never)
   long checkpointEvery = 50000;  // steps between checkpoints (0 = only the final file)
   int threads = 1;               // torch intra-op threads
+  // The Q update on a second thread beside the V and actor updates (then 1 intra-op thread
+  // each). Same result as serial, bit for bit. Optional in the YAML (default false).
+  bool parallelUpdates = false;
 };
 
 struct LearningConfig {

@@ -76,12 +76,11 @@ std::string findStateActionTopic(const rosbag::Bag& bag, const std::string& from
       std::find(candidates.begin(), candidates.end(), fromMetadata) != candidates.end())
     return fromMetadata;
   if (candidates.size() == 1) return candidates.front();
-  if (std::find(candidates.begin(), candidates.end(), kDefaultStateActionTopic) !=
-      candidates.end())
+  if (std::find(candidates.begin(), candidates.end(), kDefaultStateActionTopic) != candidates.end())
     return kDefaultStateActionTopic;
   if (candidates.empty())
-    throw InputError(path + ": no " + kStateActionType +
-                     " topic; the bag has:\n" + describeTopics(bag) +
+    throw InputError(path + ": no " + kStateActionType + " topic; the bag has:\n" +
+                     describeTopics(bag) +
                      "(a bag with real-robot state/action topics needs --topics "
                      "config/topics.yaml)");
   std::string list;
@@ -107,8 +106,8 @@ Episode readSynilBag(const std::string& path, BagReadReport* report) {
       for (const rosbag::MessageInstance& m : view) {
         auto msg = m.instantiate<synil::EpisodeMetadata>();
         if (!msg)
-          throw InputError(path + ": " + kMetadataTopic + " holds " + m.getDataType() +
-                           " (md5 " + m.getMD5Sum() + "), not this build's " + kMetadataType);
+          throw InputError(path + ": " + kMetadataTopic + " holds " + m.getDataType() + " (md5 " +
+                           m.getMD5Sum() + "), not this build's " + kMetadataType);
         if (r.hasMetadata)
           r.warnings.push_back(path + ": several metadata messages, the last one is used");
         meta = *msg;
@@ -122,8 +121,8 @@ Episode readSynilBag(const std::string& path, BagReadReport* report) {
     for (const rosbag::MessageInstance& m : view) {
       auto msg = m.instantiate<synil::StateAction>();
       if (!msg)
-        throw InputError(path + ": " + r.stateActionTopic + " holds " + m.getDataType() +
-                         " (md5 " + m.getMD5Sum() + "), not this build's " + kStateActionType);
+        throw InputError(path + ": " + r.stateActionTopic + " holds " + m.getDataType() + " (md5 " +
+                         m.getMD5Sum() + "), not this build's " + kStateActionType);
       if (!bySteps.emplace(static_cast<long>(msg->step), msg).second) ++r.duplicateSteps;
     }
     if (bySteps.empty())
@@ -230,15 +229,6 @@ Dataset readSynilBagDirectory(const std::string& dir, std::vector<std::string>* 
     throw InputError(message);
   }
   return readSynilBags(bags, warnings);
-}
-
-bool bagHasStateActionTopic(const std::string& path) {
-  rosbag::Bag bag;
-  bag_detail::openForReading(bag, path);
-  rosbag::View view(bag);
-  for (const rosbag::ConnectionInfo* c : view.getConnections())
-    if (c->datatype == kStateActionType) return true;
-  return false;
 }
 
 }  // namespace synil

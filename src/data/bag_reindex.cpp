@@ -99,8 +99,8 @@ ReindexResult reindexBag(const std::string& input, const std::string& outputArg)
 
   std::string tmpl = directoryOf(output) + "/.synil_reindex_XXXXXX";
   if (!::mkdtemp(tmpl.data()))
-    throw std::runtime_error(directoryOf(output) + ": cannot create a temporary directory: " +
-                             std::strerror(errno));
+    throw std::runtime_error(directoryOf(output) +
+                             ": cannot create a temporary directory: " + std::strerror(errno));
   const std::string tmp = tmpl;
   const std::string base = bag_detail::stem(input, "");
   const std::string recovered = tmp + "/" + base;
@@ -109,7 +109,8 @@ ReindexResult reindexBag(const std::string& input, const std::string& outputArg)
   const std::string cli = rosbagCli();
   if (::access(cli.c_str(), X_OK) != 0) {
     removeTemp(tmp, tempFiles);
-    throw std::runtime_error(cli + " not found: install Debian's python3-rosbag (rosbag CLI), or "
+    throw std::runtime_error(cli +
+                             " not found: install Debian's python3-rosbag (rosbag CLI), or "
                              "set SYNIL_ROSBAG_CLI");
   }
   const int status = run({cli, "reindex", "-q", "--output-dir", tmp, input}, log);
@@ -131,12 +132,13 @@ ReindexResult reindexBag(const std::string& input, const std::string& outputArg)
         if (m.getTopic() == kMetadataTopic) result.hasMetadata = true;
       }
     } catch (const rosbag::BagException& e) {
-      throw InputError(input + ": the reindexed bag is still unreadable (" + e.what() + "): " +
-                       messages);
+      throw InputError(input + ": the reindexed bag is still unreadable (" + e.what() +
+                       "): " + messages);
     }
     bag.close();
     if (result.messages == 0)
-      throw InputError(input + ": nothing could be recovered (no complete chunk before the end of "
+      throw InputError(input +
+                       ": nothing could be recovered (no complete chunk before the end of "
                        "the file)");
     bag_detail::renameNoReplace(recovered, output);
   } catch (...) {

@@ -112,8 +112,9 @@ Dataset readStateActionBag(const std::string& path, const TopicsConfig& config,
       pairStreams(std::move(states), std::move(actions), config.pairing, &local);
   if (counts) *counts = local;
   if (pairs.empty())
-    throw InputError(path + ": no (state, action) pair at " + std::to_string(config.pairing.rateHz) +
-                     " Hz within staleness " + std::to_string(config.pairing.stalenessS) + " s (" +
+    throw InputError(path + ": no (state, action) pair at " +
+                     std::to_string(config.pairing.rateHz) + " Hz within staleness " +
+                     std::to_string(config.pairing.stalenessS) + " s (" +
                      std::to_string(local.state.samples) + " state and " +
                      std::to_string(local.action.samples) + " action messages)");
 
@@ -125,7 +126,8 @@ Dataset readStateActionBag(const std::string& path, const TopicsConfig& config,
   e.states.resize(static_cast<long>(pairs.size()), dataset.stateDim);
   e.actions.resize(static_cast<long>(pairs.size()), dataset.actionDim);
   for (size_t t = 0; t < pairs.size(); ++t) {
-    for (int d = 0; d < dataset.stateDim; ++d) e.states(static_cast<long>(t), d) = pairs[t].state[d];
+    for (int d = 0; d < dataset.stateDim; ++d)
+      e.states(static_cast<long>(t), d) = pairs[t].state[d];
     for (int d = 0; d < dataset.actionDim; ++d)
       e.actions(static_cast<long>(t), d) = pairs[t].action[d];
   }

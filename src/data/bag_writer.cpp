@@ -1,4 +1,5 @@
 // SynilBagWriter and writeSynilBags: the synil bag layout (bag_io.h) on disk.
+#include <fcntl.h>
 #include <rosbag/bag.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -94,10 +95,18 @@ void SynilBagWriter::open(const std::string& dir, const std::string& baseName,
                      ": already exists (an unfinished recording?), not overwriting it; recover "
                      "it with: synil_convert --reindex " +
                      activePath_);
+  // O_EXCL: of two writers racing for the same name, exactly one gets it.
+  const int fd = ::open(activePath_.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+  if (fd < 0) {
+    if (errno == EEXIST) throw InputError(activePath_ + ": already exists, not overwriting it");
+    throw std::runtime_error(activePath_ + ": cannot create the bag: " + std::strerror(errno));
+  }
+  ::close(fd);
   auto bag = std::make_unique<rosbag::Bag>();
   try {
     bag->open(activePath_, rosbag::bagmode::Write);
   } catch (const rosbag::BagException& e) {
+    ::unlink(activePath_.c_str());
     throw std::runtime_error(activePath_ + ": cannot create the bag: " + e.what());
   }
   bag->setCompression(compression == BagCompression::kLz4 ? rosbag::compression::LZ4

@@ -1,9 +1,61 @@
 #include "synil/dataset_io.h"
 
+#include <sys/stat.h>
+
+#include <cstring>
+#include <fstream>
+#include <iostream>
+
+#include "synil/bag_io.h"
 #include "synil/csv_io.h"
 #include "synil/errors.h"
+#include "synil/hdf5_io.h"
 
 namespace synil {
+namespace {
+
+bool isDirectory(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+bool hasRosbagSignature(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[12] = {};
+  return in.read(magic, 12) && std::memcmp(magic, "#ROSBAG V2.0", 12) == 0;
+}
+
+// By content: directory → synil bags; rosbag signature → one bag (synil if it has a StateAction
+// topic or no topics config is given, else real-robot topics); HDF5 signature → robomimic if it
+// has a `data` group, D4RL if it has `observations`; anything else → CSV.
+DatasetFormat detectFormat(const std::string& path, const DatasetLoadOptions& options) {
+  if (isDirectory(path)) return DatasetFormat::kSynilBags;
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot open (no such file)");
+  if (hasRosbagSignature(path)) {
+    if (!options.topicsConfig.empty()) return DatasetFormat::kStateActionBag;
+    return DatasetFormat::kSynilBags;
+  }
+  switch (detectHdf5Layout(path)) {
+    case Hdf5Layout::kRobomimic:
+      return DatasetFormat::kRobomimicHdf5;
+    case Hdf5Layout::kD4rl:
+      return DatasetFormat::kD4rlHdf5;
+    case Hdf5Layout::kUnknown:
+      throw InputError(path +
+                       ": an HDF5 file with neither a 'data' group (robomimic) nor an "
+                       "'observations' dataset (D4RL)");
+    case Hdf5Layout::kNotHdf5:
+      break;
+  }
+  return DatasetFormat::kCsv;
+}
+
+void printWarnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
+}
+
+}  // namespace
 
 DatasetFormat parseDatasetFormat(const std::string& text) {
   if (text == "auto") return DatasetFormat::kAuto;
@@ -34,12 +86,39 @@ std::string datasetFormatName(DatasetFormat format) {
 }
 
 Dataset loadDataset(const std::string& path, const DatasetLoadOptions& options) {
-  DatasetFormat format = options.format;
-  if (format == DatasetFormat::kAuto) format = DatasetFormat::kCsv;  // bags/HDF5: recorder issue
-  if (format != DatasetFormat::kCsv)
-    throw InputError(path + ": format '" + datasetFormatName(format) +
-                     "' is not supported by this build");
-  return readDemonstrationCsv(path);
+  const DatasetFormat format =
+      options.format == DatasetFormat::kAuto ? detectFormat(path, options) : options.format;
+  const bool robomimic = format == DatasetFormat::kRobomimicHdf5;
+  if (!robomimic && (!options.obsKeys.empty() || !options.filterKey.empty()))
+    throw InputError(path + ": --obs-keys and --filter-key apply to robomimic HDF5 only (this is " +
+                     datasetFormatName(format) + ")");
+  std::vector<std::string> warnings;
+  Dataset dataset;
+  switch (format) {
+    case DatasetFormat::kCsv:
+      return readDemonstrationCsv(path);
+    case DatasetFormat::kSynilBags:
+      dataset = isDirectory(path) ? readSynilBagDirectory(path, &warnings)
+                                  : readSynilBags({path}, &warnings);
+      break;
+    case DatasetFormat::kStateActionBag:
+      // "bag": one bag file; real-robot topics if a topics config is given, else a synil bag.
+      if (options.topicsConfig.empty())
+        dataset = readSynilBags({path}, &warnings);
+      else
+        dataset = readStateActionBag(path, options.topicsConfig);
+      break;
+    case DatasetFormat::kRobomimicHdf5:
+      dataset = readRobomimicHdf5(path, RobomimicReadOptions{options.obsKeys, options.filterKey});
+      break;
+    case DatasetFormat::kD4rlHdf5:
+      dataset = readD4rlHdf5(path);
+      break;
+    case DatasetFormat::kAuto:
+      break;
+  }
+  printWarnings(warnings);
+  return dataset;
 }
 
 }  // namespace synil

@@ -39,11 +39,11 @@ void check(herr_t status, const std::string& what) {
 void writeDataset(hid_t loc, const std::string& name, hid_t memType, hid_t fileType,
                   const std::vector<hsize_t>& dims, const void* data) {
   Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
-  Id d(H5Dcreate2(loc, name.c_str(), fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                  H5P_DEFAULT));
+  Id d(H5Dcreate2(loc, name.c_str(), fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   if (!d.valid()) throw std::runtime_error("HDF5: cannot create dataset '" + name + "'");
-  if (dims.empty() || dims[0] > 0) check(H5Dwrite(d.get(), memType, H5S_ALL, H5S_ALL,
-                                                  H5P_DEFAULT, data), "writing '" + name + "'");
+  if (dims.empty() || dims[0] > 0)
+    check(H5Dwrite(d.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
+          "writing '" + name + "'");
 }
 
 }  // namespace
@@ -51,13 +51,26 @@ void writeDataset(hid_t loc, const std::string& name, hid_t memType, hid_t fileT
 void Id::reset() {
   if (id_ < 0) return;
   switch (H5Iget_type(id_)) {
-    case H5I_FILE: H5Fclose(id_); break;
-    case H5I_GROUP: H5Gclose(id_); break;
-    case H5I_DATASET: H5Dclose(id_); break;
-    case H5I_DATASPACE: H5Sclose(id_); break;
-    case H5I_DATATYPE: H5Tclose(id_); break;
-    case H5I_ATTR: H5Aclose(id_); break;
-    default: break;
+    case H5I_FILE:
+      H5Fclose(id_);
+      break;
+    case H5I_GROUP:
+      H5Gclose(id_);
+      break;
+    case H5I_DATASET:
+      H5Dclose(id_);
+      break;
+    case H5I_DATASPACE:
+      H5Sclose(id_);
+      break;
+    case H5I_DATATYPE:
+      H5Tclose(id_);
+      break;
+    case H5I_ATTR:
+      H5Aclose(id_);
+      break;
+    default:
+      break;
   }
   id_ = H5I_INVALID_HID;
 }
@@ -135,8 +148,9 @@ std::vector<double> readDoubles(const File& f, const std::string& path,
     throw InputError(f.path + ": dataset '" + path + "' is not numeric");
   const std::vector<hsize_t> dims = shape(f, path);
   if (dims.size() > 2)
-    throw InputError(f.path + ": dataset '" + path + "' has shape " + shapeText(dims) +
-                     ", expected 1-D or 2-D");
+    throw InputError(
+        f.path + ": dataset '" + path + "' has shape " + shapeText(dims) +
+        ", expected 1-D or 2-D (image observations? choose low-dim keys with --obs-keys)");
   size_t n = 1;
   for (hsize_t v : dims) n *= v;
   std::vector<double> data(n);
@@ -210,8 +224,8 @@ std::vector<std::string> readStrings(const File& f, const std::string& path) {
 
 void writeDoubles(hid_t loc, const std::string& name, const double* data, hsize_t rows,
                   hsize_t cols) {
-  const std::vector<hsize_t> dims = cols == 0 ? std::vector<hsize_t>{rows}
-                                              : std::vector<hsize_t>{rows, cols};
+  const std::vector<hsize_t> dims =
+      cols == 0 ? std::vector<hsize_t>{rows} : std::vector<hsize_t>{rows, cols};
   writeDataset(loc, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, dims, data);
 }
 
@@ -227,7 +241,8 @@ void writeStrings(hid_t loc, const std::string& name, const std::vector<std::str
   size_t size = 1;
   for (const std::string& s : data) size = std::max(size, s.size());
   std::vector<char> buffer(data.size() * size, '\0');
-  for (size_t i = 0; i < data.size(); ++i) std::memcpy(&buffer[i * size], data[i].data(), data[i].size());
+  for (size_t i = 0; i < data.size(); ++i)
+    std::memcpy(&buffer[i * size], data[i].data(), data[i].size());
   Id type(H5Tcopy(H5T_C_S1));
   H5Tset_size(type.get(), size);
   H5Tset_strpad(type.get(), H5T_STR_NULLPAD);

@@ -42,7 +42,7 @@ struct File {
   std::string path;
 };
 
-File openRead(const std::string& path);     // InputError if it is not a readable HDF5 file
+File openRead(const std::string& path);        // InputError if it is not a readable HDF5 file
 File createTruncate(const std::string& path);  // runtime_error on failure
 
 bool exists(hid_t loc, const std::string& path);  // every component of a/b/c

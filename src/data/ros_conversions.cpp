@@ -45,9 +45,9 @@ const std::vector<std::string>& supportedStateTypes() {
 }
 
 const std::vector<std::string>& supportedActionTypes() {
-  static const std::vector<std::string> types = {
-      "std_msgs/Float64MultiArray", "geometry_msgs/Twist", "geometry_msgs/TwistStamped",
-      "sensor_msgs/Joy"};
+  static const std::vector<std::string> types = {"std_msgs/Float64MultiArray",
+                                                 "geometry_msgs/Twist",
+                                                 "geometry_msgs/TwistStamped", "sensor_msgs/Joy"};
   return types;
 }
 
@@ -118,8 +118,8 @@ std::vector<double> jointStateToVector(const sensor_msgs::JointState& msg,
   const size_t n = msg.position.size();
   if (config.velocities && msg.velocity.size() != n)
     throw InputError("JointState: velocities requested but the message has " +
-                     std::to_string(msg.velocity.size()) + " velocities for " +
-                     std::to_string(n) + " positions");
+                     std::to_string(msg.velocity.size()) + " velocities for " + std::to_string(n) +
+                     " positions");
   std::vector<size_t> index;
   if (config.joints.empty()) {
     for (size_t i = 0; i < n; ++i) index.push_back(i);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <thread>
 
 #include "progress.h"
 #include "synil/errors.h"
@@ -94,37 +95,53 @@ struct IqlLearner::Impl {
       static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
   }
 
+  // Q: MSE of both heads towards r + gamma (1 - done) V(s'); optionally one Adam step.
+  double qUpdate(const torch::Tensor& sa, const torch::Tensor& target, bool apply) {
+    torch::Tensor qLoss = 0.5 * (torch::mse_loss(q1->forward(sa).reshape({-1}), target) +
+                                 torch::mse_loss(q2->forward(sa).reshape({-1}), target));
+    if (apply) {
+      qOpt->zero_grad();
+      qLoss.backward();
+      qOpt->step();
+    }
+    return qLoss.item<double>();
+  }
+
   IqlLosses update(const torch::Tensor& index, bool apply) {
     const torch::Tensor s = states.index_select(0, index), a = actions.index_select(0, index);
     const torch::Tensor sa = torch::cat({s, a}, 1);
     IqlLosses out;
     torch::Tensor advantage;
+    std::thread qWorker;
     if (critics) {
-      torch::Tensor targetQ, nextV;
+      torch::Tensor targetQ, target;
       {
         torch::NoGradGuard noGrad;
         targetQ = torch::min(q1Target->forward(sa), q2Target->forward(sa)).reshape({-1});
-        nextV = value->forward(nextStates.index_select(0, index)).reshape({-1});
+        const torch::Tensor nextV = value->forward(nextStates.index_select(0, index)).reshape({-1});
+        target = rewards.index_select(0, index) +
+                 config.gamma * (1.0 - dones.index_select(0, index)) * nextV;
+      }
+      // Q reads only the targets above, so it may run beside the V and actor updates (they touch
+      // disjoint parameters; the result is bit-identical to the serial order).
+      if (apply && config.parallelUpdates) {
+        qWorker = std::thread([this, sa, target, &out] {  // tensors by value: outlive this block
+          torch::set_num_threads(1);
+          out.q = qUpdate(sa, target, true);
+        });
+      } else {
+        out.q = qUpdate(sa, target, apply);
       }
       // V: expectile regression towards min of the target Qs.
       const torch::Tensor v = value->forward(s).reshape({-1});
       advantage = (targetQ - v).detach();
       torch::Tensor valueLoss = expectile(targetQ - v, config.expectile);
-      // Q: MSE towards r + gamma (1 - done) V(s').
-      const torch::Tensor target = rewards.index_select(0, index) +
-                                   config.gamma * (1.0 - dones.index_select(0, index)) * nextV;
-      torch::Tensor qLoss = 0.5 * (torch::mse_loss(q1->forward(sa).reshape({-1}), target) +
-                                   torch::mse_loss(q2->forward(sa).reshape({-1}), target));
       if (apply) {
         valueOpt->zero_grad();
         valueLoss.backward();
         valueOpt->step();
-        qOpt->zero_grad();
-        qLoss.backward();
-        qOpt->step();
       }
       out.value = valueLoss.item<double>();
-      out.q = qLoss.item<double>();
     }
     // Actor: advantage-weighted log-likelihood of the dataset actions (weights 1 for BC).
     const torch::Tensor weights = critics ? weightsFrom(advantage, config.beta, config.weightClip)
@@ -136,6 +153,7 @@ struct IqlLearner::Impl {
       actorOpt->zero_grad();
       actorLoss.backward();
       actorOpt->step();
+      if (qWorker.joinable()) qWorker.join();
       if (critics) {
         polyak(*q1Target, *q1, config.polyak);
         polyak(*q2Target, *q2, config.polyak);
@@ -166,7 +184,8 @@ IqlLearner::IqlLearner(const Transitions& data, const NormalizationStats& stats,
                      ", statistics are for state dim " + std::to_string(ds) + " and action dim " +
                      std::to_string(da));
   if (data.size() == 0) throw InputError("IQL: no transitions to learn from");
-  torch::set_num_threads(config.threads);
+  // Parallel updates use one thread each (2 in all); nesting intra-op threads would oversubscribe.
+  detail::setThreads(config.parallelUpdates ? 1 : config.threads);
   torch::manual_seed(seed);
 
   const torch::Tensor mean =
@@ -282,7 +301,7 @@ std::vector<IqlLosses> IqlLearner::train(const IqlTrainOptions& options) {
     if (progress.due() || done == config.steps) {
       char detail[160];
       const double elapsed = progress.elapsedSeconds();
-      std::snprintf(detail, sizeof detail, "V %.4f Q %.4f actor %.4f  %.0f steps/s", l.value, l.q,
+      std::snprintf(detail, sizeof detail, "V %.4g Q %.4g actor %.4g  %.0f steps/s", l.value, l.q,
                     l.actor, elapsed > 0 ? done / elapsed : 0.0);
       if (done == config.steps)
         progress.finish(detail + evalText);

@@ -115,6 +115,13 @@ LearningConfig loadLearningConfig(const std::string& path) {
   p.evalEvery = policy.nonNegativeLong("eval_every");
   p.checkpointEvery = policy.nonNegativeLong("checkpoint_every");
   p.threads = policy.positiveInt("threads");
+  if (root["policy"]["parallel_updates"]) {
+    try {
+      p.parallelUpdates = root["policy"]["parallel_updates"].as<bool>();
+    } catch (const YAML::Exception&) {
+      throw InputError(path + ": field 'policy.parallel_updates' must be true or false");
+    }
+  }
   return c;
 }
 

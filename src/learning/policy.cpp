@@ -40,6 +40,7 @@ std::string metaYaml(const PolicyInfo& info) {
   p["eval_every"] = c.evalEvery;
   p["checkpoint_every"] = c.checkpointEvery;
   p["threads"] = c.threads;
+  p["parallel_updates"] = c.parallelUpdates;
   n["seed"] = info.seed;
   n["steps_trained"] = info.stepsTrained;
   n["trained_on"] = info.trainedOn;
@@ -90,6 +91,7 @@ PolicyInfo parseMeta(const std::string& text, const std::string& path) {
   c.evalEvery = field<long>(p["eval_every"], "policy.eval_every", path);
   c.checkpointEvery = field<long>(p["checkpoint_every"], "policy.checkpoint_every", path);
   c.threads = field<int>(p["threads"], "policy.threads", path);
+  c.parallelUpdates = p["parallel_updates"] && p["parallel_updates"].as<bool>();
   info.seed = field<uint64_t>(n["seed"], "seed", path);
   info.stepsTrained = field<long>(n["steps_trained"], "steps_trained", path);
   info.trainedOn = field<std::string>(n["trained_on"], "trained_on", path);
@@ -205,7 +207,7 @@ void Policy::exportTorchScript(const std::string& path) const {
   module.register_buffer("state_scale", toTensor(stateScale_));
   std::ostringstream body;
   body << "def forward(self, obs: Tensor) -> Tensor:\n"
-       << "    x = (obs.to(torch.float32) - self.state_mean) / self.state_scale\n";
+       << "    x = (obs.float() - self.state_mean) / self.state_scale\n";
   const size_t layers = actor_.weights.size();
   for (size_t l = 0; l < layers; ++l) {
     const std::string w = "w" + std::to_string(l), b = "b" + std::to_string(l);
@@ -220,8 +222,8 @@ void Policy::exportTorchScript(const std::string& path) const {
   try {
     module.define(body.str());
     module.save(path);
-  } catch (const c10::Error& e) {
-    throw std::runtime_error(path + ": TorchScript export failed: " + e.what_without_backtrace());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": TorchScript export failed: " + e.what());
   }
 }
 

@@ -8,7 +8,8 @@ namespace synil {
 namespace detail {
 namespace {
 
-constexpr double kRefreshPerSecond = 2.0;
+constexpr double kTerminalRefreshSeconds = 0.5;  // redraws on a terminal: at most 2 a second
+constexpr double kLogRefreshSeconds = 10.0;      // lines in a log file: one per 10 s
 constexpr int kBarWidth = 24;
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Private: a throttled one-line progress display on stderr (at most kRefreshPerSecond updates a
-// second, carriage-return redrawn on a terminal, one line per update otherwise).
+// Private: a throttled one-line progress display on stderr: redrawn in place at most twice a
+// second on a terminal, one line every 10 s otherwise (logs stay short).
 #pragma once
 
 #include <chrono>

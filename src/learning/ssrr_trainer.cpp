@@ -97,7 +97,7 @@ SsrrResult trainSsrr(RewardModel& model, const Dataset& dataset,
   model.checkCompatible(dataset);
   checkWindows(dataset, windows, horizon);
   RewardModel::Impl& impl = model.impl();
-  torch::set_num_threads(config.threads);
+  detail::setThreads(config.threads);
   torch::manual_seed(options.seed);
   std::mt19937_64 shuffleRng(options.seed);
 

@@ -1,12 +1,21 @@
 #include "torch_util.h"
 
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 
 #include "synil/errors.h"
 
+// Exported by OpenBLAS when it is the BLAS torch was loaded with; null otherwise.
+extern "C" void openblas_set_num_threads(int threads) __attribute__((weak));
+
 namespace synil {
 namespace detail {
+
+void setThreads(int threads) {
+  torch::set_num_threads(threads);
+  if (openblas_set_num_threads != nullptr) openblas_set_num_threads(threads);
+}
 
 torch::nn::Sequential makeMlp(int in, int hidden, int out) {
   torch::nn::Sequential net;
@@ -93,6 +102,7 @@ std::string readString(torch::serialize::InputArchive& archive, const std::strin
 }
 
 void openArchive(torch::serialize::InputArchive& archive, const std::string& path) {
+  if (!std::ifstream(path)) throw InputError(path + ": cannot open for reading");
   try {
     archive.load_from(path);
   } catch (const c10::Error& e) {

@@ -17,6 +17,10 @@ constexpr int kHiddenLayers = 2;
 // in -> hidden -> ReLU -> hidden -> ReLU -> out (SPEC §5, §6: 2 hidden ReLU layers).
 torch::nn::Sequential makeMlp(int in, int hidden, int out);
 
+// torch intra-op threads AND the BLAS's own pool (Debian's torch calls OpenBLAS, whose pthread
+// pool ignores torch::set_num_threads: left at its default it oversubscribes 2 shared cores).
+void setThreads(int threads);
+
 // float32 copy of a row-major double matrix (rows x cols).
 torch::Tensor toFloatTensor(const RowMatrix& rows);
 

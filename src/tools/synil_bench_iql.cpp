@@ -48,9 +48,10 @@ synil::Dataset randomDataset(std::mt19937_64& rng) {
 }
 
 double stepsPerSecond(const synil::Transitions& t, const synil::NormalizationStats& stats,
-                      int threads, long steps, long warmup) {
+                      int threads, bool parallel, long steps, long warmup) {
   synil::IqlConfig config;
   config.threads = threads;
+  config.parallelUpdates = parallel;
   config.steps = steps + warmup;
   synil::PolicyInfo info;
   info.stateDim = kStateDim;
@@ -114,11 +115,18 @@ int main(int argc, char** argv) {
     const synil::Transitions t = synil::buildTransitions(
         data, synil::episodeRewards(data, synil::RewardSource{synil::RewardKind::kSparse, ""}, ""));
     for (int n : threads) {
-      const double rate = stepsPerSecond(t, stats, n, steps, warmup);
+      const double rate = stepsPerSecond(t, stats, n, false, steps, warmup);
       std::printf("synil IQL step, %d thread(s): %.1f steps/s (%.2f ms/step)\n", n, rate,
                   1000.0 / rate);
       std::printf("RESULT synil_steps_per_s_threads_%d %.3f\n", n, rate);
     }
+    // The Q update on its own thread beside V + actor, 1 intra-op thread each (2 in all).
+    const double parallel = stepsPerSecond(t, stats, 1, true, steps, warmup);
+    std::printf(
+        "synil IQL step, parallel Q | V+actor updates (2 threads): %.1f steps/s (%.2f "
+        "ms/step)\n",
+        parallel, 1000.0 / parallel);
+    std::printf("RESULT synil_steps_per_s_parallel %.3f\n", parallel);
     synil::IqlConfig config;
     config.steps = 1;
     synil::PolicyInfo info{kStateDim, kActionDim, "iql", "sparse", config, kSeed, 0, "", ""};

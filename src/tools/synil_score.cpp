@@ -108,6 +108,17 @@ Options parseOptions(int argc, char** argv) {
       o.statsOut = value;
     else if (flag == "--stats-in")
       o.statsIn = value;
+    else if (flag == "--format")
+      o.load.format = synil::parseDatasetFormat(value);
+    else if (flag == "--filter-key")
+      o.load.filterKey = value;
+    else if (flag == "--topics")
+      o.load.topicsConfig = value;
+    else if (flag == "--obs-keys") {
+      std::stringstream keys(value);
+      for (std::string key; std::getline(keys, key, ',');)
+        if (!key.empty()) o.load.obsKeys.push_back(key);
+    }
     else if (flag == "--horizon")
       o.params.horizon = parseInteger(flag, value, 2);
     else if (flag == "--stride") {

@@ -10,6 +10,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include "synil/bag_io.h"
@@ -23,9 +24,17 @@ bool exists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
+// A fresh directory, removed with everything in it when the test program ends.
 std::string tempDir() {
+  static struct Cleanup {
+    std::vector<std::string> dirs;
+    ~Cleanup() {
+      for (const std::string& d : dirs) std::filesystem::remove_all(d);
+    }
+  } cleanup;
   std::string t = "/tmp/synil_bag_test_XXXXXX";
   if (!::mkdtemp(t.data())) std::abort();
+  cleanup.dirs.push_back(t);
   return t;
 }
 
@@ -110,7 +119,8 @@ TEST(BagIo, DirectoryRoundTripAndNeverOverwrite) {
   Dataset d;
   d.stateDim = 5;
   d.actionDim = 3;
-  for (int i = 0; i < 3; ++i) d.episodes.push_back(makeEpisode("demo_" + std::to_string(i), 20 + i, i));
+  for (int i = 0; i < 3; ++i)
+    d.episodes.push_back(makeEpisode("demo_" + std::to_string(i), 20 + i, i));
   d.episodes[1].finalState.resize(0);  // no final state is kept as "none"
   const auto paths = writeSynilBags(dir, d);
   ASSERT_EQ(paths.size(), 3u);
@@ -171,11 +181,12 @@ TEST(BagIo, MissingMetadataIsNotAnError) {
 }
 
 // A recorder killed mid-episode: the child writes and _exit()s without closing the bag.
-std::string crashedRecording(const std::string& dir, const Episode& e, long messages) {
+std::string crashedRecording(const std::string& dir, const Episode& e, long messages,
+                             BagCompression compression = BagCompression::kNone) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     SynilBagWriter w;
-    w.open(dir, "crashed");
+    w.open(dir, "crashed", compression);
     w.bag().setChunkThreshold(2048);  // small chunks: several complete ones reach the disk
     for (long t = 0; t < messages; ++t) w.write(message(e, t), ros::Time(1.0 + t));
     ::_exit(0);  // no destructor, no close, no stdio flush: like SIGKILL
@@ -215,6 +226,16 @@ TEST(BagIo, CrashLeftoverGivesReindexHintAndReindexRecovers) {
   // Never overwrites the output.
   const std::string m3 = errorOf([&] { reindexBag(active, r.output); });
   EXPECT_NE(m3.find("already exists"), std::string::npos) << m3;
+}
+
+TEST(BagIo, ReindexRecoversAnLz4CrashLeftover) {
+  const std::string dir = tempDir();
+  const Episode e = makeEpisode("x", 400, 3);
+  const std::string active = crashedRecording(dir, e, 400, BagCompression::kLz4);
+  const ReindexResult r = reindexBag(active, dir + "/recovered.bag");
+  EXPECT_GT(r.stateActions, 200);
+  const Episode back = readSynilBag(r.output);
+  for (long t = 0; t < back.steps(); ++t) EXPECT_EQ(back.actions(t, 2), e.actions(t, 2));
 }
 
 TEST(BagIo, TruncatedClosedBagGivesReindexHint) {

@@ -219,4 +219,18 @@ TEST_F(IqlTest, SameSeedGivesSameWeights) {
   EXPECT_FALSE(a == c) << "different seeds, same weights";
 }
 
+TEST_F(IqlTest, ParallelUpdatesGiveTheSerialWeights) {
+  const synil::Dataset d = twoModeDataset(300, 6);
+  const synil::Transitions t = transitionsOf(d);
+  const synil::NormalizationStats stats = synil::computeStats(d);
+  const auto run = [&](bool parallel) {
+    synil::IqlConfig config = smallConfig(40);
+    config.parallelUpdates = parallel;
+    synil::IqlLearner learner(t, stats, config, infoFor("iql", d), 9);
+    learner.train({false, "", nullptr});
+    return learner.allWeights();
+  };
+  EXPECT_TRUE(run(false) == run(true)) << "Q update beside V/actor changed the result";
+}
+
 }  // namespace

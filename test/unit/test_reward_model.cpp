@@ -156,9 +156,10 @@ TEST_F(RewardModelTest, SaveLoadGivesIdenticalOutputsAndMetadata) {
     EXPECT_EQ(loaded.stats().scale[d], model.stats().scale[d]);
     EXPECT_EQ(loaded.stats().names[d], model.stats().names[d]);
   }
-  EXPECT_DOUBLE_EQ(model.predictOne(data.episodes[0].states.row(0).data(),
-                                    data.episodes[0].actions.row(0).data()),
-                   loaded.predictEpisode(data.episodes[0])[0]);
+  // One row versus a batch: float32 matmuls block differently, so equal to ~1e-7, not bit-equal.
+  EXPECT_NEAR(model.predictOne(data.episodes[0].states.row(0).data(),
+                               data.episodes[0].actions.row(0).data()),
+              loaded.predictEpisode(data.episodes[0])[0], 1e-6);
 }
 
 TEST_F(RewardModelTest, MismatchedDimsFailClearly) {

@@ -1,0 +1,315 @@
+#include "episode_recorder.h"
+
+#include <rosbag/bag.h>
+#include <sys/statvfs.h>
+
+#include <boost/filesystem.hpp>
+#include <ctime>
+
+#include "synil/errors.h"
+#include "synil/version.h"
+
+namespace synil {
+namespace {
+
+double freeBytes(const std::string& dir) {
+  struct statvfs s;
+  if (statvfs(dir.c_str(), &s) != 0) return -1.0;
+  return static_cast<double>(s.f_bavail) * static_cast<double>(s.f_frsize);
+}
+
+std::string tierOf(const std::string& operatorId) {
+  for (const char* tier : {"better", "okay", "worse"})
+    if (operatorId.rfind(std::string(tier) + "_", 0) == 0) return tier;
+  return "";
+}
+
+std::string safeName(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+  return s.empty() ? "unknown" : s;
+}
+
+}  // namespace
+
+EpisodeRecorder::EpisodeRecorder(ros::NodeHandle& nh, const RecorderParams& params)
+    : params_(params) {
+  boost::filesystem::create_directories(params_.directory);
+  if (params_.topicsConfig.empty()) {
+    stateActionSub_ = nh.subscribe<synil::StateAction>(
+        params_.stateActionTopic, params_.queueSize,
+        [this](const synil::StateAction::ConstPtr& m) { onStateAction(*m, ros::Time::now()); },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  } else {
+    pairedPub_ = nh.advertise<synil::StateAction>(params_.stateActionTopic, 1000);
+    paired_ = std::make_unique<PairedStateActionSource>(nh, loadTopicsConfig(params_.topicsConfig),
+                                                        [this](const synil::StateAction& m) {
+                                                          pairedPub_.publish(m);
+                                                          onStateAction(m, m.header.stamp);
+                                                        });
+  }
+  if (!params_.finalStateTopic.empty())
+    finalStateSub_ = nh.subscribe<synil::ArmObservation>(
+        params_.finalStateTopic, 10, [this](const synil::ArmObservation::ConstPtr& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (recording_ && sourceLocked_ && m->episode_id == sourceEpisode_)
+            finalState_ = m->observation;
+        });
+  for (const std::string& topic : params_.extraTopics)
+    extraSubs_.push_back(nh.subscribe<topic_tools::ShapeShifter>(
+        topic, params_.queueSize,
+        [this, topic](const topic_tools::ShapeShifter::ConstPtr& m) { onExtra(topic, m); }));
+  startService_ = nh.advertiseService("recorder/start_episode", &EpisodeRecorder::onStart, this);
+  stopService_ = nh.advertiseService("recorder/stop_episode", &EpisodeRecorder::onStop, this);
+  updater_.setHardwareID("synil_recorder");
+  updater_.add("recorder", this, &EpisodeRecorder::diagnose);
+  diagnosticsTimer_ = nh.createSteadyTimer(
+      ros::WallDuration(1.0), [this](const ros::SteadyTimerEvent&) { updater_.force_update(); });
+  ROS_INFO("recorder: bags in %s (%s), input %s", params_.directory.c_str(),
+           params_.compression == BagCompression::kLz4 ? "lz4" : "uncompressed",
+           params_.topicsConfig.empty() ? params_.stateActionTopic.c_str()
+                                        : ("paired topics from " + params_.topicsConfig).c_str());
+}
+
+bool EpisodeRecorder::onStart(synil::StartEpisode::Request& req,
+                              synil::StartEpisode::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  res.success = false;
+  if (recording_) {
+    res.message = "episode " + std::to_string(episodeId_) + " is still recording; stop it first";
+    return true;
+  }
+  const double free = freeBytes(params_.directory);
+  if (free < params_.minFreeBytes) {
+    char text[256];
+    std::snprintf(text, sizeof(text),
+                  "refusing to start: %.2f GiB free on %s, the recorder needs at least %.2f GiB",
+                  free / 1073741824.0, params_.directory.c_str(),
+                  params_.minFreeBytes / 1073741824.0);
+    res.message = text;
+    lastProblem_ = text;
+    ROS_ERROR("recorder: %s", text);
+    return true;
+  }
+  const uint32_t id = episodeId_ + 1;
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof(stamp), "%Y%m%d_%H%M%S", std::localtime(&now));
+  std::string base =
+      std::string(stamp) + "_" + safeName(req.operator_id) + "_" + std::to_string(id);
+  try {
+    for (int n = 1; boost::filesystem::exists(params_.directory + "/" + base + ".bag") ||
+                    boost::filesystem::exists(params_.directory + "/" + base + ".bag.active");
+         ++n)
+      base = std::string(stamp) + "_" + safeName(req.operator_id) + "_" + std::to_string(id) + "-" +
+             std::to_string(n);
+    writer_.open(params_.directory, base, params_.compression, params_.stateActionTopic);
+  } catch (const std::exception& e) {
+    res.message = std::string("cannot open a bag: ") + e.what();
+    lastProblem_ = res.message;
+    return true;
+  }
+  episodeId_ = id;
+  recording_ = true;
+  metadata_ = synil::EpisodeMetadata();
+  metadata_.episode_id = id;
+  metadata_.operator_id = req.operator_id;
+  metadata_.tier = tierOf(req.operator_id);
+  metadata_.task = req.task;
+  metadata_.seed = req.seed;
+  metadata_.start_time = ros::Time::now();
+  metadata_.synil_version = kSynilVersion;
+  metadata_.git_hash = kSynilGitHash;
+  sourceLocked_ = false;
+  nextStep_ = steps_ = 0;
+  droppedPerTopic_.clear();
+  messagesPerTopic_.clear();
+  finalState_.clear();
+  if (paired_) {
+    paired_->restart(id);
+    pairingAtStart_ = paired_->counts();
+  }
+  res.success = true;
+  res.episode_id = id;
+  res.bag_path = writer_.activePath();
+  res.message = "recording episode " + std::to_string(id) + " to " + writer_.activePath();
+  return true;
+}
+
+void EpisodeRecorder::onStateAction(const synil::StateAction& msg, const ros::Time& received) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  lastMessage_ = ros::WallTime::now();
+  if (!recording_) {
+    ++outsideEpisode_;
+    return;
+  }
+  if (!sourceLocked_) {
+    // A late message of the episode just stopped is not the start of this one.
+    if (haveLastStopped_ && msg.episode_id == lastStoppedSource_ && !paired_) {
+      ++outsideEpisode_;
+      return;
+    }
+    sourceLocked_ = true;
+    sourceEpisode_ = msg.episode_id;
+    nextStep_ = msg.step;
+  } else if (msg.episode_id != sourceEpisode_) {
+    ++outsideEpisode_;  // another source episode (the arm was reset without a new recording)
+    return;
+  }
+  const std::string& topic = params_.stateActionTopic;
+  if (msg.step > nextStep_ && !paired_) {  // paired input: skipped ticks are counted at the source
+    const long gap = static_cast<long>(msg.step) - nextStep_;
+    droppedPerTopic_[topic] += gap;
+    totalDropped_ += gap;
+    ROS_WARN_THROTTLE(1.0, "recorder: %ld message(s) missing before step %u on %s", gap, msg.step,
+                      topic.c_str());
+  }
+  nextStep_ = static_cast<long>(msg.step) + 1;
+  try {
+    writer_.write(msg, received.isZero() ? ros::Time::now() : received);
+    ++steps_;
+    ++messagesPerTopic_[topic];
+  } catch (const std::exception& e) {
+    ++droppedPerTopic_[topic];
+    ++totalDropped_;
+    lastProblem_ = e.what();
+  }
+}
+
+void EpisodeRecorder::onExtra(const std::string& topic,
+                              const topic_tools::ShapeShifter::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!recording_) return;
+  try {
+    writer_.bag().write(topic, ros::Time::now(), *msg);
+    ++messagesPerTopic_[topic];
+  } catch (const std::exception& e) {
+    ++droppedPerTopic_[topic];
+    lastProblem_ = e.what();
+  }
+}
+
+void EpisodeRecorder::waitForQuietStream() {
+  // Messages already on the wire when StopEpisode arrives still belong to the episode.
+  const ros::WallTime deadline =
+      ros::WallTime::now() + ros::WallDuration(10 * params_.drainSeconds);
+  while (ros::WallTime::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if ((ros::WallTime::now() - lastMessage_).toSec() >= params_.drainSeconds) return;
+    }
+    ros::WallDuration(0.005).sleep();
+  }
+}
+
+long EpisodeRecorder::droppedSoFar() {
+  if (!paired_) {
+    long dropped = 0;
+    for (const auto& kv : droppedPerTopic_) dropped += kv.second;
+    return dropped;
+  }
+  const PairingCounts now = paired_->counts();
+  const TopicsConfig& c = paired_->config();
+  droppedPerTopic_[c.state.topic] = now.state.missing + now.state.stale -
+                                    pairingAtStart_.state.missing - pairingAtStart_.state.stale;
+  droppedPerTopic_[c.action.topic] = now.action.missing + now.action.stale -
+                                     pairingAtStart_.action.missing - pairingAtStart_.action.stale;
+  long dropped = now.skipped - pairingAtStart_.skipped;  // a tick with both inputs bad counts once
+  for (const auto& kv : droppedPerTopic_)
+    if (kv.first != c.state.topic && kv.first != c.action.topic) dropped += kv.second;
+  return dropped;
+}
+
+std::string EpisodeRecorder::finish(bool taskSuccess, bool interrupted) {
+  const long dropped = droppedSoFar();
+  if (paired_) totalDropped_ += dropped;
+  metadata_.task_success = taskSuccess;
+  metadata_.steps = static_cast<uint32_t>(steps_);
+  metadata_.dropped = static_cast<uint32_t>(dropped);
+  metadata_.stop_time = ros::Time::now();
+  metadata_.final_state = finalState_;
+  if (interrupted) metadata_.task += metadata_.task.empty() ? "interrupted" : " (interrupted)";
+  recording_ = false;
+  haveLastStopped_ = sourceLocked_;
+  lastStoppedSource_ = sourceEpisode_;
+  lastBag_ = writer_.close(metadata_);
+  ++episodesKept_;
+  return lastBag_;
+}
+
+bool EpisodeRecorder::onStop(synil::StopEpisode::Request& req, synil::StopEpisode::Response& res) {
+  waitForQuietStream();
+  std::lock_guard<std::mutex> lock(mutex_);
+  res.success = false;
+  if (!recording_) {
+    res.message = "no episode is recording";
+    return true;
+  }
+  const long dropped = droppedSoFar();
+  res.steps = static_cast<uint32_t>(steps_);
+  res.dropped = static_cast<uint32_t>(dropped);
+  try {
+    if (req.discard) {
+      writer_.discard();
+      recording_ = false;
+      haveLastStopped_ = sourceLocked_;
+      lastStoppedSource_ = sourceEpisode_;
+      ++episodesDiscarded_;
+      res.message = "episode " + std::to_string(episodeId_) + " discarded";
+    } else {
+      res.bag_path = finish(req.task_success, false);
+      res.message = "episode " + std::to_string(episodeId_) + ": " + std::to_string(steps_) +
+                    " steps, " + std::to_string(dropped) + " dropped, " + res.bag_path;
+    }
+    res.success = true;
+  } catch (const std::exception& e) {
+    res.message = std::string("closing the bag failed: ") + e.what();
+    lastProblem_ = res.message;
+  }
+  return true;
+}
+
+void EpisodeRecorder::closeOnShutdown() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!recording_) return;
+  try {
+    const std::string path = finish(false, true);
+    ROS_WARN("recorder: shutdown during episode %u: closed %s (%ld steps)", episodeId_,
+             path.c_str(), steps_);
+  } catch (const std::exception& e) {
+    ROS_ERROR("recorder: could not close the bag on shutdown: %s", e.what());
+  }
+}
+
+void EpisodeRecorder::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (totalDropped_ > 0)
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%ld messages dropped", totalDropped_);
+  else if (!lastProblem_.empty())
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, lastProblem_);
+  else
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, recording_ ? "recording" : "idle");
+  status.add("recording", recording_);
+  status.add("episode_id", episodeId_);
+  status.add("steps", steps_);
+  status.add("episodes_kept", episodesKept_);
+  status.add("episodes_discarded", episodesDiscarded_);
+  status.add("dropped_total", totalDropped_);
+  for (const auto& kv : droppedPerTopic_) status.add("dropped " + kv.first, kv.second);
+  for (const auto& kv : messagesPerTopic_) status.add("messages " + kv.first, kv.second);
+  status.add("messages_outside_episodes", outsideEpisode_);
+  status.add("free_disk_gib", freeBytes(params_.directory) / 1073741824.0);
+  status.add("last_bag", lastBag_);
+  if (paired_) {
+    const PairingCounts c = paired_->counts();
+    status.add("paired_ticks", c.ticks);
+    status.add("paired_skipped", c.skipped);
+    status.add("state_missing", c.state.missing);
+    status.add("state_stale", c.state.stale);
+    status.add("action_missing", c.action.missing);
+    status.add("action_stale", c.action.stale);
+    status.add("conversion_errors", paired_->conversionErrors());
+  }
+}
+
+}  // namespace synil

@@ -1,0 +1,112 @@
+// synil_collect: the multi-operator arm dataset, collected in-process (no ROS master) from the
+// scripted operators on the same sim code the arm bridge runs. For the ROS path — bridge,
+// demonstrator and recorder — use `roslaunch synil collect_mh.launch` with record.launch.
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include "synil/arm_dataset.h"
+#include "synil/bag_io.h"
+#include "synil/errors.h"
+#include "synil/hdf5_io.h"
+
+namespace {
+
+const char* kUsage =
+    R"(usage: synil_collect --output PATH [--to bags|robomimic] [--operators all|NAME,..]
+                     [--episodes N] [--first-seed S] [--max-steps T]
+                     [--model FILE.xml] [--operators-file FILE.yaml]
+
+Runs the scripted operators of the built-in arm task until each has N successful
+demonstrations (failed attempts are not kept, as in Robomimic MH) and writes them as a
+directory of synil bags (default) or a robomimic HDF5 file with operator filter keys.
+Defaults: all six operators, N = 50, seeds from 0, 500 steps per attempt.
+)";
+
+std::vector<std::string> splitNames(const std::string& text) {
+  std::vector<std::string> names;
+  std::stringstream list(text);
+  for (std::string name; std::getline(list, name, ',');)
+    if (!name.empty()) names.push_back(name);
+  return names;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string output, to = "bags", which = "all";
+  std::string model = std::string(SYNIL_SOURCE_DIR) + "/config/mujoco/arm_can.xml";
+  std::string operatorsFile = std::string(SYNIL_SOURCE_DIR) + "/config/operators.yaml";
+  synil::CollectOptions options;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string flag = argv[i];
+      if (flag == "-h" || flag == "--help") {
+        std::fputs(kUsage, stdout);
+        return 0;
+      }
+      if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
+      const std::string value = argv[++i];
+      if (flag == "--output")
+        output = value;
+      else if (flag == "--to")
+        to = value;
+      else if (flag == "--operators")
+        which = value;
+      else if (flag == "--episodes")
+        options.keptPerOperator = std::stoi(value);
+      else if (flag == "--first-seed")
+        options.firstSeed = static_cast<uint32_t>(std::stoul(value));
+      else if (flag == "--max-steps")
+        options.maxSteps = std::stoi(value);
+      else if (flag == "--model")
+        model = value;
+      else if (flag == "--operators-file")
+        operatorsFile = value;
+      else
+        throw synil::InputError("unknown option '" + flag + "' (see --help)");
+    }
+    if (output.empty()) throw synil::InputError("--output is required (see --help)");
+    if (to != "bags" && to != "robomimic")
+      throw synil::InputError("--to must be bags or robomimic");
+    if (options.keptPerOperator < 1) throw synil::InputError("--episodes must be >= 1");
+    if (options.maxSteps < 1) throw synil::InputError("--max-steps must be >= 1");
+    options.maxAttemptsPerOperator = 3 * options.keptPerOperator;
+    const auto all = synil::loadOperatorParams(operatorsFile);
+    options.operators = which == "all" ? synil::operatorNames() : splitNames(which);
+    for (const std::string& name : options.operators) synil::findOperator(all, name);
+
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<synil::OperatorCollectStats> stats;
+    const synil::Dataset dataset = synil::collectArmDemonstrations(
+        model, all, options, &stats,
+        [&](const synil::OperatorCollectStats& s, int kept, int wanted) {
+          const double elapsed =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          std::fprintf(stderr, "\r[%s] kept %d/%d (%d attempts) | all %d/%d | %.0f s, ETA %.0f s ",
+                       s.name.c_str(), s.kept, options.keptPerOperator, s.attempts, kept, wanted,
+                       elapsed, kept > 0 ? elapsed / kept * (wanted - kept) : 0.0);
+        });
+    std::fprintf(stderr, "\n");
+    if (to == "bags")
+      synil::writeSynilBags(output, dataset);
+    else
+      synil::writeRobomimicHdf5(output, dataset);
+    std::printf("%-20s %-7s %8s %8s %9s %10s %13s %8s\n", "operator", "tier", "attempts", "kept",
+                "success", "mean_len", "mean_sq_jerk", "path_m");
+    for (const auto& s : stats)
+      std::printf("%-20s %-7s %8d %8d %8.1f%% %10.1f %13.0f %8.3f\n", s.name.c_str(),
+                  s.tier.c_str(), s.attempts, s.kept, 100.0 * s.kept / std::max(s.attempts, 1),
+                  s.meanLength, s.meanSquaredJerk, s.meanPathLength);
+    std::printf("%zu demonstrations, %ld steps written to %s (%s)\n", dataset.episodes.size(),
+                dataset.totalSteps(), output.c_str(), to.c_str());
+    return 0;
+  } catch (const synil::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return 1;
+  }
+}

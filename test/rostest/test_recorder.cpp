@@ -1,0 +1,137 @@
+// rostest client of the recorder: N StateAction messages give a bag with exactly those N (content
+// equal) and self-describing metadata; a gap in `step` is counted as dropped; discard leaves no
+// file; a second recorder with an impossible free-disk threshold refuses to start.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <boost/filesystem.hpp>
+
+#include "recorder_test_util.h"
+#include "synil/StartEpisode.h"
+#include "synil/StopEpisode.h"
+#include "synil/bag_io.h"
+
+using synil_test::sample;
+using synil_test::spinUntil;
+
+namespace {
+
+struct Recorder {
+  explicit Recorder(const std::string& ns) : nh(ns) {
+    start = nh.serviceClient<synil::StartEpisode>("recorder/start_episode");
+    stop = nh.serviceClient<synil::StopEpisode>("recorder/stop_episode");
+    pub = nh.advertise<synil::StateAction>("arm/state_action", 1000);
+  }
+  bool ready() {
+    return start.waitForExistence(ros::Duration(20.0)) &&
+           spinUntil([&] { return pub.getNumSubscribers() > 0; }, 10.0);
+  }
+  synil::StartEpisode::Response begin(const std::string& op, uint32_t seed) {
+    synil::StartEpisode srv;
+    srv.request.operator_id = op;
+    srv.request.task = "arm_can";
+    srv.request.seed = seed;
+    EXPECT_TRUE(start.call(srv));
+    return srv.response;
+  }
+  synil::StopEpisode::Response end(bool success, bool discard) {
+    synil::StopEpisode srv;
+    srv.request.task_success = success;
+    srv.request.discard = discard;
+    EXPECT_TRUE(stop.call(srv));
+    return srv.response;
+  }
+  ros::NodeHandle nh;
+  ros::ServiceClient start, stop;
+  ros::Publisher pub;
+};
+
+}  // namespace
+
+TEST(Recorder, BagHoldsExactlyTheMessagesSentWithMetadata) {
+  Recorder rec("");
+  ASSERT_TRUE(rec.ready());
+  const auto started = rec.begin("okay_operator_2", 17);
+  ASSERT_TRUE(started.success) << started.message;
+  const int n = 250;
+  std::vector<synil::StateAction> sent;
+  for (int t = 0; t < n; ++t) {
+    sent.push_back(sample(7, t));
+    rec.pub.publish(sent.back());
+    if (t % 50 == 0) ros::WallDuration(0.001).sleep();
+  }
+  const auto stopped = rec.end(true, false);
+  ASSERT_TRUE(stopped.success) << stopped.message;
+  EXPECT_EQ(stopped.steps, static_cast<uint32_t>(n));
+  EXPECT_EQ(stopped.dropped, 0u);
+  ASSERT_TRUE(boost::filesystem::exists(stopped.bag_path)) << stopped.bag_path;
+  EXPECT_EQ(stopped.bag_path.find(".active"), std::string::npos);
+  synil::BagReadReport report;
+  const synil::Episode e = synil::readSynilBag(stopped.bag_path, &report);
+  ASSERT_EQ(e.steps(), n);
+  for (int t = 0; t < n; ++t) {
+    for (size_t i = 0; i < sent[t].state.size(); ++i) EXPECT_EQ(e.states(t, i), sent[t].state[i]);
+    for (size_t i = 0; i < sent[t].action.size(); ++i)
+      EXPECT_EQ(e.actions(t, i), sent[t].action[i]);
+  }
+  EXPECT_TRUE(report.hasMetadata);
+  EXPECT_EQ(e.info.operatorId, "okay_operator_2");
+  EXPECT_EQ(e.info.tier, "okay");
+  EXPECT_EQ(e.info.task, "arm_can");
+  EXPECT_EQ(e.info.seed, 17u);
+  EXPECT_TRUE(e.info.success);
+}
+
+TEST(Recorder, AGapInStepIsCountedAsDropped) {
+  Recorder rec("");
+  ASSERT_TRUE(rec.ready());
+  ASSERT_TRUE(rec.begin("worse_operator_1", 3).success);
+  for (uint32_t step : {0u, 1u, 2u, 5u, 6u, 9u}) rec.pub.publish(sample(8, step));
+  const auto stopped = rec.end(false, false);
+  ASSERT_TRUE(stopped.success) << stopped.message;
+  EXPECT_EQ(stopped.steps, 6u);
+  EXPECT_EQ(stopped.dropped, 4u);  // steps 3, 4, 7, 8
+  const synil::Episode e = synil::readSynilBag(stopped.bag_path);
+  EXPECT_EQ(e.info.dropped, 4);
+}
+
+TEST(Recorder, DiscardLeavesNoFile) {
+  Recorder rec("");
+  ASSERT_TRUE(rec.ready());
+  const auto started = rec.begin("better_operator_1", 4);
+  ASSERT_TRUE(started.success);
+  for (uint32_t t = 0; t < 20; ++t) rec.pub.publish(sample(9, t));
+  const auto stopped = rec.end(false, true);
+  ASSERT_TRUE(stopped.success) << stopped.message;
+  EXPECT_TRUE(stopped.bag_path.empty());
+  EXPECT_FALSE(boost::filesystem::exists(started.bag_path)) << started.bag_path;
+  const std::string final = started.bag_path.substr(0, started.bag_path.size() - 7);  // ".active"
+  EXPECT_FALSE(boost::filesystem::exists(final)) << final;
+}
+
+TEST(Recorder, StartingTwiceAndStoppingIdleAreRefused) {
+  Recorder rec("");
+  ASSERT_TRUE(rec.ready());
+  ASSERT_TRUE(rec.begin("better_operator_2", 5).success);
+  const auto again = rec.begin("better_operator_2", 6);
+  EXPECT_FALSE(again.success);
+  EXPECT_NE(again.message.find("still recording"), std::string::npos) << again.message;
+  ASSERT_TRUE(rec.end(true, true).success);
+  const auto idle = rec.end(true, false);
+  EXPECT_FALSE(idle.success);
+}
+
+TEST(Recorder, LowDiskGuardRefusesToStart) {
+  Recorder rec("low_disk");  // a recorder whose ~min_free_bytes no disk has
+  ASSERT_TRUE(rec.start.waitForExistence(ros::Duration(20.0)));
+  const auto started = rec.begin("better_operator_1", 1);
+  EXPECT_FALSE(started.success);
+  EXPECT_NE(started.message.find("refusing to start"), std::string::npos) << started.message;
+  EXPECT_NE(started.message.find("GiB"), std::string::npos) << started.message;
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_recorder");
+  return RUN_ALL_TESTS();
+}

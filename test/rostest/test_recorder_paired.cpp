@@ -1,0 +1,95 @@
+// rostest client: the recorder pairs a real robot's sensor_msgs/JointState (50 Hz) and
+// geometry_msgs/Twist (25 Hz) at the configured 20 Hz into StateAction; ticks while the action
+// stream pauses are skipped and counted as dropped, never invented.
+#include <geometry_msgs/Twist.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+
+#include <set>
+
+#include "recorder_test_util.h"
+#include "synil/StartEpisode.h"
+#include "synil/StopEpisode.h"
+#include "synil/bag_io.h"
+
+using synil_test::spinUntil;
+
+TEST(RecorderPaired, JointStateAndTwistArePairedAtTheConfiguredRate) {
+  ros::NodeHandle nh;
+  auto start = nh.serviceClient<synil::StartEpisode>("recorder/start_episode");
+  auto stop = nh.serviceClient<synil::StopEpisode>("recorder/stop_episode");
+  ros::Publisher joints = nh.advertise<sensor_msgs::JointState>("/robot/joint_states", 100);
+  ros::Publisher twist = nh.advertise<geometry_msgs::Twist>("/robot/cmd_vel", 100);
+  long republished = 0;
+  auto paired = nh.subscribe<synil::StateAction>(
+      "arm/state_action", 1000, [&](const synil::StateAction::ConstPtr&) { ++republished; });
+  ASSERT_TRUE(start.waitForExistence(ros::Duration(20.0)));
+  ASSERT_TRUE(spinUntil(
+      [&] {
+        return joints.getNumSubscribers() > 0 && twist.getNumSubscribers() > 0 &&
+               paired.getNumPublishers() > 0;
+      },
+      10.0));
+  synil::StartEpisode begin;
+  begin.request.operator_id = "lab_operator";
+  ASSERT_TRUE(start.call(begin));
+  ASSERT_TRUE(begin.response.success) << begin.response.message;
+
+  // State k: positions j1 = k, j2 = -k, velocities 0.5k, -0.5k (published in the order j1, j2).
+  // Action m: linear.x = m. Then 0.6 s with state only.
+  std::set<double> stateValues, actionValues;
+  const ros::WallTime t0 = ros::WallTime::now();
+  int k = 0, m = 0;
+  for (int tick = 0; tick < 80; ++tick) {  // 1.6 s at 50 Hz
+    sensor_msgs::JointState js;
+    js.header.stamp = ros::Time::now();
+    js.name = {"j1", "j2"};
+    js.position = {double(k), -double(k)};
+    js.velocity = {0.5 * k, -0.5 * k};
+    joints.publish(js);
+    stateValues.insert(k);
+    ++k;
+    if (tick % 2 == 0 && tick < 50) {  // 25 Hz for the first second
+      geometry_msgs::Twist tw;
+      tw.linear.x = m;
+      tw.angular.z = -m;
+      twist.publish(tw);
+      actionValues.insert(m);
+      ++m;
+    }
+    ros::WallDuration(0.02).sleep();
+    ros::spinOnce();
+  }
+  const double seconds = (ros::WallTime::now() - t0).toSec();
+  synil::StopEpisode end;
+  ASSERT_TRUE(stop.call(end));
+  ASSERT_TRUE(end.response.success) << end.response.message;
+  const synil::Episode e = synil::readSynilBag(end.response.bag_path);
+  ASSERT_EQ(e.states.cols(), 4);  // j2, j1 positions then velocities
+  ASSERT_EQ(e.actions.cols(), 6);
+  // About 20 Hz while both streams run (~1 s), nothing while the action is stale.
+  EXPECT_GE(e.steps(), 14) << seconds << " s";
+  EXPECT_LE(e.steps(), 26) << seconds << " s";
+  EXPECT_GE(end.response.dropped, 6u) << "ticks with a stale action must be counted";
+  for (long t = 0; t < e.steps(); ++t) {
+    const double kk = e.states(t, 1);  // j1 position
+    EXPECT_TRUE(stateValues.count(kk)) << kk;
+    EXPECT_EQ(e.states(t, 0), -kk) << "joint order follows the config (j2, j1)";
+    EXPECT_EQ(e.states(t, 2), -0.5 * kk);
+    EXPECT_EQ(e.states(t, 3), 0.5 * kk);
+    EXPECT_TRUE(actionValues.count(e.actions(t, 0))) << e.actions(t, 0);
+    EXPECT_EQ(e.actions(t, 5), -e.actions(t, 0));
+    if (t > 0) {
+      EXPECT_GE(e.states(t, 1), e.states(t - 1, 1)) << "latest-before, in time order";
+    }
+  }
+  spinUntil([&] { return republished >= e.steps(); }, 2.0);
+  EXPECT_GE(republished, e.steps()) << "the paired stream is republished for the scoring node";
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_recorder_paired");
+  return RUN_ALL_TESTS();
+}

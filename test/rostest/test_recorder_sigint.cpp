@@ -1,0 +1,76 @@
+// rostest client: SIGINT to the recorder in the middle of an episode leaves a readable, indexed
+// bag with everything recorded so far, within 2 s.
+#include <gtest/gtest.h>
+#include <ros/network.h>
+#include <ros/ros.h>
+#include <signal.h>
+#include <xmlrpcpp/XmlRpc.h>
+
+#include <boost/filesystem.hpp>
+
+#include "recorder_test_util.h"
+#include "synil/StartEpisode.h"
+#include "synil/bag_io.h"
+
+using synil_test::sample;
+using synil_test::spinUntil;
+
+namespace {
+
+int pidOfNode(const std::string& node) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  args[1] = node;
+  if (!ros::master::execute("lookupNode", args, result, payload, true)) return -1;
+  std::string host;
+  uint32_t port = 0;
+  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return -1;
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue a, r;
+  a[0] = ros::this_node::getName();
+  if (!client.execute("getPid", a, r)) return -1;
+  return static_cast<int>(r[2]);
+}
+
+}  // namespace
+
+TEST(RecorderSigint, ClosesAReadableBagWithin2Seconds) {
+  ros::NodeHandle nh;
+  auto start = nh.serviceClient<synil::StartEpisode>("recorder/start_episode");
+  ros::Publisher pub = nh.advertise<synil::StateAction>("arm/state_action", 1000);
+  ASSERT_TRUE(start.waitForExistence(ros::Duration(20.0)));
+  ASSERT_TRUE(spinUntil([&] { return pub.getNumSubscribers() > 0; }, 10.0));
+  synil::StartEpisode srv;
+  srv.request.operator_id = "better_operator_1";
+  srv.request.seed = 2;
+  ASSERT_TRUE(start.call(srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  const std::string active = srv.response.bag_path;
+  const std::string final = active.substr(0, active.size() - std::string(".active").size());
+  const int n = 120;
+  for (int t = 0; t < n; ++t) pub.publish(sample(3, t));
+  ros::WallDuration(0.5).sleep();  // let them arrive: we test closing, not delivery
+
+  const int pid = pidOfNode("/recorder");
+  ASSERT_GT(pid, 0) << "could not find the recorder's pid";
+  const ros::WallTime sent = ros::WallTime::now();
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  while (!boost::filesystem::exists(final) && (ros::WallTime::now() - sent).toSec() < 5.0)
+    ros::WallDuration(0.01).sleep();
+  const double took = (ros::WallTime::now() - sent).toSec();
+  ASSERT_TRUE(boost::filesystem::exists(final)) << final;
+  EXPECT_LT(took, 2.0) << "the bag was closed " << took << " s after SIGINT";
+  EXPECT_FALSE(boost::filesystem::exists(active));
+  synil::BagReadReport report;
+  const synil::Episode e = synil::readSynilBag(final, &report);
+  EXPECT_EQ(e.steps(), n);
+  EXPECT_TRUE(report.hasMetadata);
+  EXPECT_FALSE(e.info.success);
+  EXPECT_NE(e.info.task.find("interrupted"), std::string::npos) << e.info.task;
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_recorder_sigint");
+  return RUN_ALL_TESTS();
+}
