@@ -15,6 +15,7 @@ find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Torch REQUIRED)  # Debian libtorch-dev
 
 add_message_files(FILES
   StateAction.msg SynergyScore.msg Transition.msg ArmCommand.msg ArmObservation.msg
@@ -25,7 +26,7 @@ generate_messages(DEPENDENCIES std_msgs sensor_msgs geometry_msgs visualization_
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES synil_synergy synil_data synil_sim
+  LIBRARIES synil_synergy synil_data synil_sim synil_learning
   CATKIN_DEPENDS roscpp rospy rosbag std_msgs sensor_msgs geometry_msgs visualization_msgs
                  diagnostic_msgs diagnostic_updater message_runtime roslib rosgraph_msgs topic_tools
   DEPENDS EIGEN3)
@@ -70,6 +71,14 @@ add_library(synil_sim
   src/sim/command_check.cpp src/sim/arm_dataset.cpp)
 target_link_libraries(synil_sim PRIVATE mujoco::mujoco yaml-cpp)
 
+# learning: LibTorch (SPEC §5–6). Torch stays out of public headers: only these TUs pay for it.
+add_library(synil_learning
+  src/learning/learning_config.cpp src/learning/progress.cpp src/learning/torch_util.cpp
+  src/learning/reward_model.cpp src/learning/ssrr_trainer.cpp src/learning/transitions.cpp
+  src/learning/policy.cpp src/learning/iql.cpp)
+target_include_directories(synil_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+target_link_libraries(synil_learning PUBLIC synil_data yaml-cpp PRIVATE ${TORCH_LIBRARIES})
+
 # ---- ROS nodes (thin shells) ------------------------------------------------------------
 add_executable(arm_bridge src/nodes/arm_bridge_node.cpp)
 target_link_libraries(arm_bridge synil_sim ${catkin_LIBRARIES})
@@ -80,9 +89,12 @@ add_executable(recorder src/nodes/recorder_node.cpp src/nodes/episode_recorder.c
 target_link_libraries(recorder synil_data ${catkin_LIBRARIES})
 add_executable(scoring src/nodes/scoring_node.cpp)
 target_link_libraries(scoring synil_data ${catkin_LIBRARIES})
+add_executable(synil_bench_recorder src/tools/synil_bench_recorder.cpp)
+target_link_libraries(synil_bench_recorder synil_data ${catkin_LIBRARIES})
 add_executable(synil_bench_scoring_latency src/tools/synil_bench_scoring_latency.cpp)
 target_link_libraries(synil_bench_scoring_latency ${catkin_LIBRARIES})
-foreach(node arm_bridge demonstrator recorder scoring synil_bench_scoring_latency)
+foreach(node arm_bridge demonstrator recorder scoring synil_bench_scoring_latency
+    synil_bench_recorder)
   add_dependencies(${node} ${PROJECT_NAME}_generate_messages_cpp)
 endforeach()
 
@@ -92,6 +104,11 @@ target_link_libraries(synil_score synil_data)
 
 add_executable(synil_bench_synergy src/tools/synil_bench_synergy.cpp)
 target_link_libraries(synil_bench_synergy synil_data)
+
+foreach(tool synil_train_reward synil_train_policy synil_bench_iql)
+  add_executable(${tool} src/tools/${tool}.cpp)
+  target_link_libraries(${tool} synil_learning)
+endforeach()
 
 add_executable(synil_convert src/tools/synil_convert.cpp)
 target_link_libraries(synil_convert synil_data)
@@ -104,7 +121,8 @@ add_executable(synil_bench_sim src/tools/synil_bench_sim.cpp)
 target_link_libraries(synil_bench_sim synil_sim)
 target_compile_definitions(synil_bench_sim PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-install(TARGETS synil_synergy synil_data synil_sim synil_score synil_convert synil_collect
+install(TARGETS synil_synergy synil_data synil_sim synil_learning synil_score synil_convert
+  synil_collect synil_train_reward synil_train_policy synil_bench_iql
   synil_bench_synergy
   synil_bench_sim
   arm_bridge demonstrator
@@ -141,6 +159,10 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_hdf5_io synil_data)
   synil_add_unit_test(test_synil_convert_cli synil_data)
   add_dependencies(test_synil_convert_cli synil_convert)
+  foreach(t test_reward_model test_iql)
+    synil_add_unit_test(${t} synil_learning ${TORCH_LIBRARIES})
+    target_include_directories(${t} SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+  endforeach()
   synil_add_unit_test(test_arm_task synil_sim)
   synil_add_unit_test(test_demonstrator synil_sim)
   synil_add_unit_test(test_command_check synil_sim)
@@ -161,6 +183,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scoring_node synil_data ${catkin_LIBRARIES})
   target_compile_definitions(test_scoring_node PRIVATE ${SYNIL_TEST_DEFINITIONS})
   add_dependencies(test_scoring_node scoring synil_score ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest_gtest(test_scoring_bag_play test/rostest/scoring_bag_play.test
+    test/rostest/test_scoring_bag_play.cpp)
+  target_link_libraries(test_scoring_bag_play synil_data ${catkin_LIBRARIES})
+  target_compile_definitions(test_scoring_bag_play PRIVATE ${SYNIL_TEST_DEFINITIONS})
+  add_dependencies(test_scoring_bag_play scoring synil_score ${PROJECT_NAME}_generate_messages_cpp)
   foreach(case recorder recorder_sigint recorder_paired)
     add_rostest_gtest(test_${case} test/rostest/${case}.test test/rostest/test_${case}.cpp)
     target_link_libraries(test_${case} synil_data ${catkin_LIBRARIES})

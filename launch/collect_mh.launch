@@ -8,6 +8,12 @@
   <arg name="operator" default="all"/>
   <arg name="first_seed" default="0"/>
   <arg name="use_recorder" default="auto"/>
+  <!-- record:=true also starts the recorder (record.launch), bags in `dir` -->
+  <arg name="record" default="false"/>
+  <arg name="dir" default="$(env HOME)/synil_demos"/>
+  <include if="$(arg record)" file="$(find synil)/launch/record.launch">
+    <arg name="dir" value="$(arg dir)"/>
+  </include>
   <include file="$(find synil)/launch/sim.launch">
     <arg name="mode" value="lockstep"/>
   </include>

@@ -29,7 +29,7 @@ double Progress::elapsedSeconds() const {
 bool Progress::due() const {
   return enabled_ &&
          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >=
-             1.0 / kRefreshPerSecond;
+             (terminal_ ? kTerminalRefreshSeconds : kLogRefreshSeconds);
 }
 
 std::string formatDuration(double seconds) {

@@ -133,7 +133,7 @@ SsrrResult trainSsrr(RewardModel& model, const Dataset& dataset,
     if (progress.due() || epoch + 1 == config.epochs) {
       char detail[128];
       const double elapsed = progress.elapsedSeconds();
-      std::snprintf(detail, sizeof detail, "loss %.5f  %.0f windows/s", result.lossHistory.back(),
+      std::snprintf(detail, sizeof detail, "loss %.4g  %.0f windows/s", result.lossHistory.back(),
                     elapsed > 0 ? (epoch + 1.0) * n / elapsed : 0.0);
       if (epoch + 1 == config.epochs)
         progress.finish(detail);

@@ -233,4 +233,22 @@ TEST_F(IqlTest, ParallelUpdatesGiveTheSerialWeights) {
   EXPECT_TRUE(run(false) == run(true)) << "Q update beside V/actor changed the result";
 }
 
+TEST_F(IqlTest, EvaluationCallbackAndCheckpoints) {
+  const synil::Dataset d = twoModeDataset(200, 8);
+  synil::IqlConfig config = smallConfig(30);
+  config.evalEvery = 10;
+  config.checkpointEvery = 15;
+  synil::IqlLearner learner(transitionsOf(d), synil::computeStats(d), config, infoFor("iql", d), 2);
+  std::vector<long> evaluated;
+  const std::string checkpoint = tempPath("checkpoint.pt");
+  std::remove(checkpoint.c_str());
+  learner.train({false, checkpoint, [&](long step, synil::Policy& policy) {
+                   evaluated.push_back(step);
+                   EXPECT_EQ(policy.info().stepsTrained, step);
+                   return std::string("ok");
+                 }});
+  EXPECT_EQ(evaluated, (std::vector<long>{10, 20, 30}));
+  EXPECT_EQ(synil::Policy::load(checkpoint).info().stepsTrained, 30);  // written at 15 and 30
+}
+
 }  // namespace

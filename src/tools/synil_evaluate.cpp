@@ -1,0 +1,104 @@
+// synil_evaluate: in-process rollouts of a trained policy on the built-in arm task; success rate,
+// mean length and wall time per seed group and overall, as JSON and Markdown.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "synil/errors.h"
+#include "synil/policy_rollout.h"
+
+namespace {
+
+const char* kUsage = R"(usage: synil_evaluate --policy policy.pt [--episodes 50] [--seeds 0,1,2]
+                      [--horizon 500] [--json FILE] [--markdown FILE] [--model FILE.xml]
+
+Runs the policy's mean action on the arm task from fresh scenes: for each seed group g,
+`episodes` rollouts with task seeds 1000000 + 10000 g + k (never the demonstration seeds),
+each ending at success or after `horizon` steps. Prints a table; --json / --markdown also
+write it to files.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string policyPath, jsonPath, markdownPath;
+  std::string model = std::string(SYNIL_SOURCE_DIR) + "/config/mujoco/arm_can.xml";
+  int episodes = 50, horizon = synil::kHorizon;
+  std::vector<uint32_t> seeds{0, 1, 2};
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string flag = argv[i];
+      if (flag == "-h" || flag == "--help") {
+        std::fputs(kUsage, stdout);
+        return 0;
+      }
+      if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
+      const std::string v = argv[++i];
+      if (flag == "--policy") policyPath = v;
+      else if (flag == "--episodes") episodes = std::stoi(v);
+      else if (flag == "--horizon") horizon = std::stoi(v);
+      else if (flag == "--json") jsonPath = v;
+      else if (flag == "--markdown") markdownPath = v;
+      else if (flag == "--model") model = v;
+      else if (flag == "--seeds") {
+        seeds.clear();
+        std::stringstream list(v);
+        for (std::string s; std::getline(list, s, ',');) seeds.push_back(std::stoul(s));
+      } else
+        throw synil::InputError("unknown option '" + flag + "' (see --help)");
+    }
+    if (policyPath.empty()) throw synil::InputError("--policy is required (see --help)");
+    if (episodes < 1 || horizon < 1 || seeds.empty())
+      throw synil::InputError("--episodes and --horizon must be >= 1, --seeds non-empty");
+    synil::Policy policy = synil::Policy::load(policyPath);
+    synil::ArmTask task(model);
+    std::vector<synil::EvaluationGroup> groups;
+    for (uint32_t g : seeds) {
+      groups.push_back(synil::evaluatePolicy(task, policy, g, episodes, horizon));
+      std::fprintf(stderr, "seed %u: success %.1f%%, mean length %.1f, %.1f s\n", g,
+                   100.0 * groups.back().successRate, groups.back().meanLength,
+                   groups.back().wallSeconds);
+    }
+    double mean = 0, sq = 0, length = 0, wall = 0;
+    for (const auto& g : groups) mean += g.successRate, length += g.meanLength, wall += g.wallSeconds;
+    mean /= groups.size();
+    length /= groups.size();
+    for (const auto& g : groups) sq += (g.successRate - mean) * (g.successRate - mean);
+    const double stdev = std::sqrt(sq / groups.size());
+
+    std::ostringstream md;
+    md << "| seed | rollouts | success % | mean length | wall s |\n|---|---|---|---|---|\n";
+    char row[160];
+    for (const auto& g : groups) {
+      std::snprintf(row, sizeof(row), "| %u | %d | %.1f | %.1f | %.1f |\n", g.group, episodes,
+                    100 * g.successRate, g.meanLength, g.wallSeconds);
+      md << row;
+    }
+    std::snprintf(row, sizeof(row), "| all | %zu | %.1f ± %.1f | %.1f | %.1f |\n",
+                  episodes * groups.size(), 100 * mean, 100 * stdev, length, wall);
+    md << row;
+    std::ostringstream json;
+    json << "{\"policy\": \"" << policyPath << "\", \"algo\": \"" << policy.info().algo
+         << "\", \"reward\": \"" << policy.info().rewardSource << "\", \"episodes\": " << episodes
+         << ", \"horizon\": " << horizon << ", \"success_mean\": " << mean
+         << ", \"success_std\": " << stdev << ", \"mean_length\": " << length
+         << ", \"wall_seconds\": " << wall << ", \"seeds\": [";
+    for (size_t i = 0; i < groups.size(); ++i)
+      json << (i ? ", " : "") << "{\"seed\": " << groups[i].group
+           << ", \"success_rate\": " << groups[i].successRate
+           << ", \"mean_length\": " << groups[i].meanLength
+           << ", \"wall_seconds\": " << groups[i].wallSeconds << "}";
+    json << "]}\n";
+    std::fputs(md.str().c_str(), stdout);
+    if (!jsonPath.empty()) std::ofstream(jsonPath) << json.str();
+    if (!markdownPath.empty()) std::ofstream(markdownPath) << md.str();
+    return 0;
+  } catch (const synil::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return 1;
+  }
+}
