@@ -26,7 +26,7 @@ generate_messages(DEPENDENCIES std_msgs sensor_msgs geometry_msgs visualization_
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES synil_synergy synil_data synil_sim synil_learning
+  LIBRARIES synil_synergy synil_data synil_sim synil_learning synil_evaluation
   CATKIN_DEPENDS roscpp rospy rosbag std_msgs sensor_msgs geometry_msgs visualization_msgs
                  diagnostic_msgs diagnostic_updater message_runtime roslib rosgraph_msgs topic_tools
   DEPENDS EIGEN3)
@@ -79,6 +79,10 @@ add_library(synil_learning
 target_include_directories(synil_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_learning PUBLIC synil_data yaml-cpp PRIVATE ${TORCH_LIBRARIES})
 
+# evaluation: rollouts of a trained policy on the arm task (sim + policy).
+add_library(synil_evaluation src/eval/policy_rollout.cpp)
+target_link_libraries(synil_evaluation synil_sim synil_learning)
+
 # ---- ROS nodes (thin shells) ------------------------------------------------------------
 add_executable(arm_bridge src/nodes/arm_bridge_node.cpp)
 target_link_libraries(arm_bridge synil_sim ${catkin_LIBRARIES})
@@ -87,13 +91,15 @@ target_link_libraries(demonstrator synil_sim ${catkin_LIBRARIES})
 add_executable(recorder src/nodes/recorder_node.cpp src/nodes/episode_recorder.cpp
   src/nodes/paired_source.cpp)
 target_link_libraries(recorder synil_data ${catkin_LIBRARIES})
+add_executable(policy src/nodes/policy_node.cpp)
+target_link_libraries(policy synil_learning ${catkin_LIBRARIES})
 add_executable(scoring src/nodes/scoring_node.cpp)
 target_link_libraries(scoring synil_data ${catkin_LIBRARIES})
 add_executable(synil_bench_recorder src/tools/synil_bench_recorder.cpp)
 target_link_libraries(synil_bench_recorder synil_data ${catkin_LIBRARIES})
 add_executable(synil_bench_scoring_latency src/tools/synil_bench_scoring_latency.cpp)
 target_link_libraries(synil_bench_scoring_latency ${catkin_LIBRARIES})
-foreach(node arm_bridge demonstrator recorder scoring synil_bench_scoring_latency
+foreach(node arm_bridge demonstrator recorder policy scoring synil_bench_scoring_latency
     synil_bench_recorder)
   add_dependencies(${node} ${PROJECT_NAME}_generate_messages_cpp)
 endforeach()
@@ -109,6 +115,10 @@ foreach(tool synil_train_reward synil_train_policy synil_bench_iql)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} synil_learning)
 endforeach()
+
+add_executable(synil_evaluate src/tools/synil_evaluate.cpp)
+target_link_libraries(synil_evaluate synil_evaluation)
+target_compile_definitions(synil_evaluate PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(synil_convert src/tools/synil_convert.cpp)
 target_link_libraries(synil_convert synil_data)
@@ -193,6 +203,26 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${case} synil_data ${catkin_LIBRARIES})
     add_dependencies(test_${case} recorder ${PROJECT_NAME}_generate_messages_cpp)
   endforeach()
+  # A tiny BC policy made at build time for the policy-node rostest (determinism, not quality).
+  set(SYNIL_TEST_POLICY ${CMAKE_CURRENT_BINARY_DIR}/test_policy.pt)
+  add_custom_command(OUTPUT ${SYNIL_TEST_POLICY}
+    COMMAND ${CMAKE_COMMAND} -E remove_directory ${CMAKE_CURRENT_BINARY_DIR}/test_policy_demos
+    COMMAND $<TARGET_FILE:synil_collect> --output ${CMAKE_CURRENT_BINARY_DIR}/test_policy_demos
+            --operators better_operator_1 --episodes 2 > /dev/null 2>&1
+    COMMAND $<TARGET_FILE:synil_train_policy> --input ${CMAKE_CURRENT_BINARY_DIR}/test_policy_demos
+            --algo bc --config ${CMAKE_CURRENT_SOURCE_DIR}/test/data/tiny_learning.yaml --seed 0
+            --out ${SYNIL_TEST_POLICY} --quiet
+    DEPENDS synil_collect synil_train_policy ${CMAKE_CURRENT_SOURCE_DIR}/test/data/tiny_learning.yaml
+    COMMENT "synil: a tiny test policy")
+  add_custom_target(synil_test_policy ALL DEPENDS ${SYNIL_TEST_POLICY})
+  add_executable(test_policy_node EXCLUDE_FROM_ALL test/rostest/test_policy_node.cpp)
+  target_link_libraries(test_policy_node synil_evaluation ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  target_include_directories(test_policy_node SYSTEM PRIVATE ${GTEST_INCLUDE_DIRS})
+  add_dependencies(tests test_policy_node)
+  add_dependencies(test_policy_node policy arm_bridge synil_test_policy
+    ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest(test/rostest/policy_node.test ARGS policy:=${SYNIL_TEST_POLICY}
+    DEPENDENCIES test_policy_node)
   add_rostest_gtest(test_demonstrator_node test/rostest/demonstrator.test
     test/rostest/test_demonstrator_node.cpp)
   target_link_libraries(test_demonstrator_node ${catkin_LIBRARIES})

@@ -33,8 +33,8 @@ class PolicyNode {
                         ros::TransportHints().tcpNoDelay());
     updater_.setHardwareID("synil_policy");
     updater_.add("policy", this, &PolicyNode::diagnose);
-    timer_ = nh.createSteadyTimer(ros::WallDuration(1.0),
-                                  [this](const ros::SteadyTimerEvent&) { updater_.force_update(); });
+    timer_ = nh.createSteadyTimer(
+        ros::WallDuration(1.0), [this](const ros::SteadyTimerEvent&) { updater_.force_update(); });
     ROS_INFO("policy: %s (%s, reward %s, %d -> %d), horizon %d", path.c_str(),
              policy_.info().algo.c_str(), policy_.info().rewardSource.c_str(), policy_.stateDim(),
              policy_.actionDim(), horizon_);
@@ -105,7 +105,8 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");
   std::string path, problem;
   int horizon = synil::kHorizon, actionDim = synil::kActionDim;
-  if (!pnh.getParam("policy", path)) problem = "~policy is required (a file from synil_train_policy)";
+  if (!pnh.getParam("policy", path))
+    problem = "~policy is required (a file from synil_train_policy)";
   synil::readParam(pnh, "horizon", horizon, &problem);
   synil::readParam(pnh, "action_dim", actionDim, &problem);
   if (problem.empty() && horizon < 1) problem = "~horizon must be >= 1";

@@ -35,12 +35,18 @@ int main(int argc, char** argv) {
       }
       if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
       const std::string v = argv[++i];
-      if (flag == "--policy") policyPath = v;
-      else if (flag == "--episodes") episodes = std::stoi(v);
-      else if (flag == "--horizon") horizon = std::stoi(v);
-      else if (flag == "--json") jsonPath = v;
-      else if (flag == "--markdown") markdownPath = v;
-      else if (flag == "--model") model = v;
+      if (flag == "--policy")
+        policyPath = v;
+      else if (flag == "--episodes")
+        episodes = std::stoi(v);
+      else if (flag == "--horizon")
+        horizon = std::stoi(v);
+      else if (flag == "--json")
+        jsonPath = v;
+      else if (flag == "--markdown")
+        markdownPath = v;
+      else if (flag == "--model")
+        model = v;
       else if (flag == "--seeds") {
         seeds.clear();
         std::stringstream list(v);
@@ -61,7 +67,8 @@ int main(int argc, char** argv) {
                    groups.back().wallSeconds);
     }
     double mean = 0, sq = 0, length = 0, wall = 0;
-    for (const auto& g : groups) mean += g.successRate, length += g.meanLength, wall += g.wallSeconds;
+    for (const auto& g : groups)
+      mean += g.successRate, length += g.meanLength, wall += g.wallSeconds;
     mean /= groups.size();
     length /= groups.size();
     for (const auto& g : groups) sq += (g.successRate - mean) * (g.successRate - mean);
