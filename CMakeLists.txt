@@ -80,7 +80,7 @@ target_include_directories(synil_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_learning PUBLIC synil_data yaml-cpp PRIVATE ${TORCH_LIBRARIES})
 
 # evaluation: rollouts of a trained policy on the arm task (sim + policy).
-add_library(synil_evaluation src/eval/policy_rollout.cpp)
+add_library(synil_evaluation src/eval/policy_rollout.cpp src/eval/correlation.cpp)
 target_link_libraries(synil_evaluation synil_sim synil_learning)
 
 # ---- ROS nodes (thin shells) ------------------------------------------------------------
@@ -120,6 +120,10 @@ add_executable(synil_evaluate src/tools/synil_evaluate.cpp)
 target_link_libraries(synil_evaluate synil_evaluation)
 target_compile_definitions(synil_evaluate PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+add_executable(synil_report src/tools/synil_report.cpp)
+target_link_libraries(synil_report synil_evaluation)
+target_compile_definitions(synil_report PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
 add_executable(synil_convert src/tools/synil_convert.cpp)
 target_link_libraries(synil_convert synil_data)
 
@@ -131,11 +135,10 @@ add_executable(synil_bench_sim src/tools/synil_bench_sim.cpp)
 target_link_libraries(synil_bench_sim synil_sim)
 target_compile_definitions(synil_bench_sim PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-install(TARGETS synil_synergy synil_data synil_sim synil_learning synil_score synil_convert
-  synil_collect synil_train_reward synil_train_policy synil_bench_iql
-  synil_bench_synergy
-  synil_bench_sim
-  arm_bridge demonstrator
+install(TARGETS synil_synergy synil_data synil_sim synil_learning synil_evaluation
+  synil_score synil_convert synil_collect synil_train_reward synil_train_policy synil_evaluate
+  synil_report synil_bench_iql synil_bench_synergy synil_bench_sim synil_bench_scoring_latency
+  synil_bench_recorder arm_bridge demonstrator recorder policy scoring
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -173,6 +176,7 @@ if(CATKIN_ENABLE_TESTING)
     synil_add_unit_test(${t} synil_learning ${TORCH_LIBRARIES})
     target_include_directories(${t} SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
   endforeach()
+  synil_add_unit_test(test_correlation synil_evaluation)
   synil_add_unit_test(test_arm_task synil_sim)
   synil_add_unit_test(test_demonstrator synil_sim)
   synil_add_unit_test(test_command_check synil_sim)

@@ -1,0 +1,14 @@
+// Pearson and Spearman correlation (evaluation of the reward model against ground truth).
+#pragma once
+
+#include <vector>
+
+namespace synil {
+
+// NaN when fewer than 2 values or a side has zero variance.
+double pearson(const std::vector<double>& x, const std::vector<double>& y);
+// Pearson of the ranks; ties get their average rank.
+double spearman(const std::vector<double>& x, const std::vector<double>& y);
+std::vector<double> averageRanks(const std::vector<double>& values);
+
+}  // namespace synil
