@@ -93,20 +93,22 @@ add_executable(recorder src/nodes/recorder_node.cpp src/nodes/episode_recorder.c
 target_link_libraries(recorder synil_data ${catkin_LIBRARIES})
 add_executable(policy src/nodes/policy_node.cpp)
 target_link_libraries(policy synil_learning ${catkin_LIBRARIES})
+add_executable(reward_service src/nodes/reward_service_node.cpp)
+target_link_libraries(reward_service synil_learning ${catkin_LIBRARIES})
 add_executable(scoring src/nodes/scoring_node.cpp)
 target_link_libraries(scoring synil_data ${catkin_LIBRARIES})
 add_executable(synil_bench_recorder src/tools/synil_bench_recorder.cpp)
 target_link_libraries(synil_bench_recorder synil_data ${catkin_LIBRARIES})
 add_executable(synil_bench_scoring_latency src/tools/synil_bench_scoring_latency.cpp)
 target_link_libraries(synil_bench_scoring_latency ${catkin_LIBRARIES})
-foreach(node arm_bridge demonstrator recorder policy scoring synil_bench_scoring_latency
+foreach(node arm_bridge demonstrator recorder policy reward_service scoring synil_bench_scoring_latency
     synil_bench_recorder)
   add_dependencies(${node} ${PROJECT_NAME}_generate_messages_cpp)
 endforeach()
 
 # ---- tools ---------------------------------------------------------------------------------
 add_executable(synil_score src/tools/synil_score.cpp)
-target_link_libraries(synil_score synil_data)
+target_link_libraries(synil_score synil_learning)
 
 add_executable(synil_bench_synergy src/tools/synil_bench_synergy.cpp)
 target_link_libraries(synil_bench_synergy synil_data)
@@ -138,7 +140,7 @@ target_compile_definitions(synil_bench_sim PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CUR
 install(TARGETS synil_synergy synil_data synil_sim synil_learning synil_evaluation
   synil_score synil_convert synil_collect synil_train_reward synil_train_policy synil_evaluate
   synil_report synil_bench_iql synil_bench_synergy synil_bench_sim synil_bench_scoring_latency
-  synil_bench_recorder arm_bridge demonstrator recorder policy scoring
+  synil_bench_recorder arm_bridge demonstrator recorder policy reward_service scoring
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -219,6 +221,22 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDS synil_collect synil_train_policy ${CMAKE_CURRENT_SOURCE_DIR}/test/data/tiny_learning.yaml
     COMMENT "synil: a tiny test policy")
   add_custom_target(synil_test_policy ALL DEPENDS ${SYNIL_TEST_POLICY})
+  set(SYNIL_TEST_REWARD ${CMAKE_CURRENT_BINARY_DIR}/test_reward.pt)
+  add_custom_command(OUTPUT ${SYNIL_TEST_REWARD}
+    COMMAND $<TARGET_FILE:synil_train_reward> --input ${CMAKE_CURRENT_BINARY_DIR}/test_policy_demos
+            --config ${CMAKE_CURRENT_SOURCE_DIR}/test/data/tiny_learning.yaml --seed 0
+            --out ${SYNIL_TEST_REWARD} 2> /dev/null
+    DEPENDS ${SYNIL_TEST_POLICY} synil_train_reward
+    COMMENT "synil: a tiny test reward model")
+  add_custom_target(synil_test_reward ALL DEPENDS ${SYNIL_TEST_REWARD})
+  add_executable(test_reward_service EXCLUDE_FROM_ALL test/rostest/test_reward_service.cpp)
+  target_link_libraries(test_reward_service synil_learning ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  target_include_directories(test_reward_service SYSTEM PRIVATE ${GTEST_INCLUDE_DIRS})
+  add_dependencies(test_reward_service reward_service synil_test_reward
+    ${PROJECT_NAME}_generate_messages_cpp)
+  add_dependencies(tests test_reward_service)
+  add_rostest(test/rostest/reward_service.test ARGS reward_model:=${SYNIL_TEST_REWARD}
+    DEPENDENCIES test_reward_service)
   add_executable(test_policy_node EXCLUDE_FROM_ALL test/rostest/test_policy_node.cpp)
   target_link_libraries(test_policy_node synil_evaluation ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   target_include_directories(test_policy_node SYSTEM PRIVATE ${GTEST_INCLUDE_DIRS})

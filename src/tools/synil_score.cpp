@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -17,6 +18,7 @@
 #include "synil/dataset_io.h"
 #include "synil/errors.h"
 #include "synil/normalizer.h"
+#include "synil/reward_model.h"
 #include "synil/stats_io.h"
 #include "synil/synergy.h"
 
@@ -29,7 +31,7 @@ constexpr int kExitBadInput = 2;
 const char* kUsage =
     R"(usage: synil_score --input FILE.csv|DIR_OF_BAGS|FILE.bag|FILE.hdf5 --output scores.csv
                    [--horizon H] [--stride S] [--eta E]
-                   [--stats-out stats.yaml | --stats-in stats.yaml]
+                   [--stats-out stats.yaml | --stats-in stats.yaml] [--reward-model reward.pt]
                    [--format auto|csv|bags|bag|robomimic|d4rl] [--obs-keys K1,K2,..]
                    [--filter-key KEY] [--topics topics.yaml]
 
@@ -49,6 +51,8 @@ synergy (SPEC section 4): xi = ln(zeta) + eta * ln(mean_std).
   --stride S           steps between window starts (default: H)
   --eta E              weight of ln(mean_std) (default 0.05)
   --stats-out FILE     save the normalisation statistics computed from this input
+  --reward-model FILE  also write r(s, a) of every transition, by a synil_train_reward model,
+                       to OUTPUT.rewards.csv (episode,step,reward)
   --stats-in FILE      normalise with saved statistics instead (live and later data must be
                        normalised like the training data)
   --quiet              no per-episode table
@@ -58,7 +62,7 @@ exit status: 0 ok, 2 bad input, 1 internal error
 )";
 
 struct Options {
-  std::string input, output, statsOut, statsIn;
+  std::string input, output, statsOut, statsIn, rewardModel;
   synil::DatasetLoadOptions load;
   synil::SynergyParams params;
   bool strideGiven = false;
@@ -108,6 +112,8 @@ Options parseOptions(int argc, char** argv) {
       o.statsOut = value;
     else if (flag == "--stats-in")
       o.statsIn = value;
+    else if (flag == "--reward-model")
+      o.rewardModel = value;
     else if (flag == "--format")
       o.load.format = synil::parseDatasetFormat(value);
     else if (flag == "--filter-key")
@@ -118,8 +124,7 @@ Options parseOptions(int argc, char** argv) {
       std::stringstream keys(value);
       for (std::string key; std::getline(keys, key, ',');)
         if (!key.empty()) o.load.obsKeys.push_back(key);
-    }
-    else if (flag == "--horizon")
+    } else if (flag == "--horizon")
       o.params.horizon = parseInteger(flag, value, 2);
     else if (flag == "--stride") {
       o.params.stride = parseInteger(flag, value, 1);
@@ -195,6 +200,26 @@ void printTable(const Options& o, const synil::Dataset& data,
   }
 }
 
+// Per-transition rewards of a reward model, written beside the scores (PATH.partial, renamed).
+void writeTransitionRewards(const Options& o, const synil::Dataset& data) {
+  const synil::RewardModel model = synil::RewardModel::load(o.rewardModel);
+  model.checkCompatible(data, o.input);
+  const std::string path = o.output + ".rewards.csv", partial = path + ".partial";
+  {
+    std::ofstream out(partial);
+    if (!out) throw std::runtime_error(partial + ": cannot open for writing");
+    out.precision(17);
+    out << "episode,step,reward\n";
+    for (const synil::Episode& e : data.episodes) {
+      const Eigen::VectorXd r = model.predictEpisode(e);
+      for (long t = 0; t < r.size(); ++t) out << e.name << "," << t << "," << r[t] << "\n";
+    }
+    if (!out) throw std::runtime_error(partial + ": write failed");
+  }
+  if (std::rename(partial.c_str(), path.c_str()) != 0)
+    throw std::runtime_error(path + ": cannot rename into place");
+}
+
 int run(const Options& o) {
   synil::Dataset data = synil::loadDataset(o.input, o.load);
 
@@ -239,6 +264,7 @@ int run(const Options& o) {
   }
 
   synil::writeWindowScoresCsv(o.output, scores);
+  if (!o.rewardModel.empty()) writeTransitionRewards(o, accepted);
   synil::ScoreMetadata meta{o.input, o.params, stats, static_cast<long>(accepted.episodes.size()),
                             static_cast<long>(rejected.size())};
   synil::saveScoreMetadata(o.output + ".meta.yaml", meta);
