@@ -1,5 +1,7 @@
 #include "synil/reward_model.h"
 
+#include <algorithm>
+
 #include <yaml-cpp/yaml.h>
 
 #include "reward_model_impl.h"
@@ -117,14 +119,23 @@ Eigen::VectorXd RewardModel::predict(const RowMatrix& states, const RowMatrix& a
   if (states.rows() != actions.rows())
     throw InputError("reward model: " + std::to_string(states.rows()) + " states but " +
                      std::to_string(actions.rows()) + " actions");
-  RowMatrix rows(states.rows(), stateDim() + actionDim());
-  rows << states, actions;
+  // In blocks of rows: a block's hidden activations (1024 x 256 floats = 1 MiB) stay in cache;
+  // one 10 000-row pass spills them and measured 4x slower (84 vs 20 ms).
+  constexpr Eigen::Index kRowsPerBlock = 1024;
+  const Eigen::Index n = states.rows();
+  Eigen::VectorXd out(n);
   torch::NoGradGuard noGrad;
-  torch::Tensor r = impl_->net->forward(impl_->normalize(detail::toFloatTensor(rows)))
-                        .reshape({-1})
-                        .to(torch::kFloat64)
-                        .contiguous();
-  return Eigen::Map<const Eigen::VectorXd>(r.data_ptr<double>(), r.size(0));
+  for (Eigen::Index first = 0; first < n; first += kRowsPerBlock) {
+    const Eigen::Index count = std::min(kRowsPerBlock, n - first);
+    RowMatrix rows(count, stateDim() + actionDim());
+    rows << states.middleRows(first, count), actions.middleRows(first, count);
+    torch::Tensor r = impl_->net->forward(impl_->normalize(detail::toFloatTensor(rows)))
+                          .reshape({-1})
+                          .to(torch::kFloat64)
+                          .contiguous();
+    out.segment(first, count) = Eigen::Map<const Eigen::VectorXd>(r.data_ptr<double>(), count);
+  }
+  return out;
 }
 
 Eigen::VectorXd RewardModel::predictEpisode(const Episode& episode) const {
