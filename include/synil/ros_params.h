@@ -22,6 +22,12 @@ bool readParam(const ros::NodeHandle& pnh, const std::string& name, T& value,
       return true;
     }
   }
+  if constexpr (std::is_same_v<T, std::string>) {  // roslaunch turns value="false" into a bool
+    if (raw.getType() == XmlRpc::XmlRpcValue::TypeBoolean) {
+      value = static_cast<bool>(raw) ? "true" : "false";
+      return true;
+    }
+  }
   if (problem && problem->empty())
     *problem = "~" + name + " has the wrong type (got " + raw.toXml() + ")";
   return false;

@@ -20,6 +20,7 @@
 #include "synil/StateAction.h"
 #include "synil/arm_task.h"
 #include "synil/command_check.h"
+#include "synil/ros_params.h"
 
 namespace {
 
@@ -37,13 +38,18 @@ struct BridgeParams {
 // Reads and checks every parameter once; a nonsense value is fatal with its name.
 bool readParams(ros::NodeHandle& pnh, BridgeParams* p) {
   const std::string defaultModel = ros::package::getPath("synil") + "/config/mujoco/arm_can.xml";
-  pnh.param<std::string>("model_path", p->modelPath, defaultModel);
-  std::string mode, badCommand;
-  pnh.param<std::string>("mode", mode, "lockstep");
-  pnh.param<std::string>("bad_command", badCommand, "reject");
-  pnh.param("command_timeout", p->commandTimeout, 0.5);
-  pnh.param("initial_seed", p->initialSeed, 0);
+  std::string mode = "lockstep", badCommand = "reject", typeProblem;
+  p->modelPath = defaultModel;
+  synil::readParam(pnh, "model_path", p->modelPath, &typeProblem);
+  synil::readParam(pnh, "mode", mode, &typeProblem);
+  synil::readParam(pnh, "bad_command", badCommand, &typeProblem);
+  synil::readParam(pnh, "command_timeout", p->commandTimeout, &typeProblem);
+  synil::readParam(pnh, "initial_seed", p->initialSeed, &typeProblem);
   ros::param::param("/use_sim_time", p->publishClock, false);
+  if (!typeProblem.empty()) {
+    ROS_FATAL("arm_bridge: %s", typeProblem.c_str());
+    return false;
+  }
   if (mode == "lockstep")
     p->mode = Mode::kLockstep;
   else if (mode == "realtime")

@@ -15,6 +15,7 @@
 #include "synil/StartEpisode.h"
 #include "synil/StopEpisode.h"
 #include "synil/demonstrator.h"
+#include "synil/ros_params.h"
 
 namespace {
 
@@ -31,24 +32,26 @@ struct DemonstratorParams {
 };
 
 bool readParams(ros::NodeHandle& pnh, DemonstratorParams* p) {
-  pnh.param<std::string>("operators_file", p->operatorsFile,
-                         ros::package::getPath("synil") + "/config/operators.yaml");
-  std::string which;
-  pnh.param<std::string>("operator", which, "all");
-  pnh.param("episodes", p->episodes, 50);
-  pnh.param("max_attempts_per_operator", p->maxAttemptsPerOperator, 3 * p->episodes);
-  pnh.param("max_steps", p->maxSteps, synil::kHorizon);
-  pnh.param("first_seed", p->firstSeed, 0);
-  pnh.param<std::string>("use_recorder", p->useRecorder, "auto");
-  pnh.param("observation_timeout", p->observationTimeout, 5.0);
+  std::string which = "all", problem;
+  p->operatorsFile = ros::package::getPath("synil") + "/config/operators.yaml";
+  synil::readParam(pnh, "operators_file", p->operatorsFile, &problem);
+  synil::readParam(pnh, "operator", which, &problem);
+  synil::readParam(pnh, "episodes", p->episodes, &problem);
+  p->maxAttemptsPerOperator = 3 * p->episodes;
+  synil::readParam(pnh, "max_attempts_per_operator", p->maxAttemptsPerOperator, &problem);
+  synil::readParam(pnh, "max_steps", p->maxSteps, &problem);
+  synil::readParam(pnh, "first_seed", p->firstSeed, &problem);
+  synil::readParam(pnh, "use_recorder", p->useRecorder, &problem);
+  synil::readParam(pnh, "observation_timeout", p->observationTimeout, &problem);
   if (which == "all") {
     p->operators = synil::operatorNames();
   } else {
     std::stringstream list(which);
     for (std::string name; std::getline(list, name, ',');) p->operators.push_back(name);
   }
-  std::string problem;
-  if (p->episodes < 1)
+  if (!problem.empty()) {
+    // a parameter of the wrong type, already named
+  } else if (p->episodes < 1)
     problem = "~episodes must be >= 1, got " + std::to_string(p->episodes);
   else if (p->maxAttemptsPerOperator < p->episodes)
     problem = "~max_attempts_per_operator (" + std::to_string(p->maxAttemptsPerOperator) +

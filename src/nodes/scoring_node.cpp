@@ -16,6 +16,7 @@
 #include "synil/StateAction.h"
 #include "synil/SynergyScore.h"
 #include "synil/errors.h"
+#include "synil/ros_params.h"
 #include "synil/running_stats.h"
 #include "synil/stats_io.h"
 #include "synil/streaming_scorer.h"
@@ -36,15 +37,15 @@ bool readParams(ros::NodeHandle& pnh, ScoringParams* p) {
   std::string problem;
   if (!pnh.getParam("stats", p->statsPath))
     problem = "~stats is required: a statistics file from `synil_score --stats-out`, or 'online'";
-  pnh.param("horizon", p->synergy.horizon, 20);
-  pnh.param("stride", p->synergy.stride, 1);
-  pnh.param("eta", p->synergy.eta, synil::kPaperEta);
-  pnh.param("eef_indices", p->eefIndices, p->eefIndices);
-  pnh.param("score_min", p->scoreMin, p->scoreMin);
-  pnh.param("score_max", p->scoreMax, p->scoreMax);
-  pnh.param("trail_length", p->trailLength, p->trailLength);
-  pnh.param("marker_rate", p->markerRate, p->markerRate);
-  pnh.param<std::string>("frame_id", p->frameId, p->frameId);
+  synil::readParam(pnh, "horizon", p->synergy.horizon, &problem);
+  synil::readParam(pnh, "stride", p->synergy.stride, &problem);
+  synil::readParam(pnh, "eta", p->synergy.eta, &problem);
+  synil::readParam(pnh, "eef_indices", p->eefIndices, &problem);
+  synil::readParam(pnh, "score_min", p->scoreMin, &problem);
+  synil::readParam(pnh, "score_max", p->scoreMax, &problem);
+  synil::readParam(pnh, "trail_length", p->trailLength, &problem);
+  synil::readParam(pnh, "marker_rate", p->markerRate, &problem);
+  synil::readParam(pnh, "frame_id", p->frameId, &problem);
   if (!problem.empty()) {
   } else if (p->synergy.horizon < 2) {
     problem = "~horizon must be >= 2, got " + std::to_string(p->synergy.horizon);

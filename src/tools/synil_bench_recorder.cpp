@@ -2,9 +2,7 @@
 // ~rates (Hz) it records one episode of ~seconds of 30-dim StateAction (23 state + 7 action),
 // then compares messages sent, messages in the bag, and the drops the recorder reported
 // (StopEpisode.dropped); it also reads the recorder's CPU time from /proc.
-#include <ros/network.h>
 #include <ros/ros.h>
-#include <xmlrpcpp/XmlRpc.h>
 
 #include <cmath>
 #include <fstream>
@@ -13,23 +11,9 @@
 #include "synil/StartEpisode.h"
 #include "synil/StopEpisode.h"
 #include "synil/bag_io.h"
+#include "synil/ros_node_pid.h"
 
 namespace {
-
-int pidOfNode(const std::string& node) {
-  XmlRpc::XmlRpcValue args, result, payload;
-  args[0] = ros::this_node::getName();
-  args[1] = node;
-  if (!ros::master::execute("lookupNode", args, result, payload, true)) return -1;
-  std::string host;
-  uint32_t port = 0;
-  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return -1;
-  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
-  XmlRpc::XmlRpcValue a, r;
-  a[0] = ros::this_node::getName();
-  if (!client.execute("getPid", a, r)) return -1;
-  return static_cast<int>(r[2]);
-}
 
 double cpuSeconds(int pid) {  // utime + stime of a process
   std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
@@ -62,7 +46,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   while (ros::ok() && pub.getNumSubscribers() == 0) ros::WallDuration(0.01).sleep();
-  const int pid = pidOfNode("/recorder");
+  const int pid = synil::pidOfNode("/recorder");
   std::printf("%10s %9s %10s %10s %10s %9s %12s\n", "rate_hz", "seconds", "sent", "in_bag",
               "dropped", "counted", "recorder_cpu");
   synil::StateAction msg;

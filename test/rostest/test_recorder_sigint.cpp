@@ -1,38 +1,18 @@
 // rostest client: SIGINT to the recorder in the middle of an episode leaves a readable, indexed
 // bag with everything recorded so far, within 2 s.
 #include <gtest/gtest.h>
-#include <ros/network.h>
 #include <ros/ros.h>
 #include <signal.h>
-#include <xmlrpcpp/XmlRpc.h>
 
 #include <boost/filesystem.hpp>
 
 #include "recorder_test_util.h"
 #include "synil/StartEpisode.h"
 #include "synil/bag_io.h"
+#include "synil/ros_node_pid.h"
 
 using synil_test::sample;
 using synil_test::spinUntil;
-
-namespace {
-
-int pidOfNode(const std::string& node) {
-  XmlRpc::XmlRpcValue args, result, payload;
-  args[0] = ros::this_node::getName();
-  args[1] = node;
-  if (!ros::master::execute("lookupNode", args, result, payload, true)) return -1;
-  std::string host;
-  uint32_t port = 0;
-  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return -1;
-  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
-  XmlRpc::XmlRpcValue a, r;
-  a[0] = ros::this_node::getName();
-  if (!client.execute("getPid", a, r)) return -1;
-  return static_cast<int>(r[2]);
-}
-
-}  // namespace
 
 TEST(RecorderSigint, ClosesAReadableBagWithin2Seconds) {
   ros::NodeHandle nh;
@@ -51,7 +31,7 @@ TEST(RecorderSigint, ClosesAReadableBagWithin2Seconds) {
   for (int t = 0; t < n; ++t) pub.publish(sample(3, t));
   ros::WallDuration(0.5).sleep();  // let them arrive: we test closing, not delivery
 
-  const int pid = pidOfNode("/recorder");
+  const int pid = synil::pidOfNode("/recorder");
   ASSERT_GT(pid, 0) << "could not find the recorder's pid";
   const ros::WallTime sent = ros::WallTime::now();
   ASSERT_EQ(kill(pid, SIGINT), 0);
