@@ -113,10 +113,14 @@ target_link_libraries(synil_score synil_learning)
 add_executable(synil_bench_synergy src/tools/synil_bench_synergy.cpp)
 target_link_libraries(synil_bench_synergy synil_data)
 
-foreach(tool synil_train_reward synil_train_policy synil_bench_iql)
+foreach(tool synil_train_reward synil_bench_iql)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} synil_learning)
 endforeach()
+add_executable(synil_train_policy src/tools/synil_train_policy.cpp)
+target_link_libraries(synil_train_policy synil_evaluation)
+target_compile_definitions(synil_train_policy PRIVATE
+  SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(synil_evaluate src/tools/synil_evaluate.cpp)
 target_link_libraries(synil_evaluate synil_evaluation)
@@ -133,12 +137,19 @@ add_executable(synil_collect src/tools/synil_collect.cpp)
 target_link_libraries(synil_collect synil_sim synil_data)
 target_compile_definitions(synil_collect PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+add_library(synil_pipeline_core src/pipeline/pipeline_profile.cpp src/pipeline/pipeline_plan.cpp
+  src/pipeline/task_scheduler.cpp src/pipeline/results_table.cpp)
+target_link_libraries(synil_pipeline_core synil_learning yaml-cpp)
+add_executable(synil_pipeline src/tools/synil_pipeline.cpp)
+target_link_libraries(synil_pipeline synil_pipeline_core)
+target_compile_definitions(synil_pipeline PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
 add_executable(synil_bench_sim src/tools/synil_bench_sim.cpp)
 target_link_libraries(synil_bench_sim synil_sim)
 target_compile_definitions(synil_bench_sim PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 install(TARGETS synil_synergy synil_data synil_sim synil_learning synil_evaluation
-  synil_score synil_convert synil_collect synil_train_reward synil_train_policy synil_evaluate
+  synil_pipeline_core synil_pipeline synil_score synil_convert synil_collect synil_train_reward synil_train_policy synil_evaluate
   synil_report synil_bench_iql synil_bench_synergy synil_bench_sim synil_bench_scoring_latency
   synil_bench_recorder arm_bridge demonstrator recorder policy reward_service scoring
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

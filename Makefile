@@ -13,7 +13,8 @@ RUN := source $(DEVEL)/setup.bash &&
 all: build
 
 help:
-	@echo "make demo   - set up, build and run the main job on the built-in example"
+	@echo "make demo   - set up, build and run the whole pipeline (BC / SynIL / IQL-sparse table)"
+	@echo "              on the built-in arm task; ARGS=\"--profile paper\" for the paper's settings"
 	@echo "make test   - build and run every gtest and rostest; last line 'N passed, N failed'"
 	@echo "make build  - install missing Debian packages and build the catkin workspace"
 	@echo "make bench  - benchmarks (synergy scorer vs NumPy; sim speed and 300-demo generation)"
@@ -29,7 +30,7 @@ test: deps
 	@scripts/run_tests.sh
 
 demo: build
-	@scripts/demo.sh
+	@scripts/demo.sh $(ARGS)
 
 bench: build
 	@$(RUN) /usr/bin/python3 scripts/bench_synergy.py --bench-bin $(BIN)/synil_bench_synergy

@@ -29,4 +29,12 @@ policy:
   eval_every: 5000
   checkpoint_every: 50000
   threads: 1         # torch intra-op threads (and OpenBLAS's); 1 is fastest on 2 shared cores
-  parallel_updates: true   # Q update on a 2nd thread beside V + actor: same result, ~1.5x faster
+  parallel_updates: false  # true: Q update on a 2nd thread (same result); the pipeline runs 2 stages instead
+
+pipeline:
+  demos_per_operator: 50   # Robomimic MH: 300 demos, 6 operators
+  collect: recorder
+  seeds: [0, 1, 2]         # the paper: 3 seeds x 50 rollouts
+  eval_episodes: 50
+  curve_episodes: 50       # every eval_every steps, as the paper's learning curves
+  jobs: 2

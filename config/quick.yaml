@@ -1,10 +1,11 @@
-# A quick CPU profile: the whole SynIL pipeline (SSRR + IQL or BC) on this 2-core machine in a
-# few minutes. What it scales down from config/paper_robomimic.yaml, and nothing else:
+# The quick profile (`make demo`): the whole pipeline -- 300 demos, 3 methods x 3 seeds, 50
+# rollouts each -- in about 12 minutes on a 2-core machine. What it scales down from
+# config/paper_robomimic.yaml, and nothing else:
 #   reward.hidden  1024 -> 256      (16x fewer multiply-adds per transition)
-#   reward.epochs 10000 -> 300
-#   policy.steps    1e6 -> 25000    (IQL converges far less; fine for smoke runs and trends)
-#   policy.eval_every / checkpoint_every scaled with the steps.
-# The synergy windows and every IQL hyperparameter are the paper's.
+#   reward.epochs 10000 -> 300      (33x fewer passes)
+#   policy.steps    1e6 -> 10000    (100x fewer; IQL converges far less, see README)
+#   policy.eval_every 5000 -> 2000, learning-curve points of 10 rollouts (the paper: 50)
+# The synergy windows, the dataset size and every IQL hyperparameter are the paper's.
 synergy:
   horizon: 20
   stride: 20
@@ -19,7 +20,7 @@ reward:
   threads: 1
 
 policy:
-  steps: 25000
+  steps: 10000
   batch: 256
   hidden: 256
   lr: 3.0e-4
@@ -30,7 +31,17 @@ policy:
   polyak: 0.005
   log_std_min: -5.0
   log_std_max: 2.0
-  eval_every: 5000
-  checkpoint_every: 5000
+  eval_every: 2000
+  checkpoint_every: 0
   threads: 1         # torch intra-op threads (and OpenBLAS's); 1 is fastest on 2 shared cores
-  parallel_updates: true   # Q update on a 2nd thread beside V + actor: same result, ~1.5x faster
+  # Q update on a 2nd thread beside V + actor: the same result, ~1.5x faster when a run has
+  # the machine alone; the pipeline runs two stages side by side instead.
+  parallel_updates: false
+
+pipeline:
+  demos_per_operator: 50   # 6 operators x 50 kept demos = 300, as Robomimic MH
+  collect: recorder        # recorder: collect_mh.launch with the recorder node | in_process
+  seeds: [0, 1, 2]
+  eval_episodes: 50        # rollouts per seed, as the paper
+  curve_episodes: 10       # rollouts per learning-curve point
+  jobs: 2                  # stages side by side: one per core

@@ -1,17 +1,11 @@
 #!/usr/bin/env bash
-# make demo: scores the built-in example dataset (six operators of three skill levels) and prints
-# the per-episode table and a per-tier summary. The full BC / SynIL / IQL pipeline on the
-# simulated arm replaces this when it lands.
-set -euo pipefail
+# make demo: the whole SynIL pipeline on the built-in arm task with the quick profile (about
+# 12 minutes on 2 cores): 300 demos through the recorder -> synergy scores -> SSRR reward ->
+# BC / SynIL / IQL-sparse x 3 seeds -> 50 rollouts each -> results/quick/table.md and plots.
+# Extra arguments go to synil_pipeline (e.g. `make demo ARGS="--profile paper"`).
+set -eo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-out="$root/results/demo"
-mkdir -p "$out"
-bin="$root/build/ws/devel/lib/synil"
-/usr/bin/python3 "$root/scripts/make_example_dataset.py" --output "$out/example.csv"
-"$bin/synil_score" --input "$out/example.csv" --horizon 20 --stride 20 --eta 0.05 \
-  --output "$out/scores.csv" --stats-out "$out/stats.yaml"
-echo
-echo "per tier (the tier is read from the episode name, for evaluation only):"
-/usr/bin/python3 "$root/scripts/tier_summary.py" "$out/scores.csv"
-echo
-echo "artefacts: $out/{example.csv,scores.csv,scores.csv.meta.yaml,stats.yaml}"
+# shellcheck disable=SC1091
+source "$root/build/ws/devel/setup.bash"
+set -u
+exec "$root/build/ws/devel/lib/synil/synil_pipeline" "$@"

@@ -3,7 +3,9 @@
 // Exit codes: 0 ok; 2 bad input (the message names file and field/episode/step); 1 internal
 // error. Progress (step, V/Q/actor losses, steps/s, ETA) on stderr; the summary on stdout.
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include "synil/dataset_io.h"
@@ -11,6 +13,7 @@
 #include "synil/iql.h"
 #include "synil/learning_config.h"
 #include "synil/normalizer.h"
+#include "synil/policy_rollout.h"
 #include "synil/stats_io.h"
 #include "synil/transitions.h"
 
@@ -19,11 +22,14 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitInternal = 1;
 constexpr int kExitBadInput = 2;
+// Learning-curve rollouts use their own scenes, disjoint from synil_evaluate's groups 0, 1, 2.
+constexpr uint32_t kCurveEvaluationGroup = 900;
 
 const char* kUsage =
     R"(usage: synil_train_policy --input PATH --algo iql|bc --reward SOURCE --config FILE
                           --seed N --out policy.pt [--export-torchscript FILE.pt]
                           [--format auto|csv|bags|bag|robomimic|d4rl] [--stats-in stats.yaml]
+                          [--curve FILE.csv [--curve-episodes 10] [--model FILE.xml]]
                           [--quiet]
 
 Trains an actor offline (SPEC section 6): IQL (twin Q, expectile V, advantage-weighted actor)
@@ -43,6 +49,11 @@ or BC (the same actor with beta = 0, every weight 1).
                           source and synil version; FILE.ckpt holds periodic checkpoints
   --export-torchscript F  also write a TorchScript actor (raw obs in, mean action out)
   --stats-in FILE         normalise with saved statistics instead of this input's
+  --curve FILE.csv        every policy.eval_every steps, roll the current policy out on the arm
+                          task (--curve-episodes scenes of evaluation group 900, never a
+                          demonstration or synil_evaluate seed) and append step, success rate,
+                          mean length and the seconds the rollouts took (a learning curve)
+  --model FILE.xml        the arm task's MJCF for --curve (default: the built-in one)
   --quiet                 no progress line
   -h, --help              this text
 
@@ -50,7 +61,9 @@ exit status: 0 ok, 2 bad input, 1 internal error
 )";
 
 struct Options {
-  std::string input, algo, reward, config, out, torchscript, statsIn;
+  std::string input, algo, reward, config, out, torchscript, statsIn, curve;
+  std::string model = std::string(SYNIL_SOURCE_DIR) + "/config/mujoco/arm_can.xml";
+  int curveEpisodes = 10;
   synil::DatasetLoadOptions load;
   uint64_t seed = 0;
   bool seedGiven = false;
@@ -98,7 +111,14 @@ Options parseOptions(int argc, char** argv) {
       o.torchscript = value;
     else if (flag == "--stats-in")
       o.statsIn = value;
-    else if (flag == "--format")
+    else if (flag == "--curve")
+      o.curve = value;
+    else if (flag == "--model")
+      o.model = value;
+    else if (flag == "--curve-episodes") {
+      o.curveEpisodes = static_cast<int>(parseSeed(value));
+      if (o.curveEpisodes < 1) throw synil::InputError("--curve-episodes must be >= 1");
+    } else if (flag == "--format")
       o.load.format = synil::parseDatasetFormat(value);
     else if (flag == "--seed") {
       o.seed = parseSeed(value);
@@ -176,6 +196,26 @@ int run(const Options& o) {
   synil::IqlTrainOptions train;
   train.progress = !o.quiet;
   train.checkpointPath = o.out + ".ckpt";
+  std::unique_ptr<synil::ArmTask> task;
+  std::ofstream curve;
+  if (!o.curve.empty()) {
+    if (config.policy.evalEvery <= 0)
+      throw synil::InputError(o.config + ": policy.eval_every must be > 0 for --curve");
+    task = std::make_unique<synil::ArmTask>(o.model);
+    curve.open(o.curve);
+    if (!curve) throw synil::InputError(o.curve + ": cannot write the learning curve");
+    curve << "step,success_rate,mean_length,episodes,eval_seconds\n";
+    train.evaluate = [&](long step, synil::Policy& current) {
+      const synil::EvaluationGroup g = synil::evaluatePolicy(*task, current, kCurveEvaluationGroup,
+                                                             o.curveEpisodes, synil::kHorizon);
+      curve << step << ',' << g.successRate << ',' << g.meanLength << ',' << o.curveEpisodes << ','
+            << g.wallSeconds << '\n'
+            << std::flush;
+      char text[64];
+      std::snprintf(text, sizeof text, "success %.2f", g.successRate);
+      return std::string(text);
+    };
+  }
   const auto history = learner.train(train);
 
   synil::Policy policy = learner.policy();

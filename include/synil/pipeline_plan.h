@@ -1,0 +1,50 @@
+// The end-to-end SynIL pipeline as tasks (SPEC §7's Robomimic experiment on the built-in arm):
+// collect 6 operators x N demos -> score -> reward model -> BC, SynIL and IQL-sparse per seed
+// -> evaluation rollouts -> correlation report -> table.md and plots, all under one run
+// directory. Each task is a synil tool's command line, so every stage can be re-run by hand.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "synil/pipeline_profile.h"
+#include "synil/task_scheduler.h"
+
+namespace synil {
+
+// A method of the paper's Robomimic table.
+struct PipelineMethod {
+  std::string id;     // file names: bc, synil, iql_sparse
+  std::string label;  // the table's row
+  std::string algo;   // synil_train_policy --algo
+  bool synergyReward = false;
+  std::string paperCanMh;  // the paper's Can-MH success, mean ± std over 3 seeds
+  std::string paperExecutionSeconds;
+};
+const std::vector<PipelineMethod>& pipelineMethods();
+
+struct PipelineLayout {
+  std::string runDir;     // results/<run-id>
+  std::string binDir;     // where the synil tools are
+  std::string sourceDir;  // the synil source tree (scripts/, config/)
+  std::string python = "/usr/bin/python3";
+  int rosPort = 0;  // master port of the collection launch (recorder mode)
+
+  std::string config() const { return runDir + "/config.yaml"; }
+  std::string demos() const { return runDir + "/demos"; }
+  std::string stats() const { return runDir + "/stats.yaml"; }
+  std::string reward() const { return runDir + "/reward.pt"; }
+  std::string reportDir() const { return runDir + "/report"; }
+  std::string stampDir() const { return runDir + "/stages"; }
+  std::string logDir() const { return runDir + "/logs"; }
+  std::string policy(const std::string& method, uint64_t seed) const;
+  std::string curve(const std::string& method, uint64_t seed) const;
+  std::string evaluation(const std::string& method, uint64_t seed) const;  // .json
+};
+
+std::string trainTaskId(const std::string& method, uint64_t seed);
+
+std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
+                                       const PipelineLayout& layout);
+
+}  // namespace synil

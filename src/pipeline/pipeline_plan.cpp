@@ -1,0 +1,303 @@
+#include "synil/pipeline_plan.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "synil/results_table.h"
+
+namespace synil {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kOperators = 6;  // two better, two okay, two worse (config/operators.yaml)
+constexpr uint64_t kRewardSeed = 0;
+constexpr uint32_t kEvaluationGroup = 0;  // every policy meets the same evaluation scenes
+
+// Rough costs on one core of this 2-core machine, measured with the quick profile; the
+// scheduler rescales them by the ratio of measured to estimated time of the finished tasks.
+constexpr double kRecorderSecondsPerDemo = 0.4;
+constexpr double kInProcessSecondsPerDemo = 0.12;
+constexpr double kWindowsPerDemo = 11.0;
+constexpr double kRewardSecondsPerWindowEpoch = 1.24e-4;  // hidden 256
+constexpr double kIqlStepsPerSecond = 93.0;               // hidden 256, batch 256
+constexpr double kBcStepsPerSecond = 240.0;
+constexpr double kSecondsPerRollout = 0.09;
+constexpr double kReportSecondsPerDemo = 0.05;
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+double widthFactor(int hidden) { return (hidden / 256.0) * (hidden / 256.0); }
+
+// Collection never overwrites: an earlier (incomplete or differently configured) demos/ is kept
+// as demos.previous/ until the next collection replaces it.
+void moveAside(const std::string& dir) {
+  if (!fs::exists(dir)) return;
+  const std::string previous = dir + ".previous";
+  fs::remove_all(previous);
+  fs::rename(dir, previous);
+  std::printf("[pipeline] kept the earlier %s as %s\n", dir.c_str(), previous.c_str());
+}
+
+void checkDemoCount(const std::string& dir, long expected) {
+  long bags = 0, active = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() == ".bag") ++bags;
+    if (name.size() > 7 && name.substr(name.size() - 7) == ".active") ++active;
+  }
+  if (bags != expected || active != 0)
+    throw std::runtime_error(dir + ": " + std::to_string(bags) + " bags (" +
+                             std::to_string(active) + " still .active), expected " +
+                             std::to_string(expected) + " kept demonstrations");
+}
+
+}  // namespace
+
+const std::vector<PipelineMethod>& pipelineMethods() {
+  // Order matters to the scheduler: SynIL waits for the reward model, so it is listed first
+  // and takes the next free core as soon as the reward model exists.
+  static const std::vector<PipelineMethod> methods{
+      {"synil", "SynIL (IQL + SSRR reward)", "iql", true, "94.0 ± 3.3", "1.3 ± 0.0"},
+      {"iql_sparse", "IQL (sparse reward)", "iql", false, "67.3 ± 5.0", "2.2 ± 0.2"},
+      {"bc", "BC", "bc", false, "56.7 ± 10.0", "2.1 ± 0.2"},
+  };
+  return methods;
+}
+
+std::string PipelineLayout::policy(const std::string& method, uint64_t seed) const {
+  return runDir + "/policies/" + method + "_seed" + std::to_string(seed) + ".pt";
+}
+std::string PipelineLayout::curve(const std::string& method, uint64_t seed) const {
+  return runDir + "/curves/" + method + "_seed" + std::to_string(seed) + ".csv";
+}
+std::string PipelineLayout::evaluation(const std::string& method, uint64_t seed) const {
+  return runDir + "/eval/" + method + "_seed" + std::to_string(seed) + ".json";
+}
+std::string trainTaskId(const std::string& method, uint64_t seed) {
+  return "train_" + method + "_seed" + std::to_string(seed);
+}
+
+std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
+                                       const PipelineLayout& layout) {
+  const std::string bin = layout.binDir + "/";
+  const long demos = static_cast<long>(kOperators) * profile.demosPerOperator;
+  const LearningConfig& learning = profile.learning;
+  std::vector<PipelineTask> tasks;
+
+  PipelineTask collect;
+  collect.id = "collect";
+  collect.description = std::to_string(kOperators) + " scripted operators x " +
+                        std::to_string(profile.demosPerOperator) + " kept demos (" +
+                        collectModeName(profile.collect) + ")";
+  const std::string demosDir = layout.demos();
+  if (profile.collect == CollectMode::kRecorder) {
+    // roslaunch starts a private master on its own port, so a running roscore is not disturbed.
+    collect.command = {"roslaunch",
+                       "-p",
+                       std::to_string(layout.rosPort),
+                       "synil",
+                       "collect_mh.launch",
+                       "record:=true",
+                       "dir:=" + demosDir,
+                       "episodes:=" + std::to_string(profile.demosPerOperator)};
+    collect.estimatedSeconds = kRecorderSecondsPerDemo * demos;
+  } else {
+    collect.command = {bin + "synil_collect", "--output", demosDir, "--episodes",
+                       std::to_string(profile.demosPerOperator)};
+    collect.estimatedSeconds = kInProcessSecondsPerDemo * demos;
+  }
+  collect.outputs = {demosDir};
+  collect.keyText = std::string(collectModeName(profile.collect)) + " " +
+                    std::to_string(profile.demosPerOperator) + "\n" +
+                    fileText(layout.sourceDir + "/config/operators.yaml") +
+                    fileText(layout.sourceDir + "/config/mujoco/arm_can.xml");
+  collect.prepare = [demosDir, mode = profile.collect] {
+    if (mode == CollectMode::kRecorder && !std::getenv("ROS_PACKAGE_PATH"))
+      throw std::runtime_error(
+          "collect: ROS is not set up (source build/ws/devel/setup.bash; make demo does)");
+    moveAside(demosDir);
+  };
+  collect.finish = [demosDir, demos] { checkDemoCount(demosDir, demos); };
+  tasks.push_back(collect);
+
+  const SynergyParams& syn = learning.synergy;
+  PipelineTask score;
+  score.id = "score";
+  score.description = "synergy scores of every window (synil_score)";
+  score.command = {bin + "synil_score",
+                   "--input",
+                   demosDir,
+                   "--horizon",
+                   std::to_string(syn.horizon),
+                   "--stride",
+                   std::to_string(syn.stride),
+                   "--eta",
+                   number(syn.eta),
+                   "--output",
+                   layout.runDir + "/scores.csv",
+                   "--stats-out",
+                   layout.stats()};
+  score.outputs = {layout.runDir + "/scores.csv", layout.stats()};
+  score.deps = {"collect"};
+  score.keyText = profile.synergyText;
+  score.estimatedSeconds = 1.0 + 0.01 * demos;
+  tasks.push_back(score);
+
+  PipelineTask reward;
+  reward.id = "reward";
+  reward.description = "SSRR reward model (synil_train_reward)";
+  reward.command = {bin + "synil_train_reward",
+                    "--input",
+                    demosDir,
+                    "--config",
+                    layout.config(),
+                    "--stats-in",
+                    layout.stats(),
+                    "--seed",
+                    std::to_string(kRewardSeed),
+                    "--out",
+                    layout.reward()};
+  reward.outputs = {layout.reward()};
+  reward.deps = {"collect", "score"};
+  reward.keyText = profile.synergyText + profile.rewardText;
+  reward.estimatedSeconds = 2.0 + learning.reward.epochs * kWindowsPerDemo * demos *
+                                      kRewardSecondsPerWindowEpoch *
+                                      widthFactor(learning.reward.hidden);
+  tasks.push_back(reward);
+
+  const IqlConfig& pol = learning.policy;
+  const double curveSeconds =
+      static_cast<double>(pol.steps / pol.evalEvery) * profile.curveEpisodes * kSecondsPerRollout;
+  std::vector<std::string> evalIds, trainIds;
+  for (const PipelineMethod& m : pipelineMethods()) {
+    for (uint64_t seed : profile.seeds) {
+      PipelineTask train;
+      train.id = trainTaskId(m.id, seed);
+      train.description = m.label + ", seed " + std::to_string(seed);
+      const std::string rewardArg = m.algo == "bc"    ? "none"
+                                    : m.synergyReward ? "synergy:" + layout.reward()
+                                                      : "sparse";
+      train.command = {bin + "synil_train_policy",
+                       "--input",
+                       demosDir,
+                       "--algo",
+                       m.algo,
+                       "--config",
+                       layout.config(),
+                       "--stats-in",
+                       layout.stats(),
+                       "--seed",
+                       std::to_string(seed),
+                       "--out",
+                       layout.policy(m.id, seed),
+                       "--curve",
+                       layout.curve(m.id, seed),
+                       "--curve-episodes",
+                       std::to_string(profile.curveEpisodes)};
+      if (m.algo == "iql") train.command.insert(train.command.end(), {"--reward", rewardArg});
+      train.outputs = {layout.policy(m.id, seed), layout.curve(m.id, seed)};
+      train.deps = {"collect", "score"};
+      if (m.synergyReward) train.deps.push_back("reward");
+      train.keyText = profile.policyText + m.algo + " " + rewardArg.substr(0, 7) + " " +
+                      std::to_string(seed) + " " + std::to_string(profile.curveEpisodes);
+      train.estimatedSeconds = pol.steps /
+                                   (m.algo == "bc" ? kBcStepsPerSecond : kIqlStepsPerSecond) *
+                                   widthFactor(pol.hidden) +
+                               curveSeconds;
+      const std::string policyDir = layout.runDir + "/policies",
+                        curveDir = layout.runDir + "/curves";
+      train.prepare = [policyDir, curveDir] {
+        fs::create_directories(policyDir);
+        fs::create_directories(curveDir);
+      };
+      tasks.push_back(train);
+      trainIds.push_back(train.id);
+
+      PipelineTask evaluate;
+      evaluate.id = "eval_" + m.id + "_seed" + std::to_string(seed);
+      evaluate.description = std::to_string(profile.evalEpisodes) + " rollouts of " + m.label +
+                             ", seed " + std::to_string(seed);
+      const std::string json = layout.evaluation(m.id, seed);
+      evaluate.command = {bin + "synil_evaluate",
+                          "--policy",
+                          layout.policy(m.id, seed),
+                          "--episodes",
+                          std::to_string(profile.evalEpisodes),
+                          "--seeds",
+                          std::to_string(kEvaluationGroup),
+                          "--json",
+                          json};
+      evaluate.outputs = {json};
+      evaluate.deps = {train.id};
+      evaluate.keyText = std::to_string(profile.evalEpisodes);
+      evaluate.estimatedSeconds = 1.0 + profile.evalEpisodes * kSecondsPerRollout;
+      const std::string evalDir = layout.runDir + "/eval";
+      evaluate.prepare = [evalDir] { fs::create_directories(evalDir); };
+      tasks.push_back(evaluate);
+      evalIds.push_back(evaluate.id);
+    }
+  }
+
+  PipelineTask report;
+  report.id = "report";
+  report.description = "SSRR reward vs dense progress, per-tier synergy (synil_report)";
+  report.command = {bin + "synil_report", "--input",   demosDir,          "--reward-model",
+                    layout.reward(),      "--out-dir", layout.reportDir()};
+  report.outputs = {layout.reportDir() + "/windows.csv", layout.reportDir() + "/correlation.md"};
+  report.deps = {"collect", "reward"};
+  report.estimatedSeconds = 1.0 + kReportSecondsPerDemo * demos;
+  report.prepare = [dir = layout.reportDir()] { fs::create_directories(dir); };
+  tasks.push_back(report);
+
+  PipelineTask reportPlots;
+  reportPlots.id = "plot_report";
+  reportPlots.description = "reward scatter and per-tier score plots";
+  reportPlots.command = {layout.python, layout.sourceDir + "/scripts/plot_report.py",
+                         layout.reportDir()};
+  reportPlots.outputs = {layout.reportDir() + "/reward_scatter.png",
+                         layout.reportDir() + "/tier_scores.png"};
+  reportPlots.deps = {"report"};
+  reportPlots.estimatedSeconds = 3.0;
+  tasks.push_back(reportPlots);
+
+  PipelineTask curves;
+  curves.id = "plot_curves";
+  curves.description = "learning curves (success vs steps)";
+  curves.command = {layout.python, layout.sourceDir + "/scripts/plot_learning_curves.py",
+                    layout.runDir};
+  curves.outputs = {layout.runDir + "/learning_curves.png"};
+  curves.deps = trainIds;
+  curves.estimatedSeconds = 3.0;
+  tasks.push_back(curves);
+
+  PipelineTask table;
+  table.id = "table";
+  table.description = "table.md";
+  table.outputs = {layout.runDir + "/table.md"};
+  table.deps = evalIds;
+  table.deps.insert(table.deps.end(), {"report", "plot_report", "plot_curves"});
+  table.estimatedSeconds = 0.1;
+  std::vector<std::string> stageIds;
+  for (const PipelineTask& t : tasks) stageIds.push_back(t.id);
+  table.finish = [profile, layout, stageIds] { writeResultsTable(profile, layout, stageIds); };
+  tasks.push_back(table);
+  return tasks;
+}
+
+}  // namespace synil

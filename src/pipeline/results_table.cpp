@@ -1,0 +1,175 @@
+#include "synil/results_table.h"
+
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "synil/arm_task.h"
+#include "synil/pipeline_plan.h"
+#include "synil/task_scheduler.h"
+
+namespace synil {
+namespace {
+
+constexpr double kControlPeriodSeconds = 0.05;  // 20 Hz, as Robomimic
+
+struct MeanStd {
+  double mean = 0.0, std = 0.0;
+};
+
+// Population std over seeds (ddof 0), as synil_evaluate and the paper's ± report it.
+MeanStd meanStd(const std::vector<double>& v) {
+  MeanStd m;
+  if (v.empty()) return m;
+  for (double x : v) m.mean += x;
+  m.mean /= v.size();
+  for (double x : v) m.std += (x - m.mean) * (x - m.mean);
+  m.std = std::sqrt(m.std / v.size());
+  return m;
+}
+
+std::string format(const char* pattern, double a, double b) {
+  char text[64];
+  std::snprintf(text, sizeof text, pattern, a, b);
+  return text;
+}
+
+struct Evaluation {
+  double success = 0.0, meanLength = 0.0, wallSeconds = 0.0;
+};
+
+Evaluation readEvaluation(const std::string& path) {
+  try {
+    const YAML::Node json = YAML::LoadFile(path);  // JSON is YAML
+    Evaluation e;
+    e.success = json["success_mean"].as<double>();
+    e.meanLength = json["mean_length"].as<double>();
+    e.wallSeconds = json["wall_seconds"].as<double>();
+    if (!(e.success >= 0.0 && e.success <= 1.0))
+      throw std::runtime_error("success_mean outside [0, 1]");
+    return e;
+  } catch (const std::exception& error) {
+    throw std::runtime_error(path + ": not a synil_evaluate result: " + error.what());
+  }
+}
+
+// Seconds the learning-curve rollouts took inside a training run (not training time).
+double curveSeconds(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the learning curve");
+  std::string line;
+  std::getline(in, line);  // header
+  double seconds = 0.0;
+  while (std::getline(in, line)) {
+    const size_t comma = line.rfind(',');
+    if (comma != std::string::npos) seconds += std::atof(line.c_str() + comma + 1);
+  }
+  return seconds;
+}
+
+std::string machine() {
+  std::string model = "unknown CPU";
+  std::ifstream cpu("/proc/cpuinfo");
+  for (std::string line; std::getline(cpu, line);)
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  char host[256] = "unknown host";
+  gethostname(host, sizeof host - 1);
+  return std::string(host) + ", " + model + ", " +
+         std::to_string(std::thread::hardware_concurrency()) + " cores";
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+void writeResultsTable(const PipelineProfile& profile, const PipelineLayout& layout,
+                       const std::vector<std::string>& stageIds) {
+  std::ostringstream md;
+  const std::time_t now = std::time(nullptr);
+  char when[40];
+  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  std::string seeds;
+  for (uint64_t s : profile.seeds) seeds += (seeds.empty() ? "" : ", ") + std::to_string(s);
+  md << "# SynIL pipeline results\n\n"
+     << "- profile: `" << profile.path << "`; " << 6 * profile.demosPerOperator
+     << " kept demonstrations (6 operators x " << profile.demosPerOperator << ", collected "
+     << (profile.collect == CollectMode::kRecorder ? "through the recorder node" : "in-process")
+     << "); " << profile.learning.policy.steps << " training steps per policy\n"
+     << "- seeds " << seeds << "; " << profile.evalEpisodes << " rollouts per seed, horizon "
+     << kHorizon << " steps, the same evaluation scenes for every method\n"
+     << "- " << when << "; " << machine() << "\n\n";
+
+  md << "## Success rate (%, mean ± std over seeds)\n\n"
+     << "| method | success % | per seed | paper, Robomimic Can-MH |\n|---|---|---|---|\n";
+  std::ostringstream times;
+  times << "## Time\n\n"
+        << "Execution time: mean rollout length x " << kControlPeriodSeconds
+        << " s (failed rollouts count the full horizon), the quantity of the paper's time "
+           "table. Training wall time excludes the learning-curve rollouts; runs shared the 2 "
+           "cores with one other stage.\n\n"
+        << "| method | execution time s | paper Can-MH s | training wall s | evaluation wall s |\n"
+        << "|---|---|---|---|---|\n";
+  for (const PipelineMethod& m : pipelineMethods()) {
+    std::vector<double> success, execution, train, eval;
+    std::string perSeed;
+    for (uint64_t seed : profile.seeds) {
+      const Evaluation e = readEvaluation(layout.evaluation(m.id, seed));
+      success.push_back(100.0 * e.success);
+      execution.push_back(e.meanLength * kControlPeriodSeconds);
+      eval.push_back(e.wallSeconds);
+      train.push_back(stampSeconds(layout.stampDir(), trainTaskId(m.id, seed)) -
+                      curveSeconds(layout.curve(m.id, seed)));
+      char one[16];
+      std::snprintf(one, sizeof one, "%.0f", 100.0 * e.success);
+      perSeed += (perSeed.empty() ? "" : ", ") + std::string(one);
+    }
+    const MeanStd s = meanStd(success), x = meanStd(execution), t = meanStd(train),
+                  v = meanStd(eval);
+    md << "| " << m.label << " | " << format("%.1f ± %.1f", s.mean, s.std) << " | " << perSeed
+       << " | " << m.paperCanMh << " |\n";
+    times << "| " << m.label << " | " << format("%.2f ± %.2f", x.mean, x.std) << " | "
+          << m.paperExecutionSeconds << " | " << format("%.0f ± %.0f", t.mean, t.std) << " | "
+          << format("%.1f ± %.1f", v.mean, v.std) << " |\n";
+  }
+  md << "\n" << times.str() << "\n";
+
+  md << "## Reward model vs the true dense progress; synergy per tier\n\n"
+     << "Window sums of the SSRR reward against the task's dense progress reward (replayed from "
+        "each demonstration's seed; never used for training). Full data: `report/windows.csv`; "
+        "plots: `report/reward_scatter.png`, `report/tier_scores.png`, "
+        "`learning_curves.png`.\n\n"
+     << fileText(layout.reportDir() + "/correlation.md") << "\n";
+
+  md << "## Stages\n\n| stage | wall s |\n|---|---|\n";
+  double total = 0.0;
+  for (const std::string& id : stageIds) {
+    const double seconds = stampSeconds(layout.stampDir(), id);
+    total += seconds;
+    char row[128];
+    std::snprintf(row, sizeof row, "| %s | %.1f |\n", id.c_str(), seconds);
+    md << row;
+  }
+  md << format("| sum (stages ran up to %.0f side by side) | %.1f |\n", profile.jobs, total);
+
+  const std::string path = layout.runDir + "/table.md";
+  std::ofstream out(path);
+  out << md.str();
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace synil

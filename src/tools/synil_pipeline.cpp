@@ -1,0 +1,200 @@
+// synil_pipeline: the paper's Robomimic experiment end to end on the built-in arm task
+// (`make demo`). Every stage is a synil tool run as a child process; see --help.
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "synil/errors.h"
+#include "synil/pipeline_plan.h"
+#include "synil/pipeline_profile.h"
+#include "synil/task_scheduler.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitInterrupted = 130;
+
+const char* kUsage =
+    R"(usage: synil_pipeline [--profile quick|paper|FILE.yaml] [--run-id ID] [--results DIR]
+                      [--jobs N] [--force]
+
+Reproduces the paper's Robomimic table (BC / SynIL / IQL with sparse reward) on the built-in
+arm task, from nothing:
+  collect      6 scripted operators x N kept demos as bags (through the recorder node, on a
+               private ROS master, or in-process as the profile says)
+  score        synergy scores of every window (synil_score; stats.yaml)
+  reward       the SSRR reward model (synil_train_reward)
+  train_*      BC, SynIL (IQL + SSRR reward) and IQL (sparse reward), one run per seed, with a
+               learning curve (success vs steps) from rollouts every policy.eval_every steps
+  eval_*       rollouts per policy (synil_evaluate)
+  report       SSRR reward vs the true dense progress, per-tier synergy (synil_report) + plots
+  table        table.md
+into DIR/ID/ (default results/<profile>/): config.yaml, demos/, scores.csv, stats.yaml,
+reward.pt, policies/, curves/, eval/, report/, learning_curves.png, table.md, logs/, stages/.
+
+A rerun skips every stage whose outputs exist and whose config hash (the profile sections it
+reads, the hashes of its inputs) matches its stamp in stages/; change `policy:` and only
+training and what follows re-run. Ctrl-C stops the running stages cleanly (the recorder closes
+its bag); completed stages are kept.
+
+  --profile P   quick (config/quick.yaml, default: <= 20 min on 2 cores), paper
+                (config/paper_robomimic.yaml: the paper's hyperparameters, days on 2 cores), or a
+                YAML file with sections synergy:, reward:, policy:, pipeline:
+  --run-id ID   the run directory's name (default: the profile's file name without .yaml)
+  --results DIR where run directories go (default: results/ in the synil source tree)
+  --jobs N      stages run side by side (default: pipeline.jobs of the profile)
+  --force       ignore the stamps: run every stage again
+  -h, --help    this text
+
+exit status: 0 all stages succeeded, 1 a stage failed (its log is named), 2 bad input,
+130 interrupted
+)";
+
+struct Options {
+  std::string profile = "quick", runId, results;
+  int jobs = 0;
+  bool force = false;
+};
+
+Options parseOptions(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "-h" || flag == "--help") {
+      std::fputs(kUsage, stdout);
+      std::exit(kExitOk);
+    }
+    if (flag == "--force") {
+      o.force = true;
+      continue;
+    }
+    if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
+    const std::string value = argv[++i];
+    if (flag == "--profile")
+      o.profile = value;
+    else if (flag == "--run-id")
+      o.runId = value;
+    else if (flag == "--results")
+      o.results = value;
+    else if (flag == "--jobs") {
+      char* end = nullptr;
+      const long jobs = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || jobs < 1 || jobs > 64)
+        throw synil::InputError("--jobs: '" + value + "' is not an integer in [1, 64]");
+      o.jobs = static_cast<int>(jobs);
+    } else
+      throw synil::InputError("unknown option '" + flag + "' (see --help)");
+  }
+  if (o.runId.find('/') != std::string::npos || o.runId == "." || o.runId == "..")
+    throw synil::InputError("--run-id: '" + o.runId + "' must be a plain directory name");
+  return o;
+}
+
+std::string profilePath(const std::string& profile) {
+  const std::string config = std::string(SYNIL_SOURCE_DIR) + "/config/";
+  if (profile == "quick") return config + "quick.yaml";
+  if (profile == "paper") return config + "paper_robomimic.yaml";
+  if (!fs::exists(profile))
+    throw synil::InputError("--profile: '" + profile +
+                            "' is not quick, paper or an existing YAML file");
+  return fs::absolute(profile).string();
+}
+
+// A TCP port nobody listens on now, for the collection's private ROS master.
+int freePort() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof address;
+  if (fd < 0 || bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 ||
+      getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) != 0)
+    throw std::runtime_error("cannot find a free TCP port for the ROS master");
+  const int port = ntohs(address.sin_port);
+  close(fd);
+  return port;
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int run(const Options& o) {
+  const std::string path = profilePath(o.profile);
+  synil::PipelineProfile profile = synil::loadPipelineProfile(path);
+  if (o.jobs > 0) profile.jobs = o.jobs;
+
+  synil::PipelineLayout layout;
+  const std::string results =
+      o.results.empty() ? std::string(SYNIL_SOURCE_DIR) + "/results" : o.results;
+  const std::string runId = o.runId.empty() ? fs::path(path).stem().string() : o.runId;
+  layout.runDir = fs::absolute(fs::path(results) / runId).string();
+  layout.binDir = fs::canonical("/proc/self/exe").parent_path().string();
+  layout.sourceDir = SYNIL_SOURCE_DIR;
+  layout.rosPort = freePort();
+  fs::create_directories(layout.runDir);
+  // The stages read the profile from the run directory, so the run says what made it.
+  const std::string text = fileText(path);
+  if (!fs::exists(layout.config()) || fileText(layout.config()) != text)
+    std::ofstream(layout.config(), std::ios::binary) << text;
+
+  // One core per stage: several BLAS or OpenMP threads per stage only fight on 2 cores.
+  setenv("OPENBLAS_NUM_THREADS", "1", 0);
+  setenv("OMP_NUM_THREADS", "1", 0);
+
+  const std::vector<synil::PipelineTask> tasks = synil::planPipeline(profile, layout);
+  std::printf("synil_pipeline: profile %s -> %s (%zu stages, %d side by side)\n", path.c_str(),
+              layout.runDir.c_str(), tasks.size(), profile.jobs);
+  std::fflush(stdout);
+  synil::SchedulerOptions scheduler;
+  scheduler.jobs = profile.jobs;
+  scheduler.stampDir = layout.stampDir();
+  scheduler.logDir = layout.logDir();
+  scheduler.force = o.force;
+  const auto outcomes = synil::runTasks(tasks, scheduler);
+
+  int ran = 0, skipped = 0, failed = 0, interrupted = 0;
+  for (const synil::TaskOutcome& t : outcomes) {
+    if (t.state == synil::TaskState::kRan) ++ran;
+    if (t.state == synil::TaskState::kSkipped) ++skipped;
+    if (t.state == synil::TaskState::kFailed) ++failed;
+    if (t.state == synil::TaskState::kNotRun) {
+      ++failed;
+      interrupted += t.message == "interrupted";
+    }
+  }
+  std::printf("synil_pipeline: %d ran, %d skipped, %d failed or not run\n", ran, skipped, failed);
+  for (const synil::TaskOutcome& t : outcomes)
+    if (t.state == synil::TaskState::kFailed)
+      std::printf("  %s: %s\n", t.id.c_str(), t.message.c_str());
+  if (interrupted > 0) return kExitInterrupted;
+  if (failed > 0) return kExitFailed;
+  std::printf("\n%s\nresults: %s (table.md, learning_curves.png, report/*.png)\n",
+              fileText(layout.runDir + "/table.md").c_str(), layout.runDir.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(parseOptions(argc, argv));
+  } catch (const synil::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitFailed;
+  }
+}
