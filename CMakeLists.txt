@@ -185,6 +185,13 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_hdf5_io synil_data)
   synil_add_unit_test(test_synil_convert_cli synil_data)
   add_dependencies(test_synil_convert_cli synil_convert)
+  synil_add_unit_test(test_task_scheduler synil_pipeline_core)
+  synil_add_unit_test(test_synil_pipeline synil_learning)
+  target_compile_definitions(test_synil_pipeline PRIVATE
+    SYNIL_PIPELINE_BIN="$<TARGET_FILE:synil_pipeline>")
+  # Every tool the pipeline runs must be built before its test runs.
+  add_dependencies(test_synil_pipeline synil_pipeline synil_collect synil_score
+    synil_train_reward synil_train_policy synil_evaluate synil_report)
   foreach(t test_reward_model test_iql)
     synil_add_unit_test(${t} synil_learning ${TORCH_LIBRARIES})
     target_include_directories(${t} SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})

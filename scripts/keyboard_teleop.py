@@ -4,6 +4,8 @@ arm/command at 20 Hz for the arm bridge in realtime mode.
 
   w/s  +x/-x     a/d  +y/-y     r/f  +z/-z     q/e  yaw left/right
   space  toggle gripper (open/close)     0  stop     n  reset (new seed)     Ctrl-C  quit
+  b  begin recording an episode     k  stop and keep it     x  stop and discard it
+     (needs the recorder: demo.launch or record.launch; the operator id is ~operator_id)
 
 Each key sets a velocity that decays unless the key repeats (hold it down), so motion stops
 when you let go; the bridge holds position when commands stop altogether.
@@ -15,7 +17,7 @@ import tty
 
 import rospy
 from synil.msg import ArmCommand
-from synil.srv import ResetArm
+from synil.srv import ResetArm, StartEpisode, StopEpisode
 
 RATE_HZ = 20.0
 SPEED = 0.6          # action units while a key is held
@@ -29,6 +31,20 @@ def read_key(timeout):
     return sys.stdin.read(1) if ready else None
 
 
+def call_recorder(name, service_type, *args):
+    """Calls a recorder service; a missing recorder is a message, not a crash."""
+    try:
+        rospy.wait_for_service(name, timeout=0.5)
+        reply = rospy.ServiceProxy(name, service_type)(*args)
+    except (rospy.ROSException, rospy.ServiceException) as error:
+        rospy.logerr("%s failed: %s (is the recorder running?)", name, error)
+        return
+    if reply.success:
+        rospy.loginfo("%s: %s", name, reply.bag_path or reply.message)
+    else:
+        rospy.logerr("%s refused: %s", name, reply.message)
+
+
 def main():
     rospy.init_node("keyboard_teleop")
     pub = rospy.Publisher("arm/command", ArmCommand, queue_size=10)
@@ -36,6 +52,7 @@ def main():
     action = [0.0] * 7
     action[6] = -1.0
     seed = 0
+    operator_id = rospy.get_param("~operator_id", "keyboard")
     print(__doc__)
     settings = termios.tcgetattr(sys.stdin)
     try:
@@ -58,6 +75,10 @@ def main():
                     rospy.loginfo("reset with seed %d", seed)
                 except rospy.ServiceException as error:
                     rospy.logerr("arm/reset failed: %s", error)
+            elif key == "b":
+                call_recorder("recorder/start_episode", StartEpisode, operator_id, "can", seed)
+            elif key in ("k", "x"):
+                call_recorder("recorder/stop_episode", StopEpisode, key == "k", key == "x")
             elif key == "\x03":
                 break
             msg = ArmCommand()

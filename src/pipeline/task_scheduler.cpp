@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -73,8 +74,14 @@ std::string lastLogLine(const std::string& path) {
     }
   }
   if (!current.empty()) last = current;
-  constexpr size_t kShown = 90;
-  return last.size() > kShown ? last.substr(0, kShown) + "…" : last;
+  // rosconsole's colour codes and "[ INFO] [stamp]: " prefix say nothing here.
+  last = std::regex_replace(last, std::regex("\x1b\\[[0-9;]*m"), "");
+  last = std::regex_replace(last, std::regex("^\\[ *[A-Z]+\\] \\[[0-9.]+\\]: "), "");
+  // Long progress lines keep their start (what) and their end (count, ETA).
+  constexpr size_t kHead = 40, kTail = 50;
+  return last.size() > kHead + kTail
+             ? last.substr(0, kHead) + " … " + last.substr(last.size() - kTail)
+             : last;
 }
 
 std::map<std::string, std::string> readStamp(const std::string& path) {
@@ -138,7 +145,7 @@ struct Running {
 }  // namespace
 
 uint64_t fnv1a64(const std::string& text) {
-  uint64_t h = 1469598103934665603ull;
+  uint64_t h = 14695981039346656037ull;  // the FNV-1a 64-bit offset basis
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
   return h;
 }

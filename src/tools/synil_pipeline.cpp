@@ -98,8 +98,14 @@ Options parseOptions(int argc, char** argv) {
   return o;
 }
 
+// The source tree itself: SYNIL_SOURCE_DIR may be the catkin workspace's directory of links
+// into it, and results/ belongs beside the user's checkout, not inside build/.
+std::string sourceTree() {
+  return fs::canonical(std::string(SYNIL_SOURCE_DIR) + "/config").parent_path().string();
+}
+
 std::string profilePath(const std::string& profile) {
-  const std::string config = std::string(SYNIL_SOURCE_DIR) + "/config/";
+  const std::string config = sourceTree() + "/config/";
   if (profile == "quick") return config + "quick.yaml";
   if (profile == "paper") return config + "paper_robomimic.yaml";
   if (!fs::exists(profile))
@@ -136,12 +142,11 @@ int run(const Options& o) {
   if (o.jobs > 0) profile.jobs = o.jobs;
 
   synil::PipelineLayout layout;
-  const std::string results =
-      o.results.empty() ? std::string(SYNIL_SOURCE_DIR) + "/results" : o.results;
+  const std::string results = o.results.empty() ? sourceTree() + "/results" : o.results;
   const std::string runId = o.runId.empty() ? fs::path(path).stem().string() : o.runId;
   layout.runDir = fs::absolute(fs::path(results) / runId).string();
   layout.binDir = fs::canonical("/proc/self/exe").parent_path().string();
-  layout.sourceDir = SYNIL_SOURCE_DIR;
+  layout.sourceDir = sourceTree();
   layout.rosPort = freePort();
   fs::create_directories(layout.runDir);
   // The stages read the profile from the run directory, so the run says what made it.

@@ -1,0 +1,162 @@
+// The pipeline's scheduler on shell commands: skipping by config hash, re-running on a changed
+// key or a re-run input, failures stopping only their dependents, missing outputs, the hash.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "synil/task_scheduler.h"
+
+namespace synil {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string freshDir() {
+  std::string t = "/tmp/synil_scheduler_test_XXXXXX";
+  if (!::mkdtemp(t.data())) std::abort();
+  return t;
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A task that appends one line to `counter` (how often it ran) and writes `output`.
+PipelineTask appendTask(const std::string& id, const std::string& dir, const std::string& key,
+                        std::vector<std::string> deps = {}) {
+  PipelineTask t;
+  t.id = id;
+  t.description = id;
+  t.command = {"/bin/sh", "-c",
+               "echo run >> " + dir + "/" + id + ".count && echo out > " + dir + "/" + id + ".out"};
+  t.outputs = {dir + "/" + id + ".out"};
+  t.deps = std::move(deps);
+  t.keyText = key;
+  return t;
+}
+
+int runs(const std::string& dir, const std::string& id) {
+  std::ifstream in(dir + "/" + id + ".count");
+  int n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+SchedulerOptions optionsIn(const std::string& dir) {
+  SchedulerOptions o;
+  o.jobs = 2;
+  o.stampDir = dir + "/stages";
+  o.logDir = dir + "/logs";
+  return o;
+}
+
+TEST(TaskScheduler, Fnv1aKnownValues) {
+  // The published FNV-1a 64-bit test vectors.
+  EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ull);
+  EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cull);
+  EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ull);
+}
+
+TEST(TaskScheduler, RerunSkipsUntilKeyOrInputChanges) {
+  const std::string dir = freshDir();
+  std::vector<PipelineTask> tasks{appendTask("a", dir, "k1"), appendTask("b", dir, "x", {"a"}),
+                                  appendTask("c", dir, "y")};
+  auto outcomes = runTasks(tasks, optionsIn(dir));
+  for (const auto& o : outcomes) EXPECT_EQ(o.state, TaskState::kRan) << o.id << o.message;
+
+  outcomes = runTasks(tasks, optionsIn(dir));
+  for (const auto& o : outcomes) EXPECT_EQ(o.state, TaskState::kSkipped) << o.id;
+  EXPECT_EQ(runs(dir, "a"), 1);
+
+  // a's key changes: a and its dependent b re-run, the independent c does not.
+  tasks[0].keyText = "k2";
+  outcomes = runTasks(tasks, optionsIn(dir));
+  EXPECT_EQ(outcomes[0].state, TaskState::kRan);
+  EXPECT_EQ(outcomes[1].state, TaskState::kRan);
+  EXPECT_EQ(outcomes[2].state, TaskState::kSkipped);
+  EXPECT_EQ(runs(dir, "b"), 2);
+  EXPECT_EQ(runs(dir, "c"), 1);
+
+  // A deleted output re-runs its task (same key) and therefore what depends on it.
+  fs::remove(dir + "/a.out");
+  outcomes = runTasks(tasks, optionsIn(dir));
+  EXPECT_EQ(outcomes[0].state, TaskState::kRan);
+  EXPECT_EQ(outcomes[1].state, TaskState::kRan);
+  EXPECT_EQ(outcomes[2].state, TaskState::kSkipped);
+
+  SchedulerOptions force = optionsIn(dir);
+  force.force = true;
+  outcomes = runTasks(tasks, force);
+  for (const auto& o : outcomes) EXPECT_EQ(o.state, TaskState::kRan) << o.id;
+  EXPECT_EQ(runs(dir, "c"), 2);
+  fs::remove_all(dir);
+}
+
+TEST(TaskScheduler, FailureStopsOnlyDependentsAndKeepsNoStamp) {
+  const std::string dir = freshDir();
+  PipelineTask bad = appendTask("bad", dir, "");
+  bad.command = {"/bin/sh", "-c", "echo 'error: something named' >&2; exit 3"};
+  std::vector<PipelineTask> tasks{bad, appendTask("after", dir, "", {"bad"}),
+                                  appendTask("independent", dir, "")};
+  const auto outcomes = runTasks(tasks, optionsIn(dir));
+  EXPECT_EQ(outcomes[0].state, TaskState::kFailed);
+  EXPECT_NE(outcomes[0].message.find("exit status 3"), std::string::npos) << outcomes[0].message;
+  EXPECT_NE(outcomes[0].message.find("something named"), std::string::npos) << outcomes[0].message;
+  EXPECT_NE(outcomes[0].message.find(dir + "/logs/bad.log"), std::string::npos);
+  EXPECT_EQ(outcomes[1].state, TaskState::kNotRun);
+  EXPECT_EQ(outcomes[2].state, TaskState::kRan);
+  EXPECT_FALSE(fs::exists(dir + "/stages/bad.done"));
+  EXPECT_TRUE(fs::exists(dir + "/stages/independent.done"));
+  fs::remove_all(dir);
+}
+
+TEST(TaskScheduler, MissingOutputOrThrowingFinishFails) {
+  const std::string dir = freshDir();
+  PipelineTask quiet = appendTask("quiet", dir, "");
+  quiet.outputs.push_back(dir + "/never_written");
+  PipelineTask checked = appendTask("checked", dir, "");
+  checked.finish = [] { throw std::runtime_error("checked: 3 bags, expected 4"); };
+  const auto outcomes = runTasks({quiet, checked}, optionsIn(dir));
+  EXPECT_EQ(outcomes[0].state, TaskState::kFailed);
+  EXPECT_NE(outcomes[0].message.find("missing"), std::string::npos) << outcomes[0].message;
+  EXPECT_EQ(outcomes[1].state, TaskState::kFailed);
+  EXPECT_EQ(outcomes[1].message, "checked: 3 bags, expected 4");
+  fs::remove_all(dir);
+}
+
+TEST(TaskScheduler, RunsTwoSideBySideAndRecordsSeconds) {
+  const std::string dir = freshDir();
+  // Each sleeps 1 s and records its start; with 2 slots both start before either ends.
+  std::vector<PipelineTask> tasks;
+  for (const char* id : {"p", "q"}) {
+    PipelineTask t = appendTask(id, dir, "");
+    t.command = {"/bin/sh", "-c",
+                 "date +%s.%N > " + dir + "/" + id + ".start; sleep 1; echo out > " + dir + "/" +
+                     id + ".out"};
+    tasks.push_back(t);
+  }
+  const auto outcomes = runTasks(tasks, optionsIn(dir));
+  ASSERT_EQ(outcomes[0].state, TaskState::kRan);
+  ASSERT_EQ(outcomes[1].state, TaskState::kRan);
+  const double p = std::stod(readAll(dir + "/p.start")), q = std::stod(readAll(dir + "/q.start"));
+  EXPECT_LT(std::abs(p - q), 0.9);  // started together, not one after the other
+  EXPECT_GE(stampSeconds(dir + "/stages", "p"), 0.9);
+  fs::remove_all(dir);
+}
+
+TEST(TaskScheduler, DependencyOnALaterTaskIsRejected) {
+  const std::string dir = freshDir();
+  EXPECT_THROW(
+      runTasks({appendTask("a", dir, "", {"b"}), appendTask("b", dir, "")}, optionsIn(dir)),
+      std::logic_error);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace synil
