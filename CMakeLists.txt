@@ -46,12 +46,13 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 # ---- ROS-free core -------------------------------------------------------------------------
-# synergy: Eigen only (SPEC §2–4). EIGEN_RUNTIME_NO_MALLOC lets the tests prove that scoring a
-# window allocates nothing; it costs one branch per (rare) allocation.
+# synergy: Eigen only (SPEC §2–4), and the command-line walk every tool shares (command_line.h).
+# EIGEN_RUNTIME_NO_MALLOC lets the tests prove that scoring a window allocates nothing; it costs
+# one branch per (rare) allocation.
 add_library(synil_synergy
   src/core/dataset.cpp src/core/normalizer.cpp src/core/running_stats.cpp
   src/core/symmetric_eigenvalues.cpp src/core/synergy.cpp
-  src/core/streaming_scorer.cpp)
+  src/core/streaming_scorer.cpp src/core/command_line.cpp)
 target_compile_definitions(synil_synergy PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 
 # data: file formats — CSV, statistics YAML, synil bags and generic state/action bags (rosbag
@@ -145,7 +146,7 @@ target_link_libraries(synil_pipeline synil_pipeline_core)
 target_compile_definitions(synil_pipeline PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(synil_bench_sim src/tools/synil_bench_sim.cpp)
-target_link_libraries(synil_bench_sim synil_sim)
+target_link_libraries(synil_bench_sim synil_sim synil_synergy)
 target_compile_definitions(synil_bench_sim PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 install(TARGETS synil_synergy synil_data synil_sim synil_learning synil_evaluation

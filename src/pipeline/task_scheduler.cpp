@@ -108,11 +108,18 @@ void writeStamp(const std::string& path, const std::string& key, double seconds)
 }
 
 pid_t spawn(const std::vector<std::string>& command, const std::string& logPath) {
+  {
+    // The log starts with the command, so a stage can be re-run by hand.
+    std::ofstream log(logPath, std::ios::trunc);
+    log << "$";
+    for (const std::string& a : command) log << ' ' << a;
+    log << "\n";
+  }
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
   posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, logPath.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+                                   O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);

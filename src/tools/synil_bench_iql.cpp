@@ -4,13 +4,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <iostream>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "synil/errors.h"
+#include "synil/command_line.h"
 #include "synil/iql.h"
 #include "synil/normalizer.h"
 
@@ -89,24 +88,18 @@ int main(int argc, char** argv) {
   try {
     std::vector<int> threads = {1, 2};
     long steps = 300, warmup = 30;
-    for (int i = 1; i < argc; ++i) {
-      const std::string flag = argv[i];
-      if (flag == "-h" || flag == "--help") {
-        std::cout << kUsage;
-        return 0;
-      }
-      if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
-      const std::string value = argv[++i];
-      if (flag == "--threads") {
+    synil::CommandLine args(argc, argv, kUsage);
+    while (args.next()) {
+      if (args.is("--threads")) {
         threads.clear();
-        std::stringstream list(value);
+        std::stringstream list(args.value());
         for (std::string item; std::getline(list, item, ',');) threads.push_back(std::stoi(item));
-      } else if (flag == "--steps") {
-        steps = std::stol(value);
-      } else if (flag == "--warmup") {
-        warmup = std::stol(value);
+      } else if (args.is("--steps")) {
+        steps = std::stol(args.value());
+      } else if (args.is("--warmup")) {
+        warmup = std::stol(args.value());
       } else {
-        throw synil::InputError("unknown option '" + flag + "' (see --help)");
+        args.unknown();
       }
     }
     std::mt19937_64 rng(kSeed);

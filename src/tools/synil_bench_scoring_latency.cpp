@@ -5,8 +5,8 @@
 #include <ros/ros.h>
 
 #include <algorithm>
-#include <mutex>
 #include <cmath>
+#include <mutex>
 #include <random>
 
 #include "synil/StateAction.h"

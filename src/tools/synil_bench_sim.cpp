@@ -10,7 +10,9 @@
 #include <exception>
 #include <string>
 
+#include "synil/command_line.h"
 #include "synil/demonstrator.h"
+#include "synil/errors.h"
 
 namespace {
 
@@ -24,6 +26,13 @@ double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+const char* kHelp =
+    "usage: synil_bench_sim [--model FILE] [--operators FILE] [--demos N] [--steps N] "
+    "[--max-attempts N]\n\nHeadless sim speed (control steps/s with the IK controller) and the "
+    "time to generate N kept demos per operator (default 50: the 300-demo set), with a\n"
+    "per-operator table of attempts, success rate, length, jerk and path length.\n";
+
+// A bad argument: the message, then the one-line usage, on stderr; exit status 2.
 int usage(const char* msg) {
   std::fprintf(stderr,
                "%s\nusage: synil_bench_sim [--model FILE] [--operators FILE] [--demos N] "
@@ -38,31 +47,24 @@ int main(int argc, char** argv) {
   std::string model = kDefaultDir + "/config/mujoco/arm_can.xml";
   std::string operators = kDefaultDir + "/config/operators.yaml";
   int demos = 50, steps = 5000, max_attempts = 200;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "-h" || arg == "--help") {
-      std::printf(
-          "usage: synil_bench_sim [--model FILE] [--operators FILE] [--demos N] [--steps N] "
-          "[--max-attempts N]\n\nHeadless sim speed (control steps/s with the IK controller) and "
-          "the "
-          "time to generate N kept demos per operator (default 50: the 300-demo set), with a\n"
-          "per-operator table of attempts, success rate, length, jerk and path length.\n");
-      return 0;
+  try {
+    synil::CommandLine args(argc, argv, kHelp);
+    while (args.next()) {
+      if (args.is("--model"))
+        model = args.value();
+      else if (args.is("--operators"))
+        operators = args.value();
+      else if (args.is("--demos"))
+        demos = std::atoi(args.value().c_str());
+      else if (args.is("--steps"))
+        steps = std::atoi(args.value().c_str());
+      else if (args.is("--max-attempts"))
+        max_attempts = std::atoi(args.value().c_str());
+      else
+        args.unknown();
     }
-    if (i + 1 >= argc) return usage(("missing value after " + arg).c_str());
-    const char* v = argv[++i];
-    if (arg == "--model")
-      model = v;
-    else if (arg == "--operators")
-      operators = v;
-    else if (arg == "--demos")
-      demos = std::atoi(v);
-    else if (arg == "--steps")
-      steps = std::atoi(v);
-    else if (arg == "--max-attempts")
-      max_attempts = std::atoi(v);
-    else
-      return usage(("unknown option " + arg).c_str());
+  } catch (const synil::InputError& e) {
+    return usage(e.what());
   }
   if (demos < 0 || steps < 1 || max_attempts < 1) return usage("counts must be positive");
   try {

@@ -8,6 +8,8 @@
 #include <random>
 #include <string>
 
+#include "synil/command_line.h"
+#include "synil/errors.h"
 #include "synil/streaming_scorer.h"
 #include "synil/synergy.h"
 
@@ -112,38 +114,31 @@ int main(int argc, char** argv) {
   double minSeconds = 2.0;
   bool streaming = false;
   std::string file;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "error: %s needs a value\n", flag.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (flag == "-h" || flag == "--help") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (flag == "--streaming")
-      streaming = true;
-    else if (flag == "--horizon")
-      horizon = std::stoi(value());
-    else if (flag == "--dims")
-      dims = std::stoi(value());
-    else if (flag == "--stride")
-      stride = std::stoi(value());
-    else if (flag == "--windows")
-      windows = std::stol(value());
-    else if (flag == "--samples")
-      samples = std::stol(value());
-    else if (flag == "--min-seconds")
-      minSeconds = std::stod(value());
-    else if (flag == "--windows-file")
-      file = value();
-    else {
-      std::fprintf(stderr, "error: unknown option '%s'\n%s", flag.c_str(), kUsage);
-      return 2;
+  try {
+    synil::CommandLine args(argc, argv, kUsage, {"--streaming"});
+    while (args.next()) {
+      if (args.is("--streaming"))
+        streaming = true;
+      else if (args.is("--horizon"))
+        horizon = std::stoi(args.value());
+      else if (args.is("--dims"))
+        dims = std::stoi(args.value());
+      else if (args.is("--stride"))
+        stride = std::stoi(args.value());
+      else if (args.is("--windows"))
+        windows = std::stol(args.value());
+      else if (args.is("--samples"))
+        samples = std::stol(args.value());
+      else if (args.is("--min-seconds"))
+        minSeconds = std::stod(args.value());
+      else if (args.is("--windows-file"))
+        file = args.value();
+      else
+        args.unknown();
     }
+  } catch (const synil::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
   }
   if (horizon < 2 || dims < 1 || stride < 1 || windows < 1 || samples < 1) {
     std::fprintf(stderr, "error: horizon >= 2, dims, stride, windows, samples >= 1\n");

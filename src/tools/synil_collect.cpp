@@ -3,11 +3,11 @@
 // demonstrator and recorder — use `roslaunch synil collect_mh.launch` with record.launch.
 #include <chrono>
 #include <cstdio>
-#include <sstream>
 #include <string>
 
 #include "synil/arm_dataset.h"
 #include "synil/bag_io.h"
+#include "synil/command_line.h"
 #include "synil/errors.h"
 #include "synil/hdf5_io.h"
 
@@ -24,14 +24,6 @@ directory of synil bags (default) or a robomimic HDF5 file with operator filter 
 Defaults: all six operators, N = 50, seeds from 0, 500 steps per attempt.
 )";
 
-std::vector<std::string> splitNames(const std::string& text) {
-  std::vector<std::string> names;
-  std::stringstream list(text);
-  for (std::string name; std::getline(list, name, ',');)
-    if (!name.empty()) names.push_back(name);
-  return names;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,41 +32,35 @@ int main(int argc, char** argv) {
   std::string operatorsFile = std::string(SYNIL_SOURCE_DIR) + "/config/operators.yaml";
   synil::CollectOptions options;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string flag = argv[i];
-      if (flag == "-h" || flag == "--help") {
-        std::fputs(kUsage, stdout);
-        return 0;
-      }
-      if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
-      const std::string value = argv[++i];
-      if (flag == "--output")
-        output = value;
-      else if (flag == "--to")
-        to = value;
-      else if (flag == "--operators")
-        which = value;
-      else if (flag == "--episodes")
-        options.keptPerOperator = std::stoi(value);
-      else if (flag == "--first-seed")
-        options.firstSeed = static_cast<uint32_t>(std::stoul(value));
-      else if (flag == "--max-steps")
-        options.maxSteps = std::stoi(value);
-      else if (flag == "--model")
-        model = value;
-      else if (flag == "--operators-file")
-        operatorsFile = value;
+    synil::CommandLine args(argc, argv, kUsage);
+    while (args.next()) {
+      if (args.is("--output"))
+        output = args.value();
+      else if (args.is("--to"))
+        to = args.value();
+      else if (args.is("--operators"))
+        which = args.value();
+      else if (args.is("--episodes"))
+        options.keptPerOperator = args.integer(1);
+      else if (args.is("--first-seed"))
+        options.firstSeed = static_cast<uint32_t>(args.unsignedInteger());
+      else if (args.is("--max-steps"))
+        options.maxSteps = args.integer(1);
+      else if (args.is("--model"))
+        model = args.value();
+      else if (args.is("--operators-file"))
+        operatorsFile = args.value();
       else
-        throw synil::InputError("unknown option '" + flag + "' (see --help)");
+        args.unknown();
     }
-    if (output.empty()) throw synil::InputError("--output is required (see --help)");
+    synil::requireOption(output, "--output");
     if (to != "bags" && to != "robomimic")
       throw synil::InputError("--to must be bags or robomimic");
     if (options.keptPerOperator < 1) throw synil::InputError("--episodes must be >= 1");
     if (options.maxSteps < 1) throw synil::InputError("--max-steps must be >= 1");
     options.maxAttemptsPerOperator = 3 * options.keptPerOperator;
     const auto all = synil::loadOperatorParams(operatorsFile);
-    options.operators = which == "all" ? synil::operatorNames() : splitNames(which);
+    options.operators = which == "all" ? synil::operatorNames() : synil::commaList(which);
     for (const std::string& name : options.operators) synil::findOperator(all, name);
 
     const auto start = std::chrono::steady_clock::now();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "synil/bag_io.h"
+#include "synil/command_line.h"
 #include "synil/dataset_io.h"
 #include "synil/errors.h"
 #include "synil/hdf5_io.h"
@@ -55,53 +56,38 @@ struct Options {
   synil::DatasetLoadOptions load;
 };
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 Options parseOptions(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "-h" || flag == "--help") {
-      std::cout << kUsage;
-      std::exit(kExitOk);
-    }
-    if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
-    const std::string value = argv[++i];
-    if (flag == "--input")
-      o.input = value;
-    else if (flag == "--output")
-      o.output = value;
-    else if (flag == "--to")
-      o.to = value;
-    else if (flag == "--reindex")
-      o.reindex = value;
-    else if (flag == "--compression")
-      o.compression = value;
-    else if (flag == "--format")
-      o.load.format = synil::parseDatasetFormat(value);
-    else if (flag == "--obs-keys")
-      o.load.obsKeys = splitList(value);
-    else if (flag == "--filter-key")
-      o.load.filterKey = value;
-    else if (flag == "--topics")
-      o.load.topicsConfig = value;
+  synil::CommandLine args(argc, argv, kUsage);
+  while (args.next()) {
+    if (args.is("--input"))
+      o.input = args.value();
+    else if (args.is("--output"))
+      o.output = args.value();
+    else if (args.is("--to"))
+      o.to = args.value();
+    else if (args.is("--reindex"))
+      o.reindex = args.value();
+    else if (args.is("--compression"))
+      o.compression = args.value();
+    else if (args.is("--format"))
+      o.load.format = synil::parseDatasetFormat(args.value());
+    else if (args.is("--obs-keys"))
+      o.load.obsKeys = synil::commaList(args.value());
+    else if (args.is("--filter-key"))
+      o.load.filterKey = args.value();
+    else if (args.is("--topics"))
+      o.load.topicsConfig = args.value();
     else
-      throw synil::InputError("unknown option '" + flag + "' (see --help)");
+      args.unknown();
   }
   if (!o.reindex.empty()) {
     if (!o.input.empty() || !o.to.empty())
       throw synil::InputError("--reindex takes only --output (see --help)");
     return o;
   }
-  if (o.input.empty()) throw synil::InputError("--input is required (see --help)");
-  if (o.output.empty()) throw synil::InputError("--output is required (see --help)");
+  synil::requireOption(o.input, "--input");
+  synil::requireOption(o.output, "--output");
   if (o.to != "bags" && o.to != "robomimic" && o.to != "d4rl" && o.to != "csv")
     throw synil::InputError("--to must be bags, robomimic, d4rl or csv (got '" + o.to + "')");
   return o;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "synil/command_line.h"
 #include "synil/errors.h"
 #include "synil/policy_rollout.h"
 
@@ -27,34 +28,32 @@ int main(int argc, char** argv) {
   int episodes = 50, horizon = synil::kHorizon;
   std::vector<uint32_t> seeds{0, 1, 2};
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string flag = argv[i];
-      if (flag == "-h" || flag == "--help") {
-        std::fputs(kUsage, stdout);
-        return 0;
-      }
-      if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
-      const std::string v = argv[++i];
-      if (flag == "--policy")
-        policyPath = v;
-      else if (flag == "--episodes")
-        episodes = std::stoi(v);
-      else if (flag == "--horizon")
-        horizon = std::stoi(v);
-      else if (flag == "--json")
-        jsonPath = v;
-      else if (flag == "--markdown")
-        markdownPath = v;
-      else if (flag == "--model")
-        model = v;
-      else if (flag == "--seeds") {
+    synil::CommandLine args(argc, argv, kUsage);
+    while (args.next()) {
+      if (args.is("--policy"))
+        policyPath = args.value();
+      else if (args.is("--episodes"))
+        episodes = args.integer(1);
+      else if (args.is("--horizon"))
+        horizon = args.integer(1);
+      else if (args.is("--json"))
+        jsonPath = args.value();
+      else if (args.is("--markdown"))
+        markdownPath = args.value();
+      else if (args.is("--model"))
+        model = args.value();
+      else if (args.is("--seeds")) {
         seeds.clear();
-        std::stringstream list(v);
-        for (std::string s; std::getline(list, s, ',');) seeds.push_back(std::stoul(s));
+        for (const std::string& s : synil::commaList(args.value())) {
+          if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos)
+            throw synil::InputError("--seeds: '" + args.value() +
+                                    "' is not a comma-separated list of seed groups");
+          seeds.push_back(static_cast<uint32_t>(std::stoul(s)));
+        }
       } else
-        throw synil::InputError("unknown option '" + flag + "' (see --help)");
+        args.unknown();
     }
-    if (policyPath.empty()) throw synil::InputError("--policy is required (see --help)");
+    synil::requireOption(policyPath, "--policy");
     if (episodes < 1 || horizon < 1 || seeds.empty())
       throw synil::InputError("--episodes and --horizon must be >= 1, --seeds non-empty");
     synil::Policy policy = synil::Policy::load(policyPath);

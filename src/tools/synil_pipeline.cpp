@@ -11,6 +11,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "synil/command_line.h"
 #include "synil/errors.h"
 #include "synil/pipeline_plan.h"
 #include "synil/pipeline_profile.h"
@@ -66,32 +67,25 @@ struct Options {
 
 Options parseOptions(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "-h" || flag == "--help") {
-      std::fputs(kUsage, stdout);
-      std::exit(kExitOk);
-    }
-    if (flag == "--force") {
+  synil::CommandLine args(argc, argv, kUsage, {"--force"});
+  while (args.next()) {
+    if (args.is("--force"))
       o.force = true;
-      continue;
-    }
-    if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
-    const std::string value = argv[++i];
-    if (flag == "--profile")
-      o.profile = value;
-    else if (flag == "--run-id")
-      o.runId = value;
-    else if (flag == "--results")
-      o.results = value;
-    else if (flag == "--jobs") {
+    else if (args.is("--profile"))
+      o.profile = args.value();
+    else if (args.is("--run-id"))
+      o.runId = args.value();
+    else if (args.is("--results"))
+      o.results = args.value();
+    else if (args.is("--jobs")) {
+      const std::string& value = args.value();
       char* end = nullptr;
       const long jobs = std::strtol(value.c_str(), &end, 10);
       if (value.empty() || *end != '\0' || jobs < 1 || jobs > 64)
         throw synil::InputError("--jobs: '" + value + "' is not an integer in [1, 64]");
       o.jobs = static_cast<int>(jobs);
     } else
-      throw synil::InputError("unknown option '" + flag + "' (see --help)");
+      args.unknown();
   }
   if (o.runId.find('/') != std::string::npos || o.runId == "." || o.runId == "..")
     throw synil::InputError("--run-id: '" + o.runId + "' must be a plain directory name");

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "synil/arm_dataset.h"
+#include "synil/command_line.h"
 #include "synil/correlation.h"
 #include "synil/dataset_io.h"
 #include "synil/errors.h"
@@ -39,26 +40,20 @@ int main(int argc, char** argv) {
   std::string model = std::string(SYNIL_SOURCE_DIR) + "/config/mujoco/arm_can.xml";
   int longWindow = 200;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string flag = argv[i];
-      if (flag == "-h" || flag == "--help") {
-        std::fputs(kUsage, stdout);
-        return 0;
-      }
-      if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
-      const std::string v = argv[++i];
-      if (flag == "--input")
-        input = v;
-      else if (flag == "--reward-model")
-        rewardPath = v;
-      else if (flag == "--out-dir")
-        outDir = v;
-      else if (flag == "--long-window")
-        longWindow = std::stoi(v);
-      else if (flag == "--model")
-        model = v;
+    synil::CommandLine args(argc, argv, kUsage);
+    while (args.next()) {
+      if (args.is("--input"))
+        input = args.value();
+      else if (args.is("--reward-model"))
+        rewardPath = args.value();
+      else if (args.is("--out-dir"))
+        outDir = args.value();
+      else if (args.is("--long-window"))
+        longWindow = args.integer(2);
+      else if (args.is("--model"))
+        model = args.value();
       else
-        throw synil::InputError("unknown option '" + flag + "' (see --help)");
+        args.unknown();
     }
     if (input.empty() || rewardPath.empty() || outDir.empty())
       throw synil::InputError("--input, --reward-model and --out-dir are required (see --help)");

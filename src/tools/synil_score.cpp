@@ -8,12 +8,11 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <iostream>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "synil/command_line.h"
 #include "synil/csv_io.h"
 #include "synil/dataset_io.h"
 #include "synil/errors.h"
@@ -69,75 +68,45 @@ struct Options {
   bool quiet = false;
 };
 
-double parseNumber(const std::string& flag, const std::string& text) {
-  size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty())
-    throw synil::InputError(flag + ": '" + text + "' is not a number");
-  return value;
-}
-
-int parseInteger(const std::string& flag, const std::string& text, int minimum) {
-  const double value = parseNumber(flag, text);
-  if (value != static_cast<int>(value) || value < minimum)
-    throw synil::InputError(flag + ": must be an integer >= " + std::to_string(minimum) +
-                            ", got '" + text + "'");
-  return static_cast<int>(value);
-}
-
 Options parseOptions(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "-h" || flag == "--help") {
-      std::cout << kUsage;
-      std::exit(kExitOk);
-    }
-    if (flag == "--quiet") {
+  synil::CommandLine args(argc, argv, kUsage, {"--quiet"});
+  while (args.next()) {
+    if (args.is("--quiet"))
       o.quiet = true;
-      continue;
-    }
-    if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
-    const std::string value = argv[++i];
-    if (flag == "--input")
-      o.input = value;
-    else if (flag == "--output")
-      o.output = value;
-    else if (flag == "--stats-out")
-      o.statsOut = value;
-    else if (flag == "--stats-in")
-      o.statsIn = value;
-    else if (flag == "--reward-model")
-      o.rewardModel = value;
-    else if (flag == "--format")
-      o.load.format = synil::parseDatasetFormat(value);
-    else if (flag == "--filter-key")
-      o.load.filterKey = value;
-    else if (flag == "--topics")
-      o.load.topicsConfig = value;
-    else if (flag == "--obs-keys") {
-      std::stringstream keys(value);
-      for (std::string key; std::getline(keys, key, ',');)
-        if (!key.empty()) o.load.obsKeys.push_back(key);
-    } else if (flag == "--horizon")
-      o.params.horizon = parseInteger(flag, value, 2);
-    else if (flag == "--stride") {
-      o.params.stride = parseInteger(flag, value, 1);
+    else if (args.is("--input"))
+      o.input = args.value();
+    else if (args.is("--output"))
+      o.output = args.value();
+    else if (args.is("--stats-out"))
+      o.statsOut = args.value();
+    else if (args.is("--stats-in"))
+      o.statsIn = args.value();
+    else if (args.is("--reward-model"))
+      o.rewardModel = args.value();
+    else if (args.is("--format"))
+      o.load.format = synil::parseDatasetFormat(args.value());
+    else if (args.is("--filter-key"))
+      o.load.filterKey = args.value();
+    else if (args.is("--topics"))
+      o.load.topicsConfig = args.value();
+    else if (args.is("--obs-keys")) {
+      // Repeated --obs-keys add up.
+      for (const std::string& key : synil::commaList(args.value())) o.load.obsKeys.push_back(key);
+    } else if (args.is("--horizon"))
+      o.params.horizon = args.integer(2);
+    else if (args.is("--stride")) {
+      o.params.stride = args.integer(1);
       o.strideGiven = true;
-    } else if (flag == "--eta") {
-      o.params.eta = parseNumber(flag, value);
+    } else if (args.is("--eta")) {
+      o.params.eta = args.number();
       if (!(o.params.eta >= 0.0) || !std::isfinite(o.params.eta))
-        throw synil::InputError("--eta: must be a finite number >= 0, got '" + value + "'");
+        throw synil::InputError("--eta: must be a finite number >= 0, got '" + args.value() + "'");
     } else
-      throw synil::InputError("unknown option '" + flag + "' (see --help)");
+      args.unknown();
   }
-  if (o.input.empty()) throw synil::InputError("--input is required (see --help)");
-  if (o.output.empty()) throw synil::InputError("--output is required (see --help)");
+  synil::requireOption(o.input, "--input");
+  synil::requireOption(o.output, "--output");
   if (!o.statsIn.empty() && !o.statsOut.empty())
     throw synil::InputError("--stats-in and --stats-out exclude each other");
   if (!o.strideGiven) o.params.stride = o.params.horizon;

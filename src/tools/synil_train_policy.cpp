@@ -4,10 +4,10 @@
 // error. Progress (step, V/Q/actor losses, steps/s, ETA) on stderr; the summary on stdout.
 #include <cstdio>
 #include <fstream>
-#include <iostream>
 #include <memory>
 #include <string>
 
+#include "synil/command_line.h"
 #include "synil/dataset_io.h"
 #include "synil/errors.h"
 #include "synil/iql.h"
@@ -70,67 +70,45 @@ struct Options {
   bool quiet = false;
 };
 
-uint64_t parseSeed(const std::string& text) {
-  size_t used = 0;
-  unsigned long long value = 0;
-  try {
-    value = std::stoull(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || text[0] == '-')
-    throw synil::InputError("--seed: '" + text + "' is not a non-negative integer");
-  return value;
-}
-
 Options parseOptions(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "-h" || flag == "--help") {
-      std::cout << kUsage;
-      std::exit(kExitOk);
-    }
-    if (flag == "--quiet") {
+  synil::CommandLine args(argc, argv, kUsage, {"--quiet"});
+  while (args.next()) {
+    if (args.is("--quiet"))
       o.quiet = true;
-      continue;
-    }
-    if (i + 1 >= argc) throw synil::InputError(flag + ": needs a value (see --help)");
-    const std::string value = argv[++i];
-    if (flag == "--input")
-      o.input = value;
-    else if (flag == "--algo")
-      o.algo = value;
-    else if (flag == "--reward")
-      o.reward = value;
-    else if (flag == "--config")
-      o.config = value;
-    else if (flag == "--out")
-      o.out = value;
-    else if (flag == "--export-torchscript")
-      o.torchscript = value;
-    else if (flag == "--stats-in")
-      o.statsIn = value;
-    else if (flag == "--curve")
-      o.curve = value;
-    else if (flag == "--model")
-      o.model = value;
-    else if (flag == "--curve-episodes") {
-      o.curveEpisodes = static_cast<int>(parseSeed(value));
+    else if (args.is("--input"))
+      o.input = args.value();
+    else if (args.is("--algo"))
+      o.algo = args.value();
+    else if (args.is("--reward"))
+      o.reward = args.value();
+    else if (args.is("--config"))
+      o.config = args.value();
+    else if (args.is("--out"))
+      o.out = args.value();
+    else if (args.is("--export-torchscript"))
+      o.torchscript = args.value();
+    else if (args.is("--stats-in"))
+      o.statsIn = args.value();
+    else if (args.is("--curve"))
+      o.curve = args.value();
+    else if (args.is("--model"))
+      o.model = args.value();
+    else if (args.is("--curve-episodes")) {
+      o.curveEpisodes = static_cast<int>(args.unsignedInteger());
       if (o.curveEpisodes < 1) throw synil::InputError("--curve-episodes must be >= 1");
-    } else if (flag == "--format")
-      o.load.format = synil::parseDatasetFormat(value);
-    else if (flag == "--seed") {
-      o.seed = parseSeed(value);
+    } else if (args.is("--format"))
+      o.load.format = synil::parseDatasetFormat(args.value());
+    else if (args.is("--seed")) {
+      o.seed = args.unsignedInteger();
       o.seedGiven = true;
     } else
-      throw synil::InputError("unknown option '" + flag + "' (see --help)");
+      args.unknown();
   }
-  for (const auto& [name, value] : {std::pair<const char*, const std::string&>{"--input", o.input},
-                                    {"--algo", o.algo},
-                                    {"--config", o.config},
-                                    {"--out", o.out}})
-    if (value.empty()) throw synil::InputError(std::string(name) + " is required (see --help)");
+  synil::requireOption(o.input, "--input");
+  synil::requireOption(o.algo, "--algo");
+  synil::requireOption(o.config, "--config");
+  synil::requireOption(o.out, "--out");
   if (!o.seedGiven) throw synil::InputError("--seed is required (see --help)");
   if (o.algo != "iql" && o.algo != "bc")
     throw synil::InputError("--algo: '" + o.algo + "' is not iql or bc");

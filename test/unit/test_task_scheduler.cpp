@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "synil/errors.h"
+#include "synil/pipeline_profile.h"
 #include "synil/task_scheduler.h"
 
 namespace synil {
@@ -155,6 +157,51 @@ TEST(TaskScheduler, DependencyOnALaterTaskIsRejected) {
   EXPECT_THROW(
       runTasks({appendTask("a", dir, "", {"b"}), appendTask("b", dir, "")}, optionsIn(dir)),
       std::logic_error);
+  fs::remove_all(dir);
+}
+
+TEST(PipelineProfile, ShippedProfilesRunThePapersExperiment) {
+  // SPEC §7: 6 operators x 50 demos, 3 seeds x 50 rollouts, through the recorder.
+  for (const char* name : {"quick", "paper_robomimic"}) {
+    const PipelineProfile p =
+        loadPipelineProfile(std::string(SYNIL_SOURCE_DIR) + "/config/" + name + ".yaml");
+    EXPECT_EQ(p.demosPerOperator, 50) << name;
+    EXPECT_EQ(p.seeds, (std::vector<uint64_t>{0, 1, 2})) << name;
+    EXPECT_EQ(p.evalEpisodes, 50) << name;
+    EXPECT_EQ(p.collect, CollectMode::kRecorder) << name;
+    EXPECT_EQ(p.jobs, 2) << name;
+  }
+  const PipelineProfile paper =
+      loadPipelineProfile(std::string(SYNIL_SOURCE_DIR) + "/config/paper_robomimic.yaml");
+  EXPECT_EQ(paper.learning.policy.steps, 1000000);
+  EXPECT_EQ(paper.learning.reward.epochs, 10000);
+}
+
+TEST(PipelineProfile, BadPipelineFieldsAreNamed) {
+  const std::string dir = freshDir();
+  const std::string source = readAll(std::string(SYNIL_SOURCE_DIR) + "/config/quick.yaml");
+  const auto expectError = [&](const std::string& from, const std::string& to,
+                               const std::string& field) {
+    std::string text = source;
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    const std::string path = dir + "/bad.yaml";
+    std::ofstream(path) << text;
+    try {
+      loadPipelineProfile(path);
+      ADD_FAILURE() << "no error for " << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  expectError("collect: recorder", "collect: ros", "pipeline.collect");
+  expectError("seeds: [0, 1, 2]", "seeds: [0, -1]", "pipeline.seeds");
+  expectError("seeds: [0, 1, 2]", "seeds: []", "pipeline.seeds");
+  expectError("eval_episodes: 50", "eval_episodes: 0", "pipeline.eval_episodes");
+  expectError("jobs: 2", "jobs: two", "pipeline.jobs");
+  expectError("eval_every: 2000", "eval_every: 0", "policy.eval_every");
   fs::remove_all(dir);
 }
 
