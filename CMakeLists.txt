@@ -52,7 +52,7 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 add_library(synil_synergy
   src/core/dataset.cpp src/core/normalizer.cpp src/core/running_stats.cpp
   src/core/symmetric_eigenvalues.cpp src/core/synergy.cpp
-  src/core/streaming_scorer.cpp src/core/command_line.cpp)
+  src/core/streaming_scorer.cpp src/core/command_line.cpp src/core/duration_text.cpp)
 target_compile_definitions(synil_synergy PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 
 # data: file formats — CSV, statistics YAML, synil bags and generic state/action bags (rosbag
@@ -187,6 +187,7 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_synil_convert_cli synil_data)
   add_dependencies(test_synil_convert_cli synil_convert)
   synil_add_unit_test(test_task_scheduler synil_pipeline_core)
+  synil_add_unit_test(test_command_line synil_synergy)
   synil_add_unit_test(test_synil_pipeline synil_learning)
   target_compile_definitions(test_synil_pipeline PRIVATE
     SYNIL_PIPELINE_BIN="$<TARGET_FILE:synil_pipeline>")
@@ -248,6 +249,9 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDS ${SYNIL_TEST_POLICY} synil_train_reward
     COMMENT "synil: a tiny test reward model")
   add_custom_target(synil_test_reward ALL DEPENDS ${SYNIL_TEST_REWARD})
+  # Both targets see test_policy.pt's rule; without this order a parallel build runs it twice
+  # at once, and each run deletes the other's demos.
+  add_dependencies(synil_test_reward synil_test_policy)
   add_executable(test_reward_service EXCLUDE_FROM_ALL test/rostest/test_reward_service.cpp)
   target_link_libraries(test_reward_service synil_learning ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   target_include_directories(test_reward_service SYSTEM PRIVATE ${GTEST_INCLUDE_DIRS})

@@ -92,8 +92,14 @@ Episode readSynilBag(const std::string& path, BagReadReport* report = nullptr);
 Dataset readSynilBags(const std::vector<std::string>& paths,
                       std::vector<std::string>* warnings = nullptr);
 
-// All DIR/*.bag in name order. DIR/*.bag.active files are skipped and reported in `warnings` as
-// crash leftovers with the fix `synil_convert --reindex FILE`. InputError if there is no *.bag.
+// Name order with digit runs compared as numbers ("..._9.bag" before "..._10.bag"). For the
+// recorder's names (start time, operator, seed) that is the order of recording, whichever bags
+// happen to share a second, so a re-collected dataset trains in the same order (same result).
+bool bagNameLess(const std::string& a, const std::string& b);
+
+// All DIR/*.bag in bagNameLess order. DIR/*.bag.active files are skipped and reported in
+// `warnings` as crash leftovers with the fix `synil_convert --reindex FILE`. InputError if there
+// is no *.bag.
 Dataset readSynilBagDirectory(const std::string& dir, std::vector<std::string>* warnings = nullptr);
 
 // A generic bag with a state topic and an action topic (config/topics.yaml): one episode paired
@@ -120,8 +126,8 @@ std::string defaultReindexOutput(const std::string& input);
 
 struct ReindexResult {
   std::string output;
-  long messages = 0;       // messages in the recovered bag
-  long stateActions = 0;   // of which synil/StateAction
+  long messages = 0;      // messages in the recovered bag
+  long stateActions = 0;  // of which synil/StateAction
   bool hasMetadata = false;
 };
 

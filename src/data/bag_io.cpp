@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <sstream>
 
@@ -204,6 +205,32 @@ Dataset readSynilBags(const std::vector<std::string>& paths, std::vector<std::st
   return dataset;
 }
 
+bool bagNameLess(const std::string& a, const std::string& b) {
+  size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    const bool digitA = std::isdigit(static_cast<unsigned char>(a[i])) != 0;
+    const bool digitB = std::isdigit(static_cast<unsigned char>(b[j])) != 0;
+    if (digitA && digitB) {
+      size_t endA = i, endB = j;
+      while (endA < a.size() && std::isdigit(static_cast<unsigned char>(a[endA]))) ++endA;
+      while (endB < b.size() && std::isdigit(static_cast<unsigned char>(b[endB]))) ++endB;
+      // Compare the runs as numbers without parsing (they may exceed any integer type).
+      const std::string runA = a.substr(i, endA - i), runB = b.substr(j, endB - j);
+      const size_t zerosA = runA.find_first_not_of('0'), zerosB = runB.find_first_not_of('0');
+      const std::string valueA = zerosA == std::string::npos ? "" : runA.substr(zerosA);
+      const std::string valueB = zerosB == std::string::npos ? "" : runB.substr(zerosB);
+      if (valueA.size() != valueB.size()) return valueA.size() < valueB.size();
+      if (valueA != valueB) return valueA < valueB;
+      i = endA, j = endB;
+      continue;
+    }
+    if (a[i] != b[j]) return a[i] < b[j];
+    ++i, ++j;
+  }
+  if ((a.size() - i) != (b.size() - j)) return a.size() - i < b.size() - j;
+  return a < b;  // equal up to leading zeros: any fixed order
+}
+
 Dataset readSynilBagDirectory(const std::string& dir, std::vector<std::string>* warnings) {
   DIR* d = ::opendir(dir.c_str());
   if (!d) throw InputError(dir + ": cannot open the directory");
@@ -214,8 +241,8 @@ Dataset readSynilBagDirectory(const std::string& dir, std::vector<std::string>* 
     if (endsWith(name, std::string(".bag") + kActiveSuffix)) active.push_back(dir + "/" + name);
   }
   ::closedir(d);
-  std::sort(bags.begin(), bags.end());
-  std::sort(active.begin(), active.end());
+  std::sort(bags.begin(), bags.end(), bagNameLess);
+  std::sort(active.begin(), active.end(), bagNameLess);
   std::vector<std::string> notes;
   for (const std::string& a : active)
     notes.push_back(a +

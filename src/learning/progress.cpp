@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include "synil/duration_text.h"
+
 namespace synil {
 namespace detail {
 namespace {
@@ -30,16 +32,6 @@ bool Progress::due() const {
   return enabled_ &&
          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >=
              (terminal_ ? kTerminalRefreshSeconds : kLogRefreshSeconds);
-}
-
-std::string formatDuration(double seconds) {
-  const long s = static_cast<long>(seconds + 0.5);
-  char text[32];
-  if (s >= 3600)
-    std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s / 60) % 60);
-  else
-    std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
-  return text;
 }
 
 void Progress::update(long done, const std::string& detail, bool force) {

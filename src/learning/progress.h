@@ -28,7 +28,5 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
-std::string formatDuration(double seconds);
-
 }  // namespace detail
 }  // namespace synil

@@ -20,6 +20,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "synil/duration_text.h"
+
 extern char** environ;
 
 namespace synil {
@@ -38,16 +40,6 @@ void onSignal(int) { gInterrupted = 1; }
 std::string hex(uint64_t v) {
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
-  return text;
-}
-
-std::string duration(double seconds) {
-  const long s = std::lround(std::max(0.0, seconds));
-  char text[32];
-  if (s >= 3600)
-    std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s / 60) % 60);
-  else
-    std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
   return text;
 }
 
@@ -213,13 +205,13 @@ std::vector<TaskOutcome> runTasks(const std::vector<PipelineTask>& tasks,
     return remaining / options.jobs;
   };
   auto say = [&](const std::string& text) {
-    std::printf("[pipeline %s] %s\n", duration(since(start)).c_str(), text.c_str());
+    std::printf("[pipeline %s] %s\n", formatDuration(since(start)).c_str(), text.c_str());
     std::fflush(stdout);
   };
   auto header = [&] {
     char text[96];
     std::snprintf(text, sizeof text, "%zu/%zu, ETA ~%s", finished, tasks.size(),
-                  duration(eta()).c_str());
+                  formatDuration(eta()).c_str());
     return std::string(text);
   };
   auto complete = [&](size_t i, TaskState state, double seconds, const std::string& message) {
@@ -241,7 +233,7 @@ std::vector<TaskOutcome> runTasks(const std::vector<PipelineTask>& tasks,
     if (!tasks[i].command.empty())
       estimatedDone += tasks[i].estimatedSeconds, actualDone += seconds;
     complete(i, TaskState::kRan, seconds, "");
-    say("done    " + tasks[i].id + " in " + duration(seconds) + "  (" + header() + ")");
+    say("done    " + tasks[i].id + " in " + formatDuration(seconds) + "  (" + header() + ")");
   };
 
   Clock::time_point lastStatus = Clock::now();
@@ -316,7 +308,7 @@ std::vector<TaskOutcome> runTasks(const std::vector<PipelineTask>& tasks,
       std::ostringstream status;
       status << header();
       for (const Running& r : running)
-        status << "\n    " << tasks[r.index].id << " (" << duration(since(r.start))
+        status << "\n    " << tasks[r.index].id << " (" << formatDuration(since(r.start))
                << "): " << lastLogLine(logPath(r.index));
       say(status.str());
     }

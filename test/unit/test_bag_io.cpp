@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -89,6 +90,26 @@ std::string errorOf(const std::function<void()>& f) {
     return e.what();
   }
   return "(no InputError)";
+}
+
+TEST(BagIo, DirectoryOrderIsRecordingOrder) {
+  // The recorder's names: start time, operator, seed. Within one second seed 9 was recorded
+  // before seed 10; across operators better before okay; digits compare as numbers.
+  std::vector<std::string> names{
+      "20261213_224041_okay_operator_1_50.bag", "20261213_224040_better_operator_1_10.bag",
+      "20261213_224040_better_operator_1_9.bag", "20261213_224040_better_operator_2_11.bag",
+      "20261213_224039_worse_operator_2_300.bag"};
+  std::sort(names.begin(), names.end(), bagNameLess);
+  EXPECT_EQ(names, (std::vector<std::string>{"20261213_224039_worse_operator_2_300.bag",
+                                             "20261213_224040_better_operator_1_9.bag",
+                                             "20261213_224040_better_operator_1_10.bag",
+                                             "20261213_224040_better_operator_2_11.bag",
+                                             "20261213_224041_okay_operator_1_50.bag"}));
+  EXPECT_TRUE(bagNameLess("a_2", "a_10"));
+  EXPECT_FALSE(bagNameLess("a_10", "a_2"));
+  EXPECT_TRUE(bagNameLess("a_007", "a_8"));   // leading zeros do not count
+  EXPECT_FALSE(bagNameLess("same", "same"));  // a strict weak order
+  EXPECT_TRUE(bagNameLess("ab", "b"));
 }
 
 TEST(BagIo, WriterRoundTrip) {

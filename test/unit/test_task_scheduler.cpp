@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "synil/duration_text.h"
 #include "synil/errors.h"
 #include "synil/pipeline_profile.h"
 #include "synil/task_scheduler.h"
@@ -63,6 +64,14 @@ TEST(TaskScheduler, Fnv1aKnownValues) {
   EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ull);
   EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cull);
   EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ull);
+}
+
+TEST(TaskScheduler, DurationsReadAsMinutesAndHours) {
+  EXPECT_EQ(formatDuration(0.0), "0m00s");
+  EXPECT_EQ(formatDuration(245.4), "4m05s");
+  EXPECT_EQ(formatDuration(3599.6), "1h00m");  // rounds to the second first
+  EXPECT_EQ(formatDuration(1.2 * 3600), "1h12m");
+  EXPECT_EQ(formatDuration(-3.0), "0m00s");  // an ETA overshoot never prints as negative
 }
 
 TEST(TaskScheduler, RerunSkipsUntilKeyOrInputChanges) {
