@@ -70,7 +70,7 @@ std::string lastLogLine(const std::string& path) {
   last = std::regex_replace(last, std::regex("\x1b\\[[0-9;]*m"), "");
   last = std::regex_replace(last, std::regex("^\\[ *[A-Z]+\\] \\[[0-9.]+\\]: "), "");
   // Long progress lines keep their start (what) and their end (count, ETA).
-  constexpr size_t kHead = 40, kTail = 50;
+  constexpr size_t kHead = 52, kTail = 50;
   return last.size() > kHead + kTail
              ? last.substr(0, kHead) + " … " + last.substr(last.size() - kTail)
              : last;
