@@ -61,7 +61,7 @@ add_library(synil_data
   src/data/csv_io.cpp src/data/stats_io.cpp src/data/dataset_io.cpp
   src/data/topic_pairing.cpp src/data/ros_conversions.cpp
   src/data/bag_io.cpp src/data/bag_writer.cpp src/data/bag_state_action.cpp src/data/bag_reindex.cpp
-  src/data/hdf5_file.cpp src/data/hdf5_io.cpp src/data/d4rl_io.cpp)
+  src/data/hdf5_file.cpp src/data/hdf5_io.cpp src/data/d4rl_io.cpp src/data/training_input.cpp)
 target_include_directories(synil_data SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(synil_data synil_synergy yaml-cpp ${catkin_LIBRARIES} ${HDF5_C_LIBRARIES})
 add_dependencies(synil_data ${PROJECT_NAME}_generate_messages_cpp)

@@ -14,7 +14,7 @@
 #include "synil/normalizer.h"
 #include "synil/reward_model.h"
 #include "synil/ssrr_trainer.h"
-#include "synil/stats_io.h"
+#include "synil/training_input.h"
 
 namespace {
 
@@ -80,36 +80,11 @@ Options parseOptions(int argc, char** argv) {
   return o;
 }
 
-// SPEC §4: an episode with NaN/Inf is rejected by name; the others are used.
-synil::Dataset acceptFinite(synil::Dataset data, const std::string& path, long& rejected) {
-  synil::Dataset accepted = data;
-  accepted.episodes.clear();
-  for (synil::Episode& e : data.episodes) {
-    const synil::NonFiniteValue bad = synil::findNonFinite(e);
-    if (!bad.found) {
-      accepted.episodes.push_back(std::move(e));
-      continue;
-    }
-    ++rejected;
-    std::fprintf(stderr, "error: %s: episode '%s' rejected: %g at step %ld, column %s\n",
-                 path.c_str(), e.name.c_str(), bad.value, bad.step,
-                 data.dimensionName(bad.dimension).c_str());
-  }
-  if (accepted.episodes.empty()) throw synil::InputError(path + ": no episode left to train on");
-  return accepted;
-}
-
 int run(const Options& o) {
   const synil::LearningConfig config = synil::loadLearningConfig(o.config);
-  long rejected = 0;
-  const synil::Dataset data = acceptFinite(synil::loadDataset(o.input, o.load), o.input, rejected);
-  synil::NormalizationStats stats;
-  if (!o.statsIn.empty()) {
-    stats = synil::loadStats(o.statsIn);
-    synil::checkStatsMatch(stats, data, o.statsIn, o.input);
-  } else {
-    stats = synil::computeStats(data);
-  }
+  const synil::TrainingInput input = synil::loadTrainingInput(o.input, o.load, o.statsIn);
+  const synil::Dataset& data = input.data;
+  const synil::NormalizationStats& stats = input.stats;
   std::string constant;
   for (int d : stats.constantDimensions)
     constant += (constant.empty() ? "" : ", ") + stats.names[d];
@@ -151,7 +126,7 @@ int run(const Options& o) {
     std::printf(" %zu:%.5g", e + 1, curve[e]);
   }
   std::printf("\nreward model written to %s\n", o.out.c_str());
-  return rejected > 0 ? kExitBadInput : kExitOk;
+  return input.rejected > 0 ? kExitBadInput : kExitOk;
 }
 
 }  // namespace

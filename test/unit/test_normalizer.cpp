@@ -12,6 +12,7 @@
 #include "synil/normalizer.h"
 #include "synil/running_stats.h"
 #include "synil/stats_io.h"
+#include "synil/training_input.h"
 
 namespace {
 
@@ -176,6 +177,35 @@ TEST(DemonstrationCsv, NonFiniteValuesAreReadForTheCallerToReject) {
   ASSERT_TRUE(bad.found);
   EXPECT_EQ(bad.step, 1);
   EXPECT_EQ(bad.dimension, 0);
+}
+
+TEST(TrainingInput, NonFiniteEpisodesAreDroppedAndStatsComputedOrChecked) {
+  const std::string path = tempPath("train_input.csv");
+  writeFile(path, "episode,s_0,a_0\nA,1,2\nA,3,4\nB,nan,2\nB,1,2\nC,5,6\nC,7,8\n");
+  const synil::TrainingInput input = synil::loadTrainingInput(path, {}, "");
+  EXPECT_EQ(input.rejected, 1);
+  ASSERT_EQ(input.data.episodes.size(), 2u);
+  EXPECT_EQ(input.data.episodes[0].name, "A");
+  EXPECT_EQ(input.data.episodes[1].name, "C");
+  // Statistics of the kept episodes only: s_0 over 1, 3, 5, 7.
+  EXPECT_DOUBLE_EQ(input.stats.mean[0], 4.0);
+  EXPECT_DOUBLE_EQ(input.stats.mean[1], 5.0);
+
+  const std::string statsPath = tempPath("train_input_stats.yaml");
+  synil::saveStats(statsPath, input.stats);
+  const synil::TrainingInput again = synil::loadTrainingInput(path, {}, statsPath);
+  EXPECT_EQ(again.stats.mean, input.stats.mean);
+  const std::string wide = tempPath("train_input_wide.csv");
+  writeFile(wide, "episode,s_0,s_1,a_0\nA,1,2,3\nA,4,5,6\n");
+  EXPECT_THROW(synil::loadTrainingInput(wide, {}, statsPath), synil::InputError);
+
+  writeFile(path, "episode,s_0,a_0\nB,nan,2\nB,1,2\n");
+  try {
+    synil::loadTrainingInput(path, {}, "");
+    FAIL() << "no error";
+  } catch (const synil::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": no episode left"), std::string::npos);
+  }
 }
 
 TEST(RunningStats, MatchesComputeStatsOverTheSameSamples) {
