@@ -20,6 +20,9 @@ struct PipelineMethod {
   bool synergyReward = false;
   std::string paperCanMh;  // the paper's Can-MH success, mean ± std over 3 seeds
   std::string paperExecutionSeconds;
+  // Further synil_train_policy arguments of this row (a data subset, a reward normalisation);
+  // part of the training stage's hash.
+  std::vector<std::string> trainArgs = {};
 };
 const std::vector<PipelineMethod>& pipelineMethods();
 

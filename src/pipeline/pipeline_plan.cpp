@@ -211,11 +211,15 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
                        "--curve-episodes",
                        std::to_string(profile.curveEpisodes)};
       if (m.algo == "iql") train.command.insert(train.command.end(), {"--reward", rewardArg});
+      train.command.insert(train.command.end(), m.trainArgs.begin(), m.trainArgs.end());
+      std::string trainArgsText;
+      for (const std::string& arg : m.trainArgs) trainArgsText += " " + arg;
       train.outputs = {layout.policy(m.id, seed), layout.curve(m.id, seed)};
       train.deps = {"collect", "score"};
       if (m.synergyReward) train.deps.push_back("reward");
       train.keyText = profile.policyText + m.algo + " " + rewardArg.substr(0, 7) + " " +
-                      std::to_string(seed) + " " + std::to_string(profile.curveEpisodes);
+                      std::to_string(seed) + " " + std::to_string(profile.curveEpisodes) +
+                      trainArgsText;
       train.estimatedSeconds = pol.steps /
                                    (m.algo == "bc" ? kBcStepsPerSecond : kIqlStepsPerSecond) *
                                    widthFactor(pol.hidden) +
