@@ -229,6 +229,7 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${case} synil_data ${catkin_LIBRARIES})
     add_dependencies(test_${case} recorder ${PROJECT_NAME}_generate_messages_cpp)
   endforeach()
+  add_rostest(test/rostest/recorder_start_race.test DEPENDENCIES recorder demonstrator arm_bridge)
   # A tiny BC policy made at build time for the policy-node rostest (determinism, not quality).
   set(SYNIL_TEST_POLICY ${CMAKE_CURRENT_BINARY_DIR}/test_policy.pt)
   add_custom_command(OUTPUT ${SYNIL_TEST_POLICY}

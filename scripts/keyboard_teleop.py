@@ -76,9 +76,11 @@ def main():
                 except rospy.ServiceException as error:
                     rospy.logerr("arm/reset failed: %s", error)
             elif key == "b":
-                call_recorder("recorder/start_episode", StartEpisode, operator_id, "can", seed)
+                # first_step -1: recording joins the running episode where it is
+                call_recorder("recorder/start_episode", StartEpisode, operator_id, "can", seed, -1)
             elif key in ("k", "x"):
-                call_recorder("recorder/stop_episode", StopEpisode, key == "k", key == "x")
+                # end_step 0: the recorder takes what arrived (nothing counts the bridge's steps)
+                call_recorder("recorder/stop_episode", StopEpisode, key == "k", key == "x", 0, False)
             elif key == "\x03":
                 break
             msg = ArmCommand()

@@ -75,6 +75,7 @@ class SynilBagWriter {
 struct BagReadReport {
   std::string stateActionTopic;
   bool hasMetadata = false;
+  long metadataSteps = -1;  // EpisodeMetadata.steps; -1 without metadata
   long firstStep = 0;
   long stepGaps = 0;        // steps missing between consecutive messages (also in info.dropped)
   long duplicateSteps = 0;  // messages with a step already seen (the first one is kept)

@@ -47,6 +47,11 @@ struct PipelineLayout {
 
 std::string trainTaskId(const std::string& method, uint64_t seed);
 
+// The collect stage's check: DIR holds exactly `expected` bags, none still .active, each a whole
+// demonstration (steps 0..T-1, metadata saying T steps, nothing dropped). Throws
+// std::runtime_error naming the bags that are not.
+void checkDemonstrations(const std::string& dir, long expected);
+
 std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
                                        const PipelineLayout& layout);
 

@@ -172,6 +172,7 @@ Episode readSynilBag(const std::string& path, BagReadReport* report) {
         episode.finalState = Eigen::Map<const Eigen::RowVectorXd>(
             meta.final_state.data(), static_cast<long>(meta.final_state.size()));
       }
+      r.metadataSteps = meta.steps;
       if (meta.steps != bySteps.size())
         r.warnings.push_back(path + ": metadata says " + std::to_string(meta.steps) +
                              " steps, the bag holds " + std::to_string(bySteps.size()));

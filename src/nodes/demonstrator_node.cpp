@@ -117,6 +117,7 @@ class Demonstrator {
                 startClient_.getService().c_str());
       return 1;
     }
+    if (recorder_ && !probeRecorder(static_cast<uint32_t>(params_.firstSeed))) return 1;
     ROS_INFO("demonstrator: %zu operator(s) x %d kept demos, recorder %s", params_.operators.size(),
              params_.episodes, recorder_ ? "in use" : "absent (not recording)");
     const auto start = std::chrono::steady_clock::now();
@@ -131,7 +132,22 @@ class Demonstrator {
              ros::ok()) {
         ++tally.attempts;
         int steps = 0;
-        const int outcome = attempt(op, seed++, &steps);
+        int outcome = attempt(op, seed, &steps);
+        // A success the recorder could not record whole is repeated from the same seed (the same
+        // demonstration, since operator and task are deterministic), never kept truncated.
+        for (int repeat = 1; outcome == kIncomplete && repeat <= kMaxRepeats; ++repeat) {
+          ROS_WARN("[%s] attempt %d (seed %u): the recorder dropped steps; repeating it (%d/%d)",
+                   name.c_str(), tally.attempts, seed, repeat, kMaxRepeats);
+          outcome = attempt(op, seed, &steps);
+        }
+        ++seed;
+        if (outcome == kIncomplete) {
+          ROS_FATAL(
+              "demonstrator: [%s] seed %u: the recorder dropped steps in %d repeats; is it "
+              "keeping up with %s?",
+              name.c_str(), seed - 1, kMaxRepeats + 1, observationSub_.getTopic().c_str());
+          return 1;
+        }
         if (outcome < 0) return 1;
         if (outcome == 1) {
           ++tally.kept;
@@ -177,19 +193,71 @@ class Demonstrator {
     return false;
   }
 
-  // One attempt; 1 success, 0 failure, -1 fatal (bridge gone).
-  int attempt(synil::ScriptedOperator& op, uint32_t seed, int* steps) {
-    if (recorder_) {
-      synil::StartEpisode start;
-      start.request.operator_id = op.name();
-      start.request.task = params_.task;
-      start.request.seed = seed;
-      if (!startClient_.call(start) || !start.response.success) {
-        ROS_FATAL("demonstrator: the recorder refused to start an episode: %s",
-                  start.response.message.c_str());
-        return -1;
-      }
+  static constexpr int kIncomplete = 2;  // attempt(): a success with dropped steps, discarded
+  static constexpr int kMaxRepeats = 5;
+  static constexpr double kProbeSeconds = 15.0;
+
+  bool startRecording(const std::string& operatorId, uint32_t seed) {
+    synil::StartEpisode start;
+    start.request.operator_id = operatorId;
+    start.request.task = params_.task;
+    start.request.seed = seed;
+    start.request.first_step = 0;  // begun by the arm/reset that follows
+    if (!startClient_.call(start) || !start.response.success) {
+      ROS_FATAL("demonstrator: the recorder refused to start an episode: %s",
+                start.response.message.c_str());
+      return false;
     }
+    return true;
+  }
+
+  // The recorder's subscription to the bridge connects on its own time: until it has, steps are
+  // lost. One probe step, recorded and discarded, proves the whole path before the first episode.
+  bool probeRecorder(uint32_t seed) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(kProbeSeconds);
+    for (int probe = 1; ros::ok(); ++probe) {
+      if (!startRecording("probe", seed)) return false;
+      synil::ResetArm reset;
+      reset.request.seed = seed;
+      if (!resetClient_.call(reset) || !reset.response.success) {
+        ROS_FATAL("demonstrator: arm/reset failed: %s", reset.response.message.c_str());
+        return false;
+      }
+      synil::ArmCommand command;
+      command.header.stamp = ros::Time::now();
+      command.action.assign(synil::kActionDim, 0.0);
+      commandPub_.publish(command);
+      const bool stepped = waitObservation(reset.response.episode_id, 1);
+      synil::StopEpisode stop;
+      stop.request.discard = true;
+      stop.request.end_step = 1;
+      if (!stopClient_.call(stop) || !stop.response.success) {
+        ROS_FATAL("demonstrator: the recorder could not stop the probe episode: %s",
+                  stop.response.message.c_str());
+        return false;
+      }
+      // >= 1: in realtime mode the bridge keeps stepping after the probe's command.
+      if (stepped && stop.response.steps >= 1 && stop.response.dropped == 0) {
+        ROS_INFO("demonstrator: recorder connected (probe %d)", probe);
+        return true;
+      }
+      if (ros::WallTime::now() > deadline) {
+        ROS_FATAL(
+            "demonstrator: the recorder did not record the probe step from the arm bridge "
+            "within %.0f s (last probe: %u step(s) recorded, %u dropped); is it "
+            "subscribed to the bridge's arm/state_action?",
+            kProbeSeconds, stop.response.steps, stop.response.dropped);
+        return false;
+      }
+      ros::WallDuration(0.1).sleep();
+    }
+    return false;
+  }
+
+  // One attempt; 1 success, 0 failure, kIncomplete success the recorder did not get whole
+  // (discarded), -1 fatal (bridge gone).
+  int attempt(synil::ScriptedOperator& op, uint32_t seed, int* steps) {
+    if (recorder_ && !startRecording(op.name(), seed)) return -1;
     synil::ResetArm reset;
     reset.request.seed = seed;
     if (!resetClient_.call(reset) || !reset.response.success) {
@@ -225,9 +293,14 @@ class Demonstrator {
       synil::StopEpisode stop;
       stop.request.task_success = success;
       stop.request.discard = !success;  // only successful demonstrations are kept (Robomimic MH)
-      if (!stopClient_.call(stop) || !stop.response.success)
-        ROS_ERROR("demonstrator: the recorder could not stop the episode: %s",
+      stop.request.end_step = step;     // the bridge published steps 0 .. step-1
+      stop.request.discard_if_dropped = true;
+      if (!stopClient_.call(stop) || !stop.response.success) {
+        ROS_FATAL("demonstrator: the recorder could not stop the episode: %s",
                   stop.response.message.c_str());
+        return -1;
+      }
+      if (success && !stop.response.kept) return kIncomplete;
     }
     return success ? 1 : 0;
   }

@@ -3,6 +3,7 @@
 #include <rosbag/bag.h>
 #include <sys/statvfs.h>
 
+#include <algorithm>
 #include <boost/filesystem.hpp>
 #include <ctime>
 
@@ -79,6 +80,11 @@ bool EpisodeRecorder::onStart(synil::StartEpisode::Request& req,
     res.message = "episode " + std::to_string(episodeId_) + " is still recording; stop it first";
     return true;
   }
+  if (req.first_step < -1) {
+    res.message = "first_step is " + std::to_string(req.first_step) +
+                  "; use 0 (an episode begun by a reset) or -1 (join the running stream)";
+    return true;
+  }
   const double free = freeBytes(params_.directory);
   if (free < params_.minFreeBytes) {
     char text[256];
@@ -121,7 +127,11 @@ bool EpisodeRecorder::onStart(synil::StartEpisode::Request& req,
   metadata_.synil_version = kSynilVersion;
   metadata_.git_hash = kSynilGitHash;
   sourceLocked_ = false;
-  nextStep_ = steps_ = 0;
+  firstStep_ = paired_ ? -1 : req.first_step;  // paired input: ticks are counted at the source
+  haveEpisodeAtStart_ = firstStep_ >= 0 && haveLastSeen_;
+  episodeAtStart_ = lastSeenSource_;
+  nextStep_ = std::max(firstStep_, 0L);
+  steps_ = 0;
   droppedPerTopic_.clear();
   messagesPerTopic_.clear();
   finalState_.clear();
@@ -139,19 +149,26 @@ bool EpisodeRecorder::onStart(synil::StartEpisode::Request& req,
 void EpisodeRecorder::onStateAction(const synil::StateAction& msg, const ros::Time& received) {
   std::lock_guard<std::mutex> lock(mutex_);
   lastMessage_ = ros::WallTime::now();
+  haveLastSeen_ = true;
+  lastSeenSource_ = msg.episode_id;
   if (!recording_) {
     ++outsideEpisode_;
     return;
   }
   if (!sourceLocked_) {
-    // A late message of the episode just stopped is not the start of this one.
-    if (haveLastStopped_ && msg.episode_id == lastStoppedSource_ && !paired_) {
+    // A late message of the episode just stopped, or of the one streaming when this one was
+    // started (before its reset), is not the start of this one.
+    const bool earlier = (haveLastStopped_ && msg.episode_id == lastStoppedSource_) ||
+                         (haveEpisodeAtStart_ && msg.episode_id == episodeAtStart_);
+    if (earlier && !paired_) {
       ++outsideEpisode_;
       return;
     }
     sourceLocked_ = true;
     sourceEpisode_ = msg.episode_id;
-    nextStep_ = msg.step;
+    // Joining a stream starts where it is; an episode begun by a reset starts at firstStep_, and
+    // every step before the first one received is missing (the gap check below counts it).
+    if (firstStep_ < 0) nextStep_ = msg.step;
   } else if (msg.episode_id != sourceEpisode_) {
     ++outsideEpisode_;  // another source episode (the arm was reset without a new recording)
     return;
@@ -202,6 +219,17 @@ void EpisodeRecorder::waitForQuietStream() {
   }
 }
 
+void EpisodeRecorder::waitForEndStep(long endStep) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(params_.endStepTimeout);
+  while (ros::WallTime::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!recording_ || paired_ || nextStep_ >= endStep) return;
+    }
+    ros::WallDuration(0.002).sleep();
+  }
+}
+
 long EpisodeRecorder::droppedSoFar() {
   if (!paired_) {
     long dropped = 0;
@@ -238,26 +266,41 @@ std::string EpisodeRecorder::finish(bool taskSuccess, bool interrupted) {
 }
 
 bool EpisodeRecorder::onStop(synil::StopEpisode::Request& req, synil::StopEpisode::Response& res) {
-  waitForQuietStream();
+  if (req.end_step > 0)
+    waitForEndStep(req.end_step);
+  else
+    waitForQuietStream();
   std::lock_guard<std::mutex> lock(mutex_);
   res.success = false;
+  res.kept = false;
   if (!recording_) {
     res.message = "no episode is recording";
     return true;
+  }
+  if (req.end_step > 0 && !paired_ && nextStep_ < static_cast<long>(req.end_step)) {
+    // The last steps never came: they are missing like any other.
+    const long missing = static_cast<long>(req.end_step) - nextStep_;
+    droppedPerTopic_[params_.stateActionTopic] += missing;
+    totalDropped_ += missing;
+    nextStep_ = req.end_step;
+    ROS_WARN("recorder: episode %u: %ld step(s) before end step %u never arrived on %s", episodeId_,
+             missing, req.end_step, params_.stateActionTopic.c_str());
   }
   const long dropped = droppedSoFar();
   res.steps = static_cast<uint32_t>(steps_);
   res.dropped = static_cast<uint32_t>(dropped);
   try {
-    if (req.discard) {
+    if (req.discard || (req.discard_if_dropped && dropped > 0)) {
       writer_.discard();
       recording_ = false;
       haveLastStopped_ = sourceLocked_;
       lastStoppedSource_ = sourceEpisode_;
       ++episodesDiscarded_;
-      res.message = "episode " + std::to_string(episodeId_) + " discarded";
+      res.message = "episode " + std::to_string(episodeId_) + " discarded" +
+                    (req.discard ? "" : ": " + std::to_string(dropped) + " step(s) dropped");
     } else {
       res.bag_path = finish(req.task_success, false);
+      res.kept = true;
       res.message = "episode " + std::to_string(episodeId_) + ": " + std::to_string(steps_) +
                     " steps, " + std::to_string(dropped) + " dropped, " + res.bag_path;
     }

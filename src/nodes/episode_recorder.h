@@ -27,7 +27,8 @@ struct RecorderParams {
   std::vector<std::string> extraTopics;
   std::string finalStateTopic = "arm/observation";  // synil/ArmObservation; empty: none
   double minFreeBytes = 1024.0 * 1024.0 * 1024.0;   // refuse to start below this
-  double drainSeconds = 0.05;  // on stop: wait until the stream has been quiet this long
+  double drainSeconds = 0.05;   // on stop: wait until the stream has been quiet this long
+  double endStepTimeout = 2.0;  // on stop with end_step: wait this long for the last steps
   int queueSize = 5000;
 };
 
@@ -48,6 +49,8 @@ class EpisodeRecorder {
   // missing input since the episode started (per input topic).
   long droppedSoFar();
   void waitForQuietStream();
+  // Waits until the step before `endStep` has arrived (or the timeout); counts the rest dropped.
+  void waitForEndStep(long endStep);
 
   RecorderParams params_;
   std::mutex mutex_;
@@ -66,6 +69,11 @@ class EpisodeRecorder {
   synil::EpisodeMetadata metadata_;
   bool sourceLocked_ = false;
   uint32_t sourceEpisode_ = 0;  // the arm bridge's episode_id of this recording
+  long firstStep_ = 0;          // StartEpisode.first_step: the step the episode begins at; -1 join
+  // The source episode streaming when the episode was started (first_step >= 0: its messages
+  // belong to the episode before the reset, not to this one).
+  bool haveEpisodeAtStart_ = false;
+  uint32_t episodeAtStart_ = 0;
   long nextStep_ = 0;
   long steps_ = 0;
   std::map<std::string, long> droppedPerTopic_, messagesPerTopic_;
@@ -76,6 +84,9 @@ class EpisodeRecorder {
   long episodesKept_ = 0, episodesDiscarded_ = 0, outsideEpisode_ = 0, totalDropped_ = 0;
   bool haveLastStopped_ = false;
   uint32_t lastStoppedSource_ = 0;
+  bool haveLastSeen_ =
+      false;  // the latest source episode seen on the stream, in or out of episodes
+  uint32_t lastSeenSource_ = 0;
   std::string lastBag_, lastProblem_;
 };
 

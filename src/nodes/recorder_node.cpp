@@ -30,6 +30,7 @@ bool readParams(ros::NodeHandle& pnh, synil::RecorderParams* p) {
   synil::readParam(pnh, "final_state_topic", p->finalStateTopic, &problem);
   synil::readParam(pnh, "min_free_bytes", p->minFreeBytes, &problem);
   synil::readParam(pnh, "drain_seconds", p->drainSeconds, &problem);
+  synil::readParam(pnh, "end_step_timeout", p->endStepTimeout, &problem);
   synil::readParam(pnh, "queue_size", p->queueSize, &problem);
   try {
     p->compression = synil::parseBagCompression(compression);
@@ -44,6 +45,8 @@ bool readParams(ros::NodeHandle& pnh, synil::RecorderParams* p) {
     problem = "~min_free_bytes must be >= 0";
   else if (!(p->drainSeconds >= 0.0) || p->drainSeconds > 1.0)
     problem = "~drain_seconds must be in [0, 1]";
+  else if (!(p->endStepTimeout > 0.0) || p->endStepTimeout > 60.0)
+    problem = "~end_step_timeout must be in (0, 60] s";
   else if (p->queueSize < 1)
     problem = "~queue_size must be >= 1";
   if (!problem.empty()) {

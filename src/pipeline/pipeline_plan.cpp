@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "synil/bag_io.h"
 #include "synil/results_table.h"
 
 namespace synil {
@@ -54,20 +55,49 @@ void moveAside(const std::string& dir) {
   std::printf("[pipeline] kept the earlier %s as %s\n", dir.c_str(), previous.c_str());
 }
 
-void checkDemoCount(const std::string& dir, long expected) {
+// What makes a recorded demonstration incomplete (empty if it is whole): it must hold steps
+// 0..T-1 with metadata saying T steps and nothing dropped.
+std::string incompleteness(const std::string& path) {
+  BagReadReport r;
+  const Episode e = readSynilBag(path, &r);
+  const std::string name = fs::path(path).filename().string();
+  if (!r.hasMetadata) return name + ": no episode metadata";
+  if (r.firstStep != 0) return name + ": starts at step " + std::to_string(r.firstStep) + ", not 0";
+  if (r.stepGaps > 0) return name + ": " + std::to_string(r.stepGaps) + " steps missing";
+  if (r.duplicateSteps > 0)
+    return name + ": " + std::to_string(r.duplicateSteps) + " repeated steps";
+  if (r.metadataSteps != e.steps())
+    return name + ": metadata says " + std::to_string(r.metadataSteps) + " steps, the bag holds " +
+           std::to_string(e.steps());
+  if (e.info.dropped > 0) return name + ": " + std::to_string(e.info.dropped) + " steps dropped";
+  return "";
+}
+
+}  // namespace
+
+void checkDemonstrations(const std::string& dir, long expected) {
   long bags = 0, active = 0;
+  std::vector<std::string> problems;
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    if (entry.path().extension() == ".bag") ++bags;
+    if (entry.path().extension() == ".bag") {
+      ++bags;
+      const std::string problem = incompleteness(entry.path().string());
+      if (!problem.empty()) problems.push_back(problem);
+    }
     if (name.size() > 7 && name.substr(name.size() - 7) == ".active") ++active;
   }
   if (bags != expected || active != 0)
     throw std::runtime_error(dir + ": " + std::to_string(bags) + " bags (" +
                              std::to_string(active) + " still .active), expected " +
                              std::to_string(expected) + " kept demonstrations");
+  if (!problems.empty()) {
+    std::string text = dir + ": " + std::to_string(problems.size()) +
+                       " incomplete demonstration(s), e.g. " + problems.front();
+    for (size_t i = 1; i < problems.size() && i < 5; ++i) text += "; " + problems[i];
+    throw std::runtime_error(text);
+  }
 }
-
-}  // namespace
 
 const std::vector<PipelineMethod>& pipelineMethods() {
   // Order matters to the scheduler: SynIL waits for the reward model, so it is listed first
@@ -133,7 +163,7 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
           "collect: ROS is not set up (source build/ws/devel/setup.bash; make demo does)");
     moveAside(demosDir);
   };
-  collect.finish = [demosDir, demos] { checkDemoCount(demosDir, demos); };
+  collect.finish = [demosDir, demos] { checkDemonstrations(demosDir, demos); };
   tasks.push_back(collect);
 
   const SynergyParams& syn = learning.synergy;

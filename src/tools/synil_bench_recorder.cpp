@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
     const double elapsed = (ros::WallTime::now() - t0).toSec();
     ros::WallDuration(0.5).sleep();
     synil::StopEpisode end;
+    end.request.end_step = static_cast<uint32_t>(total);  // a lost tail counts as dropped too
     if (!stop.call(end) || !end.response.success) {
       ROS_FATAL("synil_bench_recorder: stop failed: %s", end.response.message.c_str());
       return 1;

@@ -5,6 +5,7 @@
 #include <ros/ros.h>
 
 #include <boost/filesystem.hpp>
+#include <thread>
 
 #include "recorder_test_util.h"
 #include "synil/StartEpisode.h"
@@ -26,20 +27,28 @@ struct Recorder {
     return start.waitForExistence(ros::Duration(20.0)) &&
            spinUntil([&] { return pub.getNumSubscribers() > 0; }, 10.0);
   }
-  synil::StartEpisode::Response begin(const std::string& op, uint32_t seed) {
+  synil::StartEpisode::Response begin(const std::string& op, uint32_t seed, int firstStep = 0) {
     synil::StartEpisode srv;
     srv.request.operator_id = op;
     srv.request.task = "arm_can";
     srv.request.seed = seed;
+    srv.request.first_step = firstStep;
     EXPECT_TRUE(start.call(srv));
     return srv.response;
   }
-  synil::StopEpisode::Response end(bool success, bool discard) {
+  synil::StopEpisode::Response end(bool success, bool discard, uint32_t endStep = 0,
+                                   bool discardIfDropped = false) {
     synil::StopEpisode srv;
     srv.request.task_success = success;
     srv.request.discard = discard;
+    srv.request.end_step = endStep;
+    srv.request.discard_if_dropped = discardIfDropped;
     EXPECT_TRUE(stop.call(srv));
     return srv.response;
+  }
+  // Steps [first, last] of source episode `episode`.
+  void publish(uint32_t episode, uint32_t first, uint32_t last) {
+    for (uint32_t t = first; t <= last; ++t) pub.publish(sample(episode, t));
   }
   ros::NodeHandle nh;
   ros::ServiceClient start, stop;
@@ -93,6 +102,98 @@ TEST(Recorder, AGapInStepIsCountedAsDropped) {
   EXPECT_EQ(stopped.dropped, 4u);  // steps 3, 4, 7, 8
   const synil::Episode e = synil::readSynilBag(stopped.bag_path);
   EXPECT_EQ(e.info.dropped, 4);
+}
+
+// The start race: the first steps of an episode begun by a reset never reached the recorder.
+TEST(Recorder, StepsLostAtTheStartAreCountedAsDropped) {
+  Recorder rec("");
+  ASSERT_TRUE(rec.ready());
+  ASSERT_TRUE(rec.begin("better_operator_1", 20).success);
+  rec.publish(20, 5, 9);
+  const auto stopped = rec.end(true, false, 10);
+  ASSERT_TRUE(stopped.success) << stopped.message;
+  EXPECT_TRUE(stopped.kept);
+  EXPECT_EQ(stopped.steps, 5u);
+  EXPECT_EQ(stopped.dropped, 5u);  // steps 0..4
+  EXPECT_EQ(synil::readSynilBag(stopped.bag_path).info.dropped, 5);
+}
+
+TEST(Recorder, StopCountsTheStepsThatNeverCameBeforeTheEndStep) {
+  Recorder rec("");
+  ASSERT_TRUE(rec.ready());
+  ASSERT_TRUE(rec.begin("okay_operator_1", 21).success);
+  rec.publish(21, 0, 5);
+  const auto stopped = rec.end(true, false, 10);  // steps 6..9 never published
+  ASSERT_TRUE(stopped.success) << stopped.message;
+  EXPECT_EQ(stopped.steps, 6u);
+  EXPECT_EQ(stopped.dropped, 4u);
+}
+
+TEST(Recorder, StopWaitsForStepsStillOnTheWay) {
+  Recorder rec("");
+  ASSERT_TRUE(rec.ready());
+  ASSERT_TRUE(rec.begin("okay_operator_1", 22).success);
+  rec.publish(22, 0, 5);
+  std::thread late([&] {
+    ros::WallDuration(0.3).sleep();  // longer than ~drain_seconds: a quiet-stream wait would stop
+    rec.publish(22, 6, 9);
+  });
+  const auto stopped = rec.end(true, false, 10);
+  late.join();
+  ASSERT_TRUE(stopped.success) << stopped.message;
+  EXPECT_EQ(stopped.steps, 10u);
+  EXPECT_EQ(stopped.dropped, 0u);
+}
+
+TEST(Recorder, AnIncompleteEpisodeIsDiscardedWhenAsked) {
+  Recorder rec("");
+  ASSERT_TRUE(rec.ready());
+  const auto started = rec.begin("worse_operator_2", 23);
+  ASSERT_TRUE(started.success);
+  rec.publish(23, 1, 4);  // step 0 lost
+  const auto stopped = rec.end(true, false, 5, true);
+  ASSERT_TRUE(stopped.success) << stopped.message;
+  EXPECT_FALSE(stopped.kept);
+  EXPECT_EQ(stopped.dropped, 1u);
+  EXPECT_TRUE(stopped.bag_path.empty());
+  EXPECT_FALSE(boost::filesystem::exists(started.bag_path)) << started.bag_path;
+  // A complete one is kept with the same request.
+  ASSERT_TRUE(rec.begin("worse_operator_2", 24).success);
+  rec.publish(24, 0, 4);
+  const auto whole = rec.end(true, false, 5, true);
+  EXPECT_TRUE(whole.kept) << whole.message;
+  EXPECT_EQ(whole.dropped, 0u);
+}
+
+// StartEpisode comes before the reset: the stream still running then belongs to the episode
+// before, so its late messages neither start this one nor hide the loss of its first steps.
+TEST(Recorder, TheStreamRunningAtStartIsNotTheEpisode) {
+  Recorder rec("");
+  ASSERT_TRUE(rec.ready());
+  rec.publish(30, 100, 105);       // a realtime bridge streaming episode 30 outside any recording
+  ros::WallDuration(0.2).sleep();  // the recorder sees the old stream before StartEpisode
+  ASSERT_TRUE(rec.begin("better_operator_2", 31).success);
+  rec.publish(30, 106, 107);  // still the old episode, before the reset
+  rec.publish(31, 0, 4);      // the reset: episode 31 from step 0
+  const auto stopped = rec.end(true, false, 5);
+  ASSERT_TRUE(stopped.success) << stopped.message;
+  EXPECT_EQ(stopped.steps, 5u);
+  EXPECT_EQ(stopped.dropped, 0u);
+  const synil::Episode e = synil::readSynilBag(stopped.bag_path);
+  ASSERT_EQ(e.steps(), 5);
+  EXPECT_EQ(e.states(0, 0), sample(31, 0).state[0]);
+}
+
+TEST(Recorder, JoiningARunningStreamStartsWhereItIs) {
+  Recorder rec("");
+  ASSERT_TRUE(rec.ready());
+  ASSERT_TRUE(rec.begin("keyboard", 40, -1).success);
+  rec.publish(40, 50, 59);
+  const auto stopped = rec.end(true, false);
+  ASSERT_TRUE(stopped.success) << stopped.message;
+  EXPECT_EQ(stopped.steps, 10u);
+  EXPECT_EQ(stopped.dropped, 0u);
+  EXPECT_FALSE(rec.begin("keyboard", 41, -2).success);  // named refusal of a bad first_step
 }
 
 TEST(Recorder, DiscardLeavesNoFile) {

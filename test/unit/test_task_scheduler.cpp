@@ -7,8 +7,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "synil/bag_io.h"
 #include "synil/duration_text.h"
 #include "synil/errors.h"
+#include "synil/pipeline_plan.h"
 #include "synil/pipeline_profile.h"
 #include "synil/task_scheduler.h"
 
@@ -211,6 +213,62 @@ TEST(PipelineProfile, BadPipelineFieldsAreNamed) {
   expectError("eval_episodes: 50", "eval_episodes: 0", "pipeline.eval_episodes");
   expectError("jobs: 2", "jobs: two", "pipeline.jobs");
   expectError("eval_every: 2000", "eval_every: 0", "policy.eval_every");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace synil
+
+namespace synil {
+namespace {
+
+// A bag of steps [first, first + count) whose metadata claims `metadataSteps` steps.
+void writeBag(const std::string& dir, const std::string& name, uint32_t first, uint32_t count,
+              uint32_t metadataSteps) {
+  SynilBagWriter writer;
+  writer.open(dir, name);
+  for (uint32_t t = first; t < first + count; ++t) {
+    synil::StateAction m;
+    m.step = t;
+    m.state.push_back(0.1 * t);  // push_back: an initializer list trips GCC 12's -Wnonnull here
+    m.state.push_back(1.0);
+    m.action.push_back(-0.1 * t);
+    writer.write(m, ros::Time(1.0 + 0.05 * t));
+  }
+  synil::EpisodeMetadata meta;
+  meta.operator_id = "better_operator_1";
+  meta.task_success = true;
+  meta.steps = metadataSteps;
+  writer.close(meta);
+}
+
+TEST(PipelineCollectCheck, AcceptsWholeDemonstrationsOnly) {
+  const std::string dir = freshDir();
+  writeBag(dir, "a_better_operator_1_1", 0, 105, 105);
+  writeBag(dir, "a_better_operator_1_2", 0, 60, 60);
+  EXPECT_NO_THROW(checkDemonstrations(dir, 2));
+  EXPECT_THROW(checkDemonstrations(dir, 3), std::runtime_error);  // a demonstration is missing
+
+  // What the recorder start race produced: steps 47..104 kept, metadata saying 58.
+  writeBag(dir, "b_better_operator_1_3", 47, 58, 58);
+  try {
+    checkDemonstrations(dir, 3);
+    ADD_FAILURE() << "a demonstration starting at step 47 passed the check";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("b_better_operator_1_3.bag: starts at step 47"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove(dir + "/b_better_operator_1_3.bag");
+  writeBag(dir, "c_better_operator_1_4", 0, 30, 31);  // metadata disagrees with the content
+  try {
+    checkDemonstrations(dir, 3);
+    ADD_FAILURE() << "a bag whose metadata disagrees with its content passed the check";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("metadata says 31 steps, the bag holds 30"),
+              std::string::npos)
+        << e.what();
+  }
   fs::remove_all(dir);
 }
 
