@@ -31,15 +31,15 @@ catkin_package(
                  diagnostic_msgs diagnostic_updater message_runtime roslib rosgraph_msgs topic_tools
   DEPENDS EIGEN3)
 
-# The package version and git commit, baked into every artefact synil writes.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  OUTPUT_VARIABLE SYNIL_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SYNIL_GIT_HASH)
-  set(SYNIL_GIT_HASH "unknown")
-endif()
+# The package version and git commit, baked into every artefact synil writes; the commit is read
+# at build time (cmake/synil_version.cmake), so it is never stale after a new commit.
 set(SYNIL_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated_include)
-configure_file(include/synil/version.h.in ${SYNIL_GENERATED_INCLUDE}/synil/version.h @ONLY)
+add_custom_target(synil_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUTPUT=${SYNIL_GENERATED_INCLUDE}/synil/version.h -Dsynil_VERSION=${synil_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/synil_version.cmake
+  BYPRODUCTS ${SYNIL_GENERATED_INCLUDE}/synil/version.h
+  COMMENT "synil: version.h from the current git commit")
 
 include_directories(include ${SYNIL_GENERATED_INCLUDE})
 include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
@@ -52,8 +52,12 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 add_library(synil_synergy
   src/core/dataset.cpp src/core/normalizer.cpp src/core/running_stats.cpp
   src/core/symmetric_eigenvalues.cpp src/core/synergy.cpp
-  src/core/streaming_scorer.cpp src/core/command_line.cpp src/core/duration_text.cpp)
+  src/core/streaming_scorer.cpp src/core/command_line.cpp src/core/duration_text.cpp
+  src/core/package_paths.cpp)
 target_compile_definitions(synil_synergy PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+# The source tree, for the devel space only: installed binaries find share/synil (package_paths).
+set_source_files_properties(src/core/package_paths.cpp PROPERTIES
+  COMPILE_DEFINITIONS SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # data: file formats — CSV, statistics YAML, synil bags and generic state/action bags (rosbag
 # API, no node handle), robomimic and D4RL HDF5 — and the real-robot topic pairing.
@@ -64,7 +68,7 @@ add_library(synil_data
   src/data/hdf5_file.cpp src/data/hdf5_io.cpp src/data/d4rl_io.cpp src/data/training_input.cpp)
 target_include_directories(synil_data SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(synil_data synil_synergy yaml-cpp ${catkin_LIBRARIES} ${HDF5_C_LIBRARIES})
-add_dependencies(synil_data ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(synil_data ${PROJECT_NAME}_generate_messages_cpp synil_version)
 
 # sim: the MuJoCo arm task and the scripted operators (MuJoCo stays out of public headers).
 add_library(synil_sim
@@ -79,6 +83,7 @@ add_library(synil_learning
   src/learning/policy.cpp src/learning/iql.cpp)
 target_include_directories(synil_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_learning PUBLIC synil_data yaml-cpp PRIVATE ${TORCH_LIBRARIES})
+add_dependencies(synil_learning synil_version)
 
 # evaluation: rollouts of a trained policy on the arm task (sim + policy).
 add_library(synil_evaluation src/eval/policy_rollout.cpp src/eval/correlation.cpp)
@@ -86,9 +91,9 @@ target_link_libraries(synil_evaluation synil_sim synil_learning)
 
 # ---- ROS nodes (thin shells) ------------------------------------------------------------
 add_executable(arm_bridge src/nodes/arm_bridge_node.cpp)
-target_link_libraries(arm_bridge synil_sim ${catkin_LIBRARIES})
+target_link_libraries(arm_bridge synil_sim synil_synergy ${catkin_LIBRARIES})
 add_executable(demonstrator src/nodes/demonstrator_node.cpp)
-target_link_libraries(demonstrator synil_sim ${catkin_LIBRARIES})
+target_link_libraries(demonstrator synil_sim synil_synergy ${catkin_LIBRARIES})
 add_executable(recorder src/nodes/recorder_node.cpp src/nodes/episode_recorder.cpp
   src/nodes/paired_source.cpp)
 target_link_libraries(recorder synil_data ${catkin_LIBRARIES})
@@ -104,7 +109,7 @@ add_executable(synil_bench_scoring_latency src/tools/synil_bench_scoring_latency
 target_link_libraries(synil_bench_scoring_latency ${catkin_LIBRARIES})
 foreach(node arm_bridge demonstrator recorder policy reward_service scoring synil_bench_scoring_latency
     synil_bench_recorder)
-  add_dependencies(${node} ${PROJECT_NAME}_generate_messages_cpp)
+  add_dependencies(${node} ${PROJECT_NAME}_generate_messages_cpp synil_version)
 endforeach()
 
 # ---- tools ---------------------------------------------------------------------------------
@@ -120,34 +125,27 @@ foreach(tool synil_train_reward synil_bench_iql)
 endforeach()
 add_executable(synil_train_policy src/tools/synil_train_policy.cpp)
 target_link_libraries(synil_train_policy synil_evaluation)
-target_compile_definitions(synil_train_policy PRIVATE
-  SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(synil_evaluate src/tools/synil_evaluate.cpp)
 target_link_libraries(synil_evaluate synil_evaluation)
-target_compile_definitions(synil_evaluate PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(synil_report src/tools/synil_report.cpp)
 target_link_libraries(synil_report synil_evaluation)
-target_compile_definitions(synil_report PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(synil_convert src/tools/synil_convert.cpp)
 target_link_libraries(synil_convert synil_data)
 
 add_executable(synil_collect src/tools/synil_collect.cpp)
 target_link_libraries(synil_collect synil_sim synil_data)
-target_compile_definitions(synil_collect PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_library(synil_pipeline_core src/pipeline/pipeline_profile.cpp src/pipeline/pipeline_plan.cpp
   src/pipeline/task_scheduler.cpp src/pipeline/results_table.cpp)
 target_link_libraries(synil_pipeline_core synil_learning yaml-cpp)
 add_executable(synil_pipeline src/tools/synil_pipeline.cpp)
 target_link_libraries(synil_pipeline synil_pipeline_core)
-target_compile_definitions(synil_pipeline PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(synil_bench_sim src/tools/synil_bench_sim.cpp)
 target_link_libraries(synil_bench_sim synil_sim synil_synergy)
-target_compile_definitions(synil_bench_sim PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 install(TARGETS synil_synergy synil_data synil_sim synil_learning synil_evaluation
   synil_pipeline_core synil_pipeline synil_score synil_convert synil_collect synil_train_reward synil_train_policy synil_evaluate
@@ -158,7 +156,11 @@ install(TARGETS synil_synergy synil_data synil_sim synil_learning synil_evaluati
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/synil/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
   FILES_MATCHING PATTERN "*.h")
-install(DIRECTORY config launch rviz scripts DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch rviz scripts DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+  USE_SOURCE_PERMISSIONS)
+# The Python node, where rosrun looks for it (and with the interpreter catkin was given).
+catkin_install_python(PROGRAMS scripts/keyboard_teleop.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- tests ---------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

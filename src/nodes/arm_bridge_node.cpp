@@ -6,7 +6,6 @@
 // lockstep mode steps once per command; realtime mode steps at 20 Hz, holding the last command
 // and, after ~command_timeout without one, holding position.
 #include <diagnostic_updater/diagnostic_updater.h>
-#include <ros/package.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
@@ -20,6 +19,7 @@
 #include "synil/StateAction.h"
 #include "synil/arm_task.h"
 #include "synil/command_check.h"
+#include "synil/package_paths.h"
 #include "synil/ros_params.h"
 
 namespace {
@@ -37,7 +37,7 @@ struct BridgeParams {
 
 // Reads and checks every parameter once; a nonsense value is fatal with its name.
 bool readParams(ros::NodeHandle& pnh, BridgeParams* p) {
-  const std::string defaultModel = ros::package::getPath("synil") + "/config/mujoco/arm_can.xml";
+  const std::string defaultModel = synil::defaultArmModelPath();
   std::string mode = "lockstep", badCommand = "reject", typeProblem;
   p->modelPath = defaultModel;
   synil::readParam(pnh, "model_path", p->modelPath, &typeProblem);

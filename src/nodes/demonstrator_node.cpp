@@ -2,7 +2,6 @@
 // successful attempts as Robomimic MH does, and brackets each attempt with the recorder's
 // StartEpisode / StopEpisode services when a recorder is present.
 #include <ros/callback_queue.h>
-#include <ros/package.h>
 #include <ros/ros.h>
 
 #include <chrono>
@@ -15,6 +14,7 @@
 #include "synil/StartEpisode.h"
 #include "synil/StopEpisode.h"
 #include "synil/demonstrator.h"
+#include "synil/package_paths.h"
 #include "synil/ros_params.h"
 
 namespace {
@@ -33,7 +33,7 @@ struct DemonstratorParams {
 
 bool readParams(ros::NodeHandle& pnh, DemonstratorParams* p) {
   std::string which = "all", problem;
-  p->operatorsFile = ros::package::getPath("synil") + "/config/operators.yaml";
+  p->operatorsFile = synil::defaultOperatorsPath();
   synil::readParam(pnh, "operators_file", p->operatorsFile, &problem);
   synil::readParam(pnh, "operator", which, &problem);
   synil::readParam(pnh, "episodes", p->episodes, &problem);

@@ -13,14 +13,9 @@
 #include "synil/command_line.h"
 #include "synil/demonstrator.h"
 #include "synil/errors.h"
+#include "synil/package_paths.h"
 
 namespace {
-
-#ifdef SYNIL_SOURCE_DIR
-const std::string kDefaultDir = SYNIL_SOURCE_DIR;
-#else
-const std::string kDefaultDir = ".";
-#endif
 
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -44,8 +39,8 @@ int usage(const char* msg) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string model = kDefaultDir + "/config/mujoco/arm_can.xml";
-  std::string operators = kDefaultDir + "/config/operators.yaml";
+  std::string model = synil::defaultArmModelPath();
+  std::string operators = synil::defaultOperatorsPath();
   int demos = 50, steps = 5000, max_attempts = 200;
   try {
     synil::CommandLine args(argc, argv, kHelp);

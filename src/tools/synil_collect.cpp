@@ -10,6 +10,7 @@
 #include "synil/command_line.h"
 #include "synil/errors.h"
 #include "synil/hdf5_io.h"
+#include "synil/package_paths.h"
 
 namespace {
 
@@ -28,8 +29,8 @@ Defaults: all six operators, N = 50, seeds from 0, 500 steps per attempt.
 
 int main(int argc, char** argv) {
   std::string output, to = "bags", which = "all";
-  std::string model = std::string(SYNIL_SOURCE_DIR) + "/config/mujoco/arm_can.xml";
-  std::string operatorsFile = std::string(SYNIL_SOURCE_DIR) + "/config/operators.yaml";
+  std::string model = synil::defaultArmModelPath();
+  std::string operatorsFile = synil::defaultOperatorsPath();
   synil::CollectOptions options;
   try {
     synil::CommandLine args(argc, argv, kUsage);

@@ -7,6 +7,7 @@
 
 #include "synil/command_line.h"
 #include "synil/errors.h"
+#include "synil/package_paths.h"
 #include "synil/policy_rollout.h"
 
 namespace {
@@ -24,7 +25,7 @@ write it to files.
 
 int main(int argc, char** argv) {
   std::string policyPath, jsonPath, markdownPath;
-  std::string model = std::string(SYNIL_SOURCE_DIR) + "/config/mujoco/arm_can.xml";
+  std::string model = synil::defaultArmModelPath();
   int episodes = 50, horizon = synil::kHorizon;
   std::vector<uint32_t> seeds{0, 1, 2};
   try {

@@ -13,6 +13,7 @@
 
 #include "synil/command_line.h"
 #include "synil/errors.h"
+#include "synil/package_paths.h"
 #include "synil/pipeline_plan.h"
 #include "synil/pipeline_profile.h"
 #include "synil/task_scheduler.h"
@@ -50,7 +51,8 @@ its bag); completed stages are kept.
                 (config/paper_robomimic.yaml: the paper's hyperparameters, days on 2 cores), or a
                 YAML file with sections synergy:, reward:, policy:, pipeline:
   --run-id ID   the run directory's name (default: the profile's file name without .yaml)
-  --results DIR where run directories go (default: results/ in the synil source tree)
+  --results DIR where run directories go (default: results/ in the synil source tree;
+                ./results for an installed synil)
   --jobs N      stages run side by side (default: pipeline.jobs of the profile)
   --force       ignore the stamps: run every stage again
   -h, --help    this text
@@ -92,14 +94,16 @@ Options parseOptions(int argc, char** argv) {
   return o;
 }
 
-// The source tree itself: SYNIL_SOURCE_DIR may be the catkin workspace's directory of links
-// into it, and results/ belongs beside the user's checkout, not inside build/.
-std::string sourceTree() {
-  return fs::canonical(std::string(SYNIL_SOURCE_DIR) + "/config").parent_path().string();
+// A source checkout keeps results/ beside its code (git-ignored, never inside build/); an
+// install space is no place for results, so they go under the current directory.
+std::string defaultResultsDir() {
+  const fs::path share = synil::shareDir();
+  if (fs::exists(share / "CMakeLists.txt")) return (share / "results").string();
+  return (fs::current_path() / "results").string();
 }
 
 std::string profilePath(const std::string& profile) {
-  const std::string config = sourceTree() + "/config/";
+  const std::string config = synil::shareDir() + "/config/";
   if (profile == "quick") return config + "quick.yaml";
   if (profile == "paper") return config + "paper_robomimic.yaml";
   if (!fs::exists(profile))
@@ -136,11 +140,11 @@ int run(const Options& o) {
   if (o.jobs > 0) profile.jobs = o.jobs;
 
   synil::PipelineLayout layout;
-  const std::string results = o.results.empty() ? sourceTree() + "/results" : o.results;
+  const std::string results = o.results.empty() ? defaultResultsDir() : o.results;
   const std::string runId = o.runId.empty() ? fs::path(path).stem().string() : o.runId;
   layout.runDir = fs::absolute(fs::path(results) / runId).string();
   layout.binDir = fs::canonical("/proc/self/exe").parent_path().string();
-  layout.sourceDir = sourceTree();
+  layout.sourceDir = synil::shareDir();
   layout.rosPort = freePort();
   fs::create_directories(layout.runDir);
   // The stages read the profile from the run directory, so the run says what made it.

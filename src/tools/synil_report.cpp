@@ -12,6 +12,7 @@
 #include "synil/correlation.h"
 #include "synil/dataset_io.h"
 #include "synil/errors.h"
+#include "synil/package_paths.h"
 #include "synil/reward_model.h"
 #include "synil/synergy.h"
 
@@ -37,7 +38,7 @@ struct WindowRow {
 
 int main(int argc, char** argv) {
   std::string input, rewardPath, outDir;
-  std::string model = std::string(SYNIL_SOURCE_DIR) + "/config/mujoco/arm_can.xml";
+  std::string model = synil::defaultArmModelPath();
   int longWindow = 200;
   try {
     synil::CommandLine args(argc, argv, kUsage);

@@ -13,6 +13,7 @@
 #include "synil/iql.h"
 #include "synil/learning_config.h"
 #include "synil/normalizer.h"
+#include "synil/package_paths.h"
 #include "synil/policy_rollout.h"
 #include "synil/training_input.h"
 #include "synil/transitions.h"
@@ -62,7 +63,7 @@ exit status: 0 ok, 2 bad input, 1 internal error
 
 struct Options {
   std::string input, algo, reward, config, out, torchscript, statsIn, curve;
-  std::string model = std::string(SYNIL_SOURCE_DIR) + "/config/mujoco/arm_can.xml";
+  std::string model = synil::defaultArmModelPath();
   int curveEpisodes = 10;
   synil::DatasetLoadOptions load;
   uint64_t seed = 0;
