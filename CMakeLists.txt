@@ -219,6 +219,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scoring_node synil_data ${catkin_LIBRARIES})
   target_compile_definitions(test_scoring_node PRIVATE ${SYNIL_TEST_DEFINITIONS})
   add_dependencies(test_scoring_node scoring synil_score ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest_gtest(test_scoring_online_eef test/rostest/scoring_online_eef.test
+    test/rostest/test_scoring_online_eef.cpp)
+  target_link_libraries(test_scoring_online_eef ${catkin_LIBRARIES})
+  add_dependencies(test_scoring_online_eef scoring ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest_gtest(test_scoring_bag_play test/rostest/scoring_bag_play.test
     test/rostest/test_scoring_bag_play.cpp)
   target_link_libraries(test_scoring_bag_play synil_data ${catkin_LIBRARIES})

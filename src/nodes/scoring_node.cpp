@@ -77,11 +77,8 @@ class ScoringNode {
     if (params_.statsPath != "online") {
       stats_ = synil::loadStats(params_.statsPath);  // InputError: fatal in main
       makeScorer(stats_);
-      for (int i : params_.eefIndices)
-        if (i >= stats_.stateDim)
-          throw synil::InputError("~eef_indices: index " + std::to_string(i) +
-                                  " is past the state dimension " +
-                                  std::to_string(stats_.stateDim) + " of " + params_.statsPath);
+      const std::string problem = eefIndicesProblem(stats_.stateDim, params_.statsPath);
+      if (!problem.empty()) throw synil::InputError(problem);
     }
     scorePub_ = nh.advertise<synil::SynergyScore>("synergy_score", 100);
     valuePub_ = nh.advertise<std_msgs::Float64>("synergy_score/value", 100);
@@ -99,8 +96,21 @@ class ScoringNode {
              online() ? "online (running)" : params_.statsPath.c_str());
   }
 
+  bool failed() const { return failed_; }
+
  private:
   bool online() const { return params_.statsPath == "online"; }
+
+  // "" when every ~eef_indices entry lies inside a state of `stateDim` values; else the error,
+  // naming where that dimension came from.
+  std::string eefIndicesProblem(int stateDim, const std::string& source) const {
+    for (int i : params_.eefIndices)
+      if (i >= stateDim)
+        return "~eef_indices: index " + std::to_string(i) + " is past the state dimension " +
+               std::to_string(stateDim) + " of " + source +
+               " (list the end effector's x, y, z state entries, or [] for no trail)";
+    return "";
+  }
 
   void makeScorer(const synil::NormalizationStats& stats) {
     scorer_ = std::make_unique<synil::StreamingScorer>(stats, params_.synergy);
@@ -109,8 +119,22 @@ class ScoringNode {
   }
 
   void onSample(const synil::StateAction::ConstPtr& msg) {
+    if (failed_) return;
     ++received_;
     if (!scorer_) {  // online: dimensions come from the first message
+      // The parameters are checked once, here, as soon as the state size is known: a wrong
+      // index is a configuration error, so the node stops instead of reading past the state.
+      const std::string problem = eefIndicesProblem(
+          static_cast<int>(msg->state.size()), "the first arm/state_action message (episode " +
+                                                   std::to_string(msg->episode_id) + ", step " +
+                                                   std::to_string(msg->step) + ")");
+      if (!problem.empty()) {
+        ROS_FATAL("scoring: %s", problem.c_str());
+        failed_ = true;
+        ros::WallDuration(0.5).sleep();  // lets /rosout carry the message before the node ends
+        ros::shutdown();
+        return;
+      }
       running_ = std::make_unique<synil::RunningStats>(msg->state.size(), msg->action.size());
       stats_ = running_->snapshot();
       makeScorer(stats_);
@@ -272,6 +296,7 @@ class ScoringNode {
   };
 
   ScoringParams params_;
+  bool failed_ = false;  // a fatal configuration error; main returns 1
   synil::NormalizationStats stats_;
   std::unique_ptr<synil::StreamingScorer> scorer_;
   std::unique_ptr<synil::RunningStats> running_;
@@ -305,5 +330,5 @@ int main(int argc, char** argv) {
     return 1;
   }
   ros::spin();
-  return 0;
+  return node->failed() ? 1 : 0;
 }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "../unit/test_util.h"
 #include "synil/SynergyScore.h"
 #include "synil/csv_io.h"
 
@@ -12,7 +13,8 @@ TEST(ScoringBagPlay, LiveScoresOfAPlayedBagEqualSynilScoreOnIt) {
   ros::NodeHandle nh;
   const std::string bag = std::string(SYNIL_SOURCE_DIR) + "/test/data/scoring_demo_ep1.bag";
   const std::string stats = std::string(SYNIL_SOURCE_DIR) + "/test/data/scoring_stats.yaml";
-  const std::string offline = testing::TempDir() + "/synil_scoring_bag_offline.csv";
+  const synil_test::TempDir dir("synil_scoring_bag");
+  const std::string offline = dir.file("offline.csv");
   const std::string command = std::string(SYNIL_SCORE_BIN) + " --quiet --input " + bag +
                               " --horizon 10 --stride 1 --stats-in " + stats + " --output " +
                               offline + " > /dev/null";

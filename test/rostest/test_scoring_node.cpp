@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "../unit/test_util.h"
 #include "synil/StateAction.h"
 #include "synil/SynergyScore.h"
 #include "synil/csv_io.h"
@@ -29,7 +30,8 @@ TEST(ScoringNode, LiveScoresEqualOfflineScores) {
   ros::NodeHandle nh;
   const std::string data = std::string(SYNIL_SOURCE_DIR) + "/test/data/scoring_demo.csv";
   const std::string stats = std::string(SYNIL_SOURCE_DIR) + "/test/data/scoring_stats.yaml";
-  const std::string offline = testing::TempDir() + "/synil_scoring_offline.csv";
+  const synil_test::TempDir dir("synil_scoring");
+  const std::string offline = dir.file("offline.csv");
   const std::string command = std::string(SYNIL_SCORE_BIN) + " --quiet --input " + data +
                               " --horizon 10 --stride 1 --stats-in " + stats + " --output " +
                               offline + " > /dev/null";

@@ -16,28 +16,15 @@
 
 #include "synil/bag_io.h"
 #include "synil/errors.h"
+#include "test_util.h"
 
 namespace synil {
 namespace {
 
-bool exists(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0;
-}
+using synil_test::exists;
 
 // A fresh directory, removed with everything in it when the test program ends.
-std::string tempDir() {
-  static struct Cleanup {
-    std::vector<std::string> dirs;
-    ~Cleanup() {
-      for (const std::string& d : dirs) std::filesystem::remove_all(d);
-    }
-  } cleanup;
-  std::string t = "/tmp/synil_bag_test_XXXXXX";
-  if (!::mkdtemp(t.data())) std::abort();
-  cleanup.dirs.push_back(t);
-  return t;
-}
+std::string tempDir() { return synil_test::freshTempDir("synil_bag_test"); }
 
 Episode makeEpisode(const std::string& name, long steps, int seed) {
   Episode e;

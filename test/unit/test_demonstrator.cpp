@@ -12,6 +12,7 @@
 
 #include "synil/demonstrator.h"
 #include "synil/errors.h"
+#include "test_util.h"
 
 namespace synil {
 namespace {
@@ -171,7 +172,8 @@ TEST(OperatorConfig, MissingFileAndBadFieldAreReported) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/operators.yaml"), std::string::npos);
   }
-  const std::string path = ::testing::TempDir() + "bad_operators.yaml";
+  const synil_test::TempDir dir("synil_operators");
+  const std::string path = dir.file("bad_operators.yaml");
   {
     std::ifstream in(kOperators);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -187,7 +189,6 @@ TEST(OperatorConfig, MissingFileAndBadFieldAreReported) {
     EXPECT_NE(std::string(e.what()).find("peak_speed"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("better_operator_1"), std::string::npos) << e.what();
   }
-  std::remove(path.c_str());
 }
 
 TEST(MotionMetrics, JerkAndPathLengthOfKnownPaths) {

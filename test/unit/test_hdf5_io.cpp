@@ -14,6 +14,7 @@
 #include "synil/dataset_io.h"
 #include "synil/errors.h"
 #include "synil/hdf5_io.h"
+#include "test_util.h"
 
 namespace synil {
 namespace {
@@ -21,24 +22,10 @@ namespace {
 const std::string kSource = SYNIL_SOURCE_DIR;
 const std::string kPython = SYNIL_PYTHON;
 
-bool exists(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0;
-}
+using synil_test::exists;
 
 // A fresh directory, removed with everything in it when the test program ends.
-std::string tempDir() {
-  static struct Cleanup {
-    std::vector<std::string> dirs;
-    ~Cleanup() {
-      for (const std::string& d : dirs) std::filesystem::remove_all(d);
-    }
-  } cleanup;
-  std::string t = "/tmp/synil_hdf5_test_XXXXXX";
-  if (!::mkdtemp(t.data())) std::abort();
-  cleanup.dirs.push_back(t);
-  return t;
-}
+std::string tempDir() { return synil_test::freshTempDir("synil_hdf5_test"); }
 
 std::string errorOf(const std::function<void()>& f) {
   try {

@@ -13,14 +13,17 @@
 #include "synil/running_stats.h"
 #include "synil/stats_io.h"
 #include "synil/training_input.h"
+#include "test_util.h"
 
 namespace {
 
+// Inside the test program's own directory, removed when it ends.
 std::string tempPath(const std::string& name) {
-  return testing::TempDir() + "/synil_test_normalizer_" + name;
+  static const synil_test::TempDir dir("synil_test_normalizer");
+  return dir.file(name);
 }
 
-void writeFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+using synil_test::writeFile;
 
 synil::Dataset twoEpisodes() {
   synil::Dataset d;

@@ -13,12 +13,17 @@
 #include "synil/learning_config.h"
 #include "synil/reward_model.h"
 #include "synil/ssrr_trainer.h"
+#include "test_util.h"
 
 namespace {
 
 using synil::RowMatrix;
 
-std::string tempPath(const std::string& name) { return testing::TempDir() + "/synil_rm_" + name; }
+// Inside the test program's own directory, removed when it ends.
+std::string tempPath(const std::string& name) {
+  static const synil_test::TempDir dir("synil_rm");
+  return dir.file(name);
+}
 
 synil::RewardModel makeModel(const synil::NormalizationStats& stats, int hidden, uint64_t seed) {
   synil::RewardModelInfo info;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "synil/arm_task.h"
+#include "test_util.h"
 
 namespace {
 
@@ -25,7 +26,8 @@ std::string runCommand(const std::string& command) {
 
 TEST(RobotDescription, UrdfKinematicsMatchMujoco) {
   const std::string root = SYNIL_SOURCE_DIR;
-  const std::string urdf = testing::TempDir() + "/synil_arm.urdf";
+  const synil_test::TempDir dir("synil_urdf");
+  const std::string urdf = dir.file("synil_arm.urdf");
   ASSERT_EQ(std::system((std::string(SYNIL_PYTHON) + " " + root + "/scripts/mjcf_to_urdf.py " +
                          root + "/config/mujoco/arm_can.xml --output " + urdf)
                             .c_str()),

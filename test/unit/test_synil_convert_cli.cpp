@@ -13,51 +13,21 @@
 
 #include "synil/bag_io.h"
 #include "synil/dataset_io.h"
+#include "test_util.h"
 
 namespace synil {
 namespace {
 
-struct RunResult {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using synil_test::exists;
+using synil_test::readAll;
+using synil_test::RunResult;
 
 // A fresh directory, removed with everything in it when the test program ends.
-std::string tempDir() {
-  static struct Cleanup {
-    std::vector<std::string> dirs;
-    ~Cleanup() {
-      for (const std::string& d : dirs) std::filesystem::remove_all(d);
-    }
-  } cleanup;
-  std::string t = "/tmp/synil_convert_test_XXXXXX";
-  if (!::mkdtemp(t.data())) std::abort();
-  cleanup.dirs.push_back(t);
-  return t;
-}
-
-bool exists(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0;
-}
+std::string tempDir() { return synil_test::freshTempDir("synil_convert_test"); }
 
 RunResult convert(const std::string& args) {
   static const std::string dir = tempDir();
-  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
-  const int status =
-      std::system((std::string(SYNIL_CONVERT_BIN) + " " + args + " >" + out + " 2>" + err).c_str());
-  RunResult r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readAll(out);
-  r.err = readAll(err);
-  return r;
+  return synil_test::runCapture(std::string(SYNIL_CONVERT_BIN) + " " + args, dir);
 }
 
 Dataset labelledDataset() {
@@ -93,7 +63,7 @@ TEST(SynilConvertCli, HelpAndUsageErrors) {
   r = convert("--input x --output y --to parquet");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("--to must be bags, robomimic, d4rl or csv"), std::string::npos) << r.err;
-  r = convert("--input /nonexistent/file --output /tmp/x.csv --to csv");
+  r = convert("--input /nonexistent/file --output " + tempDir() + "/x.csv --to csv");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("/nonexistent/file"), std::string::npos) << r.err;
   r = convert("--input x --output y --to csv --format parquet");

@@ -16,6 +16,7 @@
 #include "synil/reward_model.h"
 #include "synil/stats_io.h"
 #include "synil/synergy.h"
+#include "test_util.h"
 
 namespace synil {
 namespace {
@@ -26,12 +27,7 @@ const std::vector<std::string> kMethods{"synil", "iql_sparse", "bc"};
 const std::vector<int> kSeeds{0, 1};
 constexpr int kDemos = 12, kSteps = 200, kEvalEvery = 100, kEvalEpisodes = 3;
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using synil_test::readAll;
 
 std::vector<std::vector<std::string>> readCsv(const std::string& path) {
   std::vector<std::vector<std::string>> rows;
@@ -53,13 +49,13 @@ struct PipelineRun {
 class PipelineTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = "/tmp/synil_pipeline_test_XXXXXX";
-    if (!::mkdtemp(root_.data())) std::abort();
+    dir_ = std::make_unique<synil_test::TempDir>("synil_pipeline_test");
+    root_ = dir_->path();
     profile_ = root_ + "/tiny.yaml";
     fs::copy_file(std::string(SYNIL_SOURCE_DIR) + "/test/data/tiny_pipeline.yaml", profile_);
     first_ = pipeline("");
   }
-  static void TearDownTestSuite() { fs::remove_all(root_); }
+  static void TearDownTestSuite() { dir_.reset(); }
 
   static PipelineRun pipeline(const std::string& extra) {
     const std::string log = root_ + "/pipeline.log";
@@ -74,9 +70,11 @@ class PipelineTest : public ::testing::Test {
     return run() + "/policies/" + m + "_seed" + std::to_string(s) + ".pt";
   }
 
+  static std::unique_ptr<synil_test::TempDir> dir_;
   static std::string root_, profile_;
   static PipelineRun first_;
 };
+std::unique_ptr<synil_test::TempDir> PipelineTest::dir_;
 std::string PipelineTest::root_, PipelineTest::profile_;
 PipelineRun PipelineTest::first_;
 

@@ -8,33 +8,24 @@
 #include <sstream>
 
 #include "synil/csv_io.h"
+#include "test_util.h"
 
 namespace {
 
-struct RunResult {
-  int exitCode = -1;
-  std::string out, err;
-};
+using synil_test::readAll;
+using synil_test::RunResult;
+using synil_test::writeFile;
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+// The test program's own directory, removed when it ends.
+const synil_test::TempDir& workDir() {
+  static const synil_test::TempDir dir("synil_cli");
+  return dir;
 }
 
-std::string tempPath(const std::string& name) { return testing::TempDir() + "/synil_cli_" + name; }
-
-void writeFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+std::string tempPath(const std::string& name) { return workDir().file(name); }
 
 RunResult run(const std::string& command) {
-  const std::string out = tempPath("stdout.txt"), err = tempPath("stderr.txt");
-  const int status = std::system((command + " >" + out + " 2>" + err).c_str());
-  RunResult r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readAll(out);
-  r.err = readAll(err);
-  return r;
+  return synil_test::runCapture(command, workDir().path());
 }
 
 RunResult score(const std::string& inputCsv, const std::string& extra = "") {
@@ -172,8 +163,9 @@ TEST(SynilScoreCli, AgreesWithNumpyAndScikitLearn) {
   // The script generates episodes (low-rank, isotropic, partly constant, still), runs this CLI on
   // them and recomputes every window with sklearn.decomposition.PCA and numpy.
   const std::string script = std::string(SYNIL_SOURCE_DIR) + "/test/scripts/crosscheck_sklearn.py";
+  const synil_test::TempDir crosscheck("synil_crosscheck");
   const RunResult r = run(std::string(SYNIL_PYTHON) + " " + script + " --score-bin " +
-                          SYNIL_SCORE_BIN + " --workdir " + testing::TempDir());
+                          SYNIL_SCORE_BIN + " --workdir " + crosscheck.path());
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("cross-check passed"), std::string::npos) << r.out << r.err;
 }

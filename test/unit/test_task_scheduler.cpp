@@ -11,24 +11,17 @@
 #include "synil/errors.h"
 #include "synil/pipeline_profile.h"
 #include "synil/task_scheduler.h"
+#include "test_util.h"
 
 namespace synil {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string freshDir() {
-  std::string t = "/tmp/synil_scheduler_test_XXXXXX";
-  if (!::mkdtemp(t.data())) std::abort();
-  return t;
-}
+// Removed when the test program ends even if a test stops early (the tests remove it too).
+std::string freshDir() { return synil_test::freshTempDir("synil_scheduler_test"); }
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using synil_test::readAll;
 
 // A task that appends one line to `counter` (how often it ran) and writes `output`.
 PipelineTask appendTask(const std::string& id, const std::string& dir, const std::string& key,
