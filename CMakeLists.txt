@@ -46,7 +46,7 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 # ---- ROS-free core -------------------------------------------------------------------------
-# synergy: Eigen only (SPEC §2–4), and the command-line walk every tool shares (command_line.h).
+# synergy: Eigen only (docs/method.md §2–4), plus the tools' command-line walk (command_line.h).
 # EIGEN_RUNTIME_NO_MALLOC lets the tests prove that scoring a window allocates nothing; it costs
 # one branch per (rare) allocation.
 add_library(synil_synergy
@@ -72,7 +72,7 @@ add_library(synil_sim
   src/sim/command_check.cpp src/sim/arm_dataset.cpp)
 target_link_libraries(synil_sim PRIVATE mujoco::mujoco yaml-cpp)
 
-# learning: LibTorch (SPEC §5–6). Torch stays out of public headers: only these TUs pay for it.
+# learning: LibTorch (docs/method.md §5–6). Torch stays out of public headers: only these TUs pay.
 add_library(synil_learning
   src/learning/learning_config.cpp src/learning/progress.cpp src/learning/torch_util.cpp
   src/learning/reward_model.cpp src/learning/ssrr_trainer.cpp src/learning/transitions.cpp

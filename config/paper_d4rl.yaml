@@ -1,6 +1,6 @@
 # SynIL on D4RL locomotion: the paper's hyperparameters.
-# SSRR: SPEC §5, Table "Hyperparameters for SSRR", D4RL column.
-# IQL/BC: SPEC §6 (the IQL reference implementation's values; BC = the same actor, beta = 0).
+# SSRR: docs/method.md §5, Table "Hyperparameters for SSRR", D4RL column.
+# IQL/BC: docs/method.md §6 (the IQL reference implementation's values; BC = same actor, beta = 0).
 synergy:
   horizon: 200       # H, steps per window
   stride: 100        # S, steps between window starts

@@ -1,6 +1,6 @@
 # SynIL on Robomimic (and the built-in arm task that stands in for Robomimic Can MH): the paper's
-# hyperparameters. SSRR: SPEC §5, Table "Hyperparameters for SSRR", Robomimic column.
-# IQL/BC: SPEC §6 (the IQL reference implementation's values; BC = the same actor, beta = 0).
+# hyperparameters. SSRR: docs/method.md §5, Table "Hyperparameters for SSRR", Robomimic column.
+# IQL/BC: docs/method.md §6 (the IQL reference implementation's values; BC = same actor, beta = 0).
 synergy:
   horizon: 20        # H, steps per window
   stride: 20         # S, steps between window starts

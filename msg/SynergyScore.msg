@@ -1,4 +1,4 @@
-# Synergy score of one completed window (SPEC section 4).
+# Synergy score of one completed window (docs/method.md §4).
 Header header
 uint32 episode_id
 uint32 window_start

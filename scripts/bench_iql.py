@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """One IQL gradient step in synil (LibTorch, C++) and in PyTorch, side by side.
 
-The PyTorch step is CORL's single-file IQL update with SPEC section 6's settings: twin Q, V and a
+The PyTorch step is CORL's single-file IQL update with docs/method.md §6's settings: twin Q, V and a
 Gaussian actor (mean through tanh, state-independent log-std clipped to [-5, 2]), all 2 x 256 ReLU
 MLPs, Adam 3e-4, batch 256, expectile 0.7, beta 3, weight clip 100, gamma 0.99, Polyak 0.005,
 cosine decay of the actor's learning rate; obs 23, act 7. Both use Debian's torch 1.13 backend.

@@ -2,7 +2,7 @@
 """Synergy scorer benchmark: synil's batch and streaming scorers against a NumPy reference.
 
 For each (H, N) the same random windows are scored by synil_bench_synergy and by a batched NumPy
-implementation of SPEC section 4 (covariance by matmul, numpy.linalg.eigvalsh on the stack),
+implementation of docs/method.md §4 (covariance by matmul, numpy.linalg.eigvalsh on the stack),
 in this one command; the two score sums are compared and the throughput ratio printed.
 """
 import argparse

@@ -1,4 +1,4 @@
-// The built-in arm task (ARCHITECTURE.md, "The built-in arm task"): a MuJoCo 2.2 7-DoF arm with a
+// The built-in arm task (docs/architecture.md): a MuJoCo 2.2 7-DoF arm with a
 // parallel gripper that moves a can from the start bin to the goal bin. ROS-free and headless.
 // MuJoCo stays behind a pimpl so that including this header does not pull in <mujoco/mujoco.h>.
 #pragma once
@@ -75,7 +75,7 @@ class ArmTask {
   Observation observation() const;
   // The can rests inside the goal bin's walls, near the table, slowly moving, not gripped.
   bool success() const;
-  // 1 on the step that first reaches success(), else 0 (IQL baseline, SPEC §7).
+  // 1 on the step that first reaches success(), else 0 (IQL baseline, docs/method.md §7).
   double sparseReward() const { return sparse_reward_; }
   // Evaluation-only ground truth in [0, 1]: (stage + fraction) / kNumStages, where fraction is
   // 1 - normalised distance to the current stage's goal (reach: eef to pre-grasp point; grasp:

@@ -13,7 +13,7 @@ namespace synil {
 // in time order). Throws InputError naming the file and line for a missing `episode` column, an
 // unknown or duplicated column, a ragged row, a non-numeric cell or an episode whose rows are not
 // contiguous. Non-finite numbers ("nan", "inf") are read as such: rejecting their episode is the
-// caller's decision (SPEC §4).
+// caller's decision (docs/method.md §4).
 Dataset readDemonstrationCsv(const std::string& path);
 
 struct EpisodeWindowScores {

@@ -13,13 +13,13 @@ namespace synil {
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // Who made an episode and how it ended. Labels (tier, success) are for evaluation only: SynIL
-// itself never reads them (SPEC §1).
+// itself never reads them (docs/method.md §1).
 struct EpisodeInfo {
   std::string operatorId;  // e.g. "better_operator_1"; empty if unknown
   std::string tier;        // "better" | "okay" | "worse" | "" (unknown)
   std::string task;        // e.g. "arm_can"
   uint32_t seed = 0;       // the arm task's reset seed (lets evaluation replay the episode)
-  bool success = false;    // the task succeeded (done = 1 on the last transition, SPEC §6)
+  bool success = false;    // task succeeded (done = 1 on the last transition, docs/method.md §6)
   long dropped = 0;        // messages the recorder saw lost in this episode
 };
 
@@ -53,7 +53,7 @@ struct Dataset {
   std::string dimensionName(int d) const;  // "s_3" / "a_1" style, for error messages
 };
 
-// The first non-finite value of an episode, if any (SPEC §4: such an episode is rejected with an
+// An episode's first non-finite value, if any (docs/method.md §4: the episode is rejected with an
 // error naming episode, step and dimension).
 struct NonFiniteValue {
   bool found = false;

@@ -1,6 +1,6 @@
 // Scripted operators for the arm task: seeded stochastic controllers over the task stages whose
 // skill shows in their motion (smoothness, directness, tremor, hesitation, overshoot, failed
-// grasps), standing in for Robomimic's multi-human operators (ARCHITECTURE.md).
+// grasps), standing in for Robomimic's multi-human operators (docs/architecture.md).
 #pragma once
 
 #include <cstdint>

@@ -65,7 +65,7 @@ std::vector<FilterKey> robomimicFilterKeys(const Dataset& dataset);
 // optional next_observations N x k. An episode ends after a step with terminals|timeouts set; a
 // final run of steps without either (a partial episode at the end of the file) is KEPT as the
 // last episode (info.success = false): dropping real transitions silently is worse than a short
-// episode (SPEC §3 reports episodes too short for a window). Episodes are named "episode_<i>";
+// episode (docs/method.md §3 names episodes too short for a window). Episodes are "episode_<i>";
 // rewards go to Episode::rewards; info.success = terminals on the last step (D4RL's
 // done = 1); finalState = next_observations of the last step if present. InputError naming the
 // file, the dataset and the lengths for a missing key or mismatched lengths.

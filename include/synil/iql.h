@@ -1,4 +1,4 @@
-// Implicit Q-Learning (Kostrikov et al. 2021) as SPEC §6 fixes it, with BC as its beta = 0 case.
+// Implicit Q-Learning (Kostrikov et al. 2021) as docs/method.md §6 fixes it; BC is beta = 0.
 // The update order follows CORL's single-file IQL: V(s') for the Q target and the advantage for
 // the actor are both taken before V's own step, so the V, Q and actor updates of one step are
 // independent of each other. LibTorch stays behind the pimpl.

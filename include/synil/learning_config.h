@@ -1,4 +1,4 @@
-// The hyperparameters of the learning stages (SPEC §5 reward regression, §6 IQL/BC), read from one
+// Learning-stage hyperparameters (docs/method.md §5 reward regression, §6 IQL/BC), read from one
 // YAML file with sections `synergy:`, `reward:` and `policy:` (config/paper_*.yaml, quick.yaml).
 #pragma once
 
@@ -8,7 +8,7 @@
 
 namespace synil {
 
-// SSRR reward regression (SPEC §5). Defaults: the paper's Robomimic column.
+// SSRR reward regression (docs/method.md §5). Defaults: the paper's Robomimic column.
 struct SsrrConfig {
   int hidden = 1024;         // width of each of the 2 hidden layers
   int epochs = 10000;        // passes over all windows
@@ -18,7 +18,7 @@ struct SsrrConfig {
   int threads = 1;           // torch intra-op threads (measured: 1 is fastest here, see README)
 };
 
-// IQL (SPEC §6); BC is the same actor with beta = 0. Defaults: the paper / reference IQL values.
+// IQL (docs/method.md §6); BC is the same actor with beta = 0. Defaults: the paper / reference IQL.
 struct IqlConfig {
   long steps = 1000000;       // gradient steps
   int batch = 256;            // transitions per step

@@ -1,4 +1,4 @@
-// Per-dimension z-scoring of [s; a] with statistics of the training dataset (SPEC §2).
+// Per-dimension z-scoring of [s; a] with statistics of the training dataset (docs/method.md §2).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// The end-to-end SynIL pipeline as tasks (SPEC §7's Robomimic experiment on the built-in arm):
+// The SynIL pipeline end to end as tasks (docs/method.md §7's Robomimic experiment, built-in arm):
 // collect 6 operators x N demos -> score -> reward model -> BC, SynIL and IQL-sparse per seed
 // -> evaluation rollouts -> correlation report -> table.md and plots, all under one run
 // directory. Each task is a synil tool's command line, so every stage can be re-run by hand.

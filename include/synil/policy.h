@@ -1,4 +1,4 @@
-// The trained actor (SPEC §6) as the policy node and the evaluator run it: raw observation in,
+// The trained actor (docs/method.md §6) as policy node and evaluator run it: raw observation in,
 // the Gaussian's mean action (through tanh, so in [-1, 1]) out. Inference is plain Eigen on
 // weights copied out of LibTorch, with every buffer allocated at load: act() allocates nothing.
 #pragma once

@@ -1,4 +1,4 @@
-// The learned per-transition reward r_theta(s, a) of SSRR (SPEC §5): an MLP on the normalised
+// SSRR's learned per-transition reward r_theta(s, a) (docs/method.md §5): an MLP on the normalised
 // [s; a] vector, 2 hidden ReLU layers, scalar output. LibTorch lives behind a pimpl: this header
 // includes no torch.
 #pragma once

@@ -1,4 +1,4 @@
-// SSRR reward regression with synergy scores (SPEC §5): fit r_theta so that the sum of its rewards
+// SSRR on synergy scores (docs/method.md §5): fit r_theta so that the sum of its rewards
 // over each window of H steps matches the window's synergy score xi.
 #pragma once
 
@@ -28,7 +28,7 @@ struct SsrrWindows {
 };
 
 // Windows of H steps with stride S from every episode, scored by SynergyScorer on data normalised
-// with `stats` (SPEC §3–4).
+// with `stats` (docs/method.md §3–4).
 SsrrWindows synergyWindows(const Dataset& dataset, const NormalizationStats& stats,
                            const SynergyParams& params);
 

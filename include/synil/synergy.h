@@ -1,4 +1,4 @@
-// Synergy score of a window of normalised [s; a] samples (SPEC §3–4).
+// Synergy score of a window of normalised [s; a] samples (docs/method.md §3–4).
 //
 // For the centred H x N window X, the eigenvalues of the N x N covariance XᵀX/H are the same
 // non-zero values as those of the H x H Gram matrix XXᵀ/H; the scorer decomposes whichever is
@@ -17,7 +17,7 @@ namespace synil {
 
 constexpr double kPaperEta = 0.05;
 // A window whose variance, averaged over its variables (z-scored units), is at or below this is
-// degenerate ("no movement", SPEC §4): the variables moved ~1e-6 of their dataset std or less,
+// degenerate ("no movement", docs/method.md §4): the variables moved ~1e-6 of their dataset std,
 // which is rounding noise, not motion, so ζ and ln σ̄ would be noise too.
 constexpr double kDegenerateMeanVariance = 1e-12;
 
@@ -35,7 +35,7 @@ struct WindowScore {
   double score = 0.0;         // ξ
 };
 
-// Window start indices t = 0, S, 2S, ... while t + H <= T (SPEC §3). Empty when T < H.
+// Window start indices t = 0, S, 2S, ... while t + H <= T (docs/method.md §3). Empty when T < H.
 std::vector<long> windowStarts(long steps, int horizon, int stride);
 long windowCount(long steps, int horizon, int stride);
 

@@ -17,7 +17,7 @@ struct TrainingInput {
 };
 
 // Loads `path`; an episode holding NaN/Inf is rejected with a message naming the file, episode,
-// step and column (SPEC §4) and the rest are used; InputError if none is left. The statistics
+// step and column (docs/method.md §4), the rest are used; InputError if none is left. Statistics
 // are read from `statsIn` (checked against the data) or, if it is empty, computed from the data.
 TrainingInput loadTrainingInput(const std::string& path, const DatasetLoadOptions& load,
                                 const std::string& statsIn);

@@ -1,4 +1,4 @@
-// The offline-RL view of a dataset (SPEC §6): (s, a, r, s', done) for every step, with the reward
+// The offline-RL view of a dataset (docs/method.md §6): (s, a, r, s', done) per step, the reward
 // taken from one of three sources.
 #pragma once
 

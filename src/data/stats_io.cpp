@@ -76,7 +76,7 @@ void writeYaml(const std::string& path, const std::string& comment, const YAML::
 }  // namespace
 
 void saveStats(const std::string& path, const NormalizationStats& stats) {
-  writeYaml(path, "synil normalisation statistics (SPEC section 2): z = (x - mean) / scale",
+  writeYaml(path, "synil normalisation statistics (docs/method.md §2): z = (x - mean) / scale",
             statsNode(stats));
 }
 

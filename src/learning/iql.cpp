@@ -15,7 +15,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const double kHalfLogTwoPi = 0.5 * std::log(2.0 * kPi);
 
-// mean |tau - 1[u < 0]| u^2 (SPEC §6: V regresses the tau-expectile of Q_target).
+// mean |tau - 1[u < 0]| u^2 (docs/method.md §6: V regresses the tau-expectile of Q_target).
 torch::Tensor expectile(const torch::Tensor& u, double tau) {
   const torch::Tensor weight = torch::abs(tau - (u < 0).to(u.scalar_type()));
   return (weight * u.pow(2)).mean();

@@ -14,7 +14,7 @@ namespace detail {
 
 constexpr int kHiddenLayers = 2;
 
-// in -> hidden -> ReLU -> hidden -> ReLU -> out (SPEC §5, §6: 2 hidden ReLU layers).
+// in -> hidden -> ReLU -> hidden -> ReLU -> out (docs/method.md §5, §6: 2 hidden ReLU layers).
 torch::nn::Sequential makeMlp(int in, int hidden, int out);
 
 // torch intra-op threads AND the BLAS's own pool (Debian's torch calls OpenBLAS, whose pthread

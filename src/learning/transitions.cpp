@@ -84,7 +84,7 @@ Transitions buildTransitions(const Dataset& dataset, const std::vector<Eigen::Ve
     t.actions.middleRows(row, steps) = e.actions;
     for (long s = 0; s < steps; ++s) t.nextStates.row(row + s) = e.nextState(s);
     t.rewards.segment(row, steps) = rewards[i];
-    // SPEC §6: terminal only where the episode ended in success; timeouts are not terminals.
+    // docs/method.md §6: terminal only where the episode ended in success; timeouts are not.
     if (e.info.success && steps > 0) t.dones[row + steps - 1] = 1.0;
     row += steps;
   }

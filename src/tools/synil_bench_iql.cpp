@@ -1,5 +1,5 @@
 // synil_bench_iql: IQL gradient steps per second (batch 256, obs 23, act 7, 2 x 256 networks, as
-// SPEC §6) at given torch thread counts, and the actor's per-action inference latency.
+// docs/method.md §6) at given torch thread counts, and the actor's per-action inference latency.
 // scripts/bench_iql.py runs this and the same step in PyTorch and prints the ratio.
 #include <algorithm>
 #include <chrono>

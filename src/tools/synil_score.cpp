@@ -1,4 +1,4 @@
-// synil_score: synergy scores (SPEC §2–4) of every window of a demonstration dataset.
+// synil_score: synergy scores (docs/method.md §2–4) of every window of a demonstration dataset.
 //
 // Exit codes: 0 ok; 2 bad input (the message names file, line/episode/step and column); 1 internal
 // error. An episode with NaN/Inf is rejected and reported; the others are still scored and
@@ -35,7 +35,7 @@ const char* kUsage =
                    [--filter-key KEY] [--topics topics.yaml]
 
 Scores every window of H consecutive (state, action) steps of each episode by its motor
-synergy (SPEC section 4): xi = ln(zeta) + eta * ln(mean_std).
+synergy (docs/method.md §4): xi = ln(zeta) + eta * ln(mean_std).
 
   --input PATH         a CSV with header 'episode,s_0..s_{k-1},a_0..a_{m-1}' (one row per
                        step, an episode's rows contiguous and in time order), a directory of
@@ -192,7 +192,7 @@ void writeTransitionRewards(const Options& o, const synil::Dataset& data) {
 int run(const Options& o) {
   synil::Dataset data = synil::loadDataset(o.input, o.load);
 
-  // SPEC §4: an episode with NaN/Inf is rejected by name; the rest of the run goes on.
+  // docs/method.md §4: an episode with NaN/Inf is rejected by name; the rest of the run goes on.
   std::vector<std::string> rejected;
   synil::Dataset accepted = data;
   accepted.episodes.clear();

@@ -1,4 +1,4 @@
-// synil_train_policy: offline RL with IQL, or BC as its beta = 0 case (SPEC §6).
+// synil_train_policy: offline RL with IQL, or BC as its beta = 0 case (docs/method.md §6).
 //
 // Exit codes: 0 ok; 2 bad input (the message names file and field/episode/step); 1 internal
 // error. Progress (step, V/Q/actor losses, steps/s, ETA) on stderr; the summary on stdout.
@@ -32,7 +32,7 @@ const char* kUsage =
                           [--curve FILE.csv [--curve-episodes 10] [--model FILE.xml]]
                           [--quiet]
 
-Trains an actor offline (SPEC section 6): IQL (twin Q, expectile V, advantage-weighted actor)
+Trains an actor offline (docs/method.md §6): IQL (twin Q, expectile V, advantage-weighted actor)
 or BC (the same actor with beta = 0, every weight 1).
 
   --input PATH            the demonstrations (any format synil_score reads)

@@ -1,4 +1,4 @@
-// synil_train_reward: SSRR reward regression on synergy scores (SPEC §5).
+// synil_train_reward: SSRR reward regression on synergy scores (docs/method.md §5).
 //
 // Exit codes: 0 ok; 2 bad input (the message names file and field/episode/step); 1 internal
 // error. Progress (epoch, loss, windows/s, ETA) on stderr; the summary on stdout.
@@ -28,7 +28,7 @@ const char* kUsage =
                           [--format auto|csv|bags|bag|robomimic|d4rl] [--stats-in stats.yaml]
                           [--seed N] [--quiet]
 
-Trains the SSRR reward model r(s, a) (SPEC section 5): the sum of its rewards over every window
+Trains the SSRR reward model r(s, a) (docs/method.md §5): the sum of its rewards over every window
 of H steps (stride S) is regressed onto the window's synergy score xi.
 
   --input PATH       the demonstrations (any format synil_score reads)

@@ -1,4 +1,4 @@
-# synil normalisation statistics (SPEC section 2): z = (x - mean) / scale
+# synil normalisation statistics (docs/method.md §2): z = (x - mean) / scale
 synil_stats_format: 1
 state_dim: 4
 action_dim: 2

@@ -1,4 +1,4 @@
-// IQL and BC (SPEC §6): loss pieces against hand-computed values, BC as beta = 0, IQL picking the
+// IQL, BC (docs/method.md §6): loss pieces vs hand-computed values, BC as beta = 0, IQL picking the
 // good behaviour mode where BC averages, policy file and TorchScript round trips, dims errors,
 // seeded determinism.
 #include <gtest/gtest.h>

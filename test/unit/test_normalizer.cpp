@@ -1,4 +1,4 @@
-// Normalisation statistics (SPEC §2), their YAML file, and the demonstration CSV reader.
+// Normalisation statistics (docs/method.md §2), their YAML file, and the demonstration CSV reader.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The SSRR reward model (SPEC §5): training reduces the loss on the example dataset, recovers a
+// The SSRR reward model (docs/method.md §5): training lowers the example data's loss, recovers a
 // known per-step reward from window sums, round-trips through its file exactly, refuses data of
 // other dims; and the learning config loader.
 #include <gtest/gtest.h>

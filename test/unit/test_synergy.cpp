@@ -1,4 +1,4 @@
-// Synergy score of one window (SPEC §4) against hand-derived cases, properties and an independent
+// One window's synergy score (docs/method.md §4) vs hand-derived cases, properties, an independent
 // float64 computation (SVD of the centred window plus the closed form of ζ as a Gini sum).
 #include <gtest/gtest.h>
 

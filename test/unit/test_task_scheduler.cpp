@@ -163,7 +163,7 @@ TEST(TaskScheduler, DependencyOnALaterTaskIsRejected) {
 }
 
 TEST(PipelineProfile, ShippedProfilesRunThePapersExperiment) {
-  // SPEC §7: 6 operators x 50 demos, 3 seeds x 50 rollouts, through the recorder.
+  // docs/method.md §7: 6 operators x 50 demos, 3 seeds x 50 rollouts, through the recorder.
   for (const char* name : {"quick", "paper_robomimic"}) {
     const PipelineProfile p =
         loadPipelineProfile(std::string(SYNIL_SOURCE_DIR) + "/config/" + name + ".yaml");
