@@ -27,15 +27,17 @@ TEST(ScoringNodeOnline, EefIndexPastTheStateIsAFatalNamedError) {
   ros::NodeHandle nh;
   std::vector<rosgraph_msgs::Log> fatal;
   long scores = 0;
-  auto logSub = nh.subscribe<rosgraph_msgs::Log>(
-      "/rosout_agg", 100, [&](const rosgraph_msgs::Log::ConstPtr& m) {
+  auto logSub =
+      nh.subscribe<rosgraph_msgs::Log>("/rosout", 100, [&](const rosgraph_msgs::Log::ConstPtr& m) {
         if (m->name == "/scoring" && m->level == rosgraph_msgs::Log::FATAL) fatal.push_back(*m);
       });
   auto scoreSub = nh.subscribe<synil::SynergyScore>(
       "synergy_score", 100, [&](const synil::SynergyScore::ConstPtr&) { ++scores; });
   ros::Publisher pub = nh.advertise<synil::StateAction>("arm/state_action", 100);
-  spinUntil([&] { return pub.getNumSubscribers() > 0 && logSub.getNumPublishers() > 0; }, 20.0);
+  spinUntil([&] { return pub.getNumSubscribers() > 0; }, 20.0);
   ASSERT_GT(pub.getNumSubscribers(), 0u) << "scoring node not connected";
+  // Every node publishes /rosout (rostest starts no rosout aggregator): this node and /scoring.
+  spinUntil([&] { return logSub.getNumPublishers() >= 2; }, 10.0);
 
   for (uint32_t t = 0; t < 12; ++t) {  // more than a window (horizon 5), had the node gone on
     synil::StateAction msg;
