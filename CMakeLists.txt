@@ -46,7 +46,7 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 # ---- ROS-free core -------------------------------------------------------------------------
-# synergy: Eigen only (SPEC §2–4), and the command-line walk every tool shares (command_line.h).
+# synergy: Eigen only (docs/method.md §2–4), plus the tools' command-line walk (command_line.h).
 # EIGEN_RUNTIME_NO_MALLOC lets the tests prove that scoring a window allocates nothing; it costs
 # one branch per (rare) allocation.
 add_library(synil_synergy
@@ -76,7 +76,7 @@ add_library(synil_sim
   src/sim/command_check.cpp src/sim/arm_dataset.cpp)
 target_link_libraries(synil_sim PRIVATE mujoco::mujoco yaml-cpp)
 
-# learning: LibTorch (SPEC §5–6). Torch stays out of public headers: only these TUs pay for it.
+# learning: LibTorch (docs/method.md §5–6). Torch stays out of public headers: only these TUs pay.
 add_library(synil_learning
   src/learning/learning_config.cpp src/learning/progress.cpp src/learning/torch_util.cpp
   src/learning/reward_model.cpp src/learning/ssrr_trainer.cpp src/learning/transitions.cpp
@@ -221,6 +221,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scoring_node synil_data ${catkin_LIBRARIES})
   target_compile_definitions(test_scoring_node PRIVATE ${SYNIL_TEST_DEFINITIONS})
   add_dependencies(test_scoring_node scoring synil_score ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest_gtest(test_scoring_online_eef test/rostest/scoring_online_eef.test
+    test/rostest/test_scoring_online_eef.cpp)
+  target_link_libraries(test_scoring_online_eef ${catkin_LIBRARIES})
+  add_dependencies(test_scoring_online_eef scoring ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest_gtest(test_scoring_bag_play test/rostest/scoring_bag_play.test
     test/rostest/test_scoring_bag_play.cpp)
   target_link_libraries(test_scoring_bag_play synil_data ${catkin_LIBRARIES})

@@ -1,4 +1,4 @@
-// The SSRR reward model (SPEC §5): training reduces the loss on the example dataset, recovers a
+// The SSRR reward model (docs/method.md §5): training lowers the example data's loss, recovers a
 // known per-step reward from window sums, round-trips through its file exactly, refuses data of
 // other dims; and the learning config loader.
 #include <gtest/gtest.h>
@@ -13,12 +13,17 @@
 #include "synil/learning_config.h"
 #include "synil/reward_model.h"
 #include "synil/ssrr_trainer.h"
+#include "test_util.h"
 
 namespace {
 
 using synil::RowMatrix;
 
-std::string tempPath(const std::string& name) { return testing::TempDir() + "/synil_rm_" + name; }
+// Inside the test program's own directory, removed when it ends.
+std::string tempPath(const std::string& name) {
+  static const synil_test::TempDir dir("synil_rm");
+  return dir.file(name);
+}
 
 synil::RewardModel makeModel(const synil::NormalizationStats& stats, int hidden, uint64_t seed) {
   synil::RewardModelInfo info;

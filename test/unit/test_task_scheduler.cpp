@@ -13,24 +13,17 @@
 #include "synil/pipeline_plan.h"
 #include "synil/pipeline_profile.h"
 #include "synil/task_scheduler.h"
+#include "test_util.h"
 
 namespace synil {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string freshDir() {
-  std::string t = "/tmp/synil_scheduler_test_XXXXXX";
-  if (!::mkdtemp(t.data())) std::abort();
-  return t;
-}
+// Removed when the test program ends even if a test stops early (the tests remove it too).
+std::string freshDir() { return synil_test::freshTempDir("synil_scheduler_test"); }
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using synil_test::readAll;
 
 // A task that appends one line to `counter` (how often it ran) and writes `output`.
 PipelineTask appendTask(const std::string& id, const std::string& dir, const std::string& key,
@@ -172,7 +165,7 @@ TEST(TaskScheduler, DependencyOnALaterTaskIsRejected) {
 }
 
 TEST(PipelineProfile, ShippedProfilesRunThePapersExperiment) {
-  // SPEC §7: 6 operators x 50 demos, 3 seeds x 50 rollouts, through the recorder.
+  // docs/method.md §7: 6 operators x 50 demos, 3 seeds x 50 rollouts, through the recorder.
   for (const char* name : {"quick", "paper_robomimic"}) {
     const PipelineProfile p =
         loadPipelineProfile(std::string(SYNIL_SOURCE_DIR) + "/config/" + name + ".yaml");
