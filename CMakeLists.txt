@@ -76,7 +76,8 @@ target_link_libraries(synil_sim PRIVATE mujoco::mujoco yaml-cpp)
 add_library(synil_learning
   src/learning/learning_config.cpp src/learning/progress.cpp src/learning/torch_util.cpp
   src/learning/reward_model.cpp src/learning/ssrr_trainer.cpp src/learning/transitions.cpp
-  src/learning/policy.cpp src/learning/iql.cpp)
+  src/learning/policy.cpp src/learning/iql.cpp src/learning/reward_normalization.cpp
+  src/learning/awr_diagnostics.cpp)
 target_include_directories(synil_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_learning PUBLIC synil_data yaml-cpp PRIVATE ${TORCH_LIBRARIES})
 

@@ -30,3 +30,6 @@ policy:
   checkpoint_every: 50000
   threads: 1         # torch intra-op threads (and OpenBLAS's); 1 is fastest on 2 shared cores
   parallel_updates: true   # Q update on a 2nd thread beside V + actor: same result, ~1.5x faster
+  # reward IQL trains on: none | return_range (IQL reference: x 1000 / episode-return range)
+  # | standardize; docs/reward_scale.md
+  reward_normalization: return_range

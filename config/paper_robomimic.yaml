@@ -30,6 +30,9 @@ policy:
   checkpoint_every: 50000
   threads: 1         # torch intra-op threads (and OpenBLAS's); 1 is fastest on 2 shared cores
   parallel_updates: false  # true: Q update on a 2nd thread (same result); the pipeline runs 2 stages instead
+  # reward IQL trains on: none | return_range (IQL reference: x 1000 / episode-return range)
+  # | standardize; docs/reward_scale.md
+  reward_normalization: return_range
 
 pipeline:
   demos_per_operator: 50   # Robomimic MH: 300 demos, 6 operators

@@ -37,6 +37,9 @@ policy:
   # Q update on a 2nd thread beside V + actor: the same result, ~1.5x faster when a run has
   # the machine alone; the pipeline runs two stages side by side instead.
   parallel_updates: false
+  # reward IQL trains on: none | return_range (IQL reference: x 1000 / episode-return range)
+  # | standardize; docs/reward_scale.md
+  reward_normalization: return_range
 
 pipeline:
   demos_per_operator: 50   # 6 operators x 50 kept demos = 300, as Robomimic MH

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "synil/awr_diagnostics.h"
 #include "synil/learning_config.h"
 #include "synil/normalizer.h"
 #include "synil/policy.h"
@@ -34,9 +35,17 @@ struct IqlLosses {
 struct IqlTrainOptions {
   bool progress = true;        // progress line on stderr
   std::string checkpointPath;  // written every config.checkpointEvery steps (if non-empty)
-  // Called every config.evalEvery steps with the current policy; its text (e.g. "success 0.62")
-  // goes into the progress output.
-  std::function<std::string(long step, Policy& policy)> evaluate;
+  // Called every config.evalEvery steps with the current policy and (IQL only, else nullptr)
+  // the weight diagnostics of that step; its text (e.g. "success 0.62") goes into the progress
+  // output beside the diagnostics.
+  std::function<std::string(long step, Policy& policy, const AwrDiagnostics* diagnostics)>
+      evaluate;
+};
+
+// The critics' values on transitions: min(Q1_target, Q2_target)(s, a) and V(s), the two terms
+// of the actor's advantage.
+struct CriticValues {
+  std::vector<double> q, v;
 };
 
 class IqlLearner {
@@ -53,15 +62,24 @@ class IqlLearner {
   IqlLosses step();
   // The three losses on transitions [first, first + count), without updating anything.
   IqlLosses evaluateLosses(long first, long count);
-  // config.steps steps; returns the mean losses of every kHistoryEvery steps.
+  // config.steps steps; returns the mean losses of every kHistoryEvery steps. IQL computes the
+  // weight diagnostics at every evaluation point and at the end; policy() carries the latest.
   std::vector<IqlLosses> train(const IqlTrainOptions& options);
 
   long stepsDone() const;
+  // IQL only (std::logic_error for BC): raw (unnormalised) states and actions in.
+  CriticValues criticValues(const RowMatrix& states, const RowMatrix& actions) const;
+  // The critics on the diagnostic batch: up to kDiagnosticBatch transitions evenly spaced over
+  // the data, the same at every call (IQL only).
+  CriticValues diagnosticCriticValues() const;
+  // awrDiagnostics of diagnosticCriticValues() with this config's beta and clip (IQL only).
+  AwrDiagnostics diagnostics() const;
   Policy policy() const;
   // Every parameter of every network, flattened (for determinism checks).
   std::vector<float> allWeights() const;
 
   static constexpr long kHistoryEvery = 100;
+  static constexpr long kDiagnosticBatch = 4096;
 
  private:
   struct Impl;

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "synil/reward_normalization.h"
 #include "synil/synergy.h"
 
 namespace synil {
@@ -37,6 +38,9 @@ struct IqlConfig {
   // The Q update on a second thread beside the V and actor updates (then 1 intra-op thread
   // each). Same result as serial, bit for bit. Optional in the YAML (default false).
   bool parallelUpdates = false;
+  // Rescaling of the reward IQL trains on (docs/reward_scale.md). Optional in the YAML
+  // (policy.reward_normalization); the default is the IQL reference's return_range.
+  RewardNormalization rewardNormalization = RewardNormalization::kReturnRange;
 };
 
 struct LearningConfig {

@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "synil/awr_diagnostics.h"
 #include "synil/learning_config.h"
 #include "synil/normalizer.h"
+#include "synil/reward_normalization.h"
 
 namespace synil {
 
@@ -23,6 +25,14 @@ struct ActorWeights {
   FloatVector logStd;  // state-independent, already clipped
 };
 
+// Added to the std of every non-constant state dimension before the actor's (and critics')
+// input is standardised, as CORL's IQL does (std + 1e-3): a nearly constant dimension is not
+// amplified 10^3-10^6x. Constant dimensions (std < kConstantDimensionStd) stay only centred.
+// The synergy scores keep their own statistics (normalizer.h) without it.
+constexpr double kPolicyInputStdEpsilon = 1e-3;
+// Per state dimension: std + kPolicyInputStdEpsilon, or 1 for a constant dimension.
+Eigen::VectorXd policyInputScale(const NormalizationStats& stats);
+
 struct PolicyInfo {
   int stateDim = 0;
   int actionDim = 0;
@@ -33,6 +43,9 @@ struct PolicyInfo {
   long stepsTrained = 0;
   std::string trainedOn;
   std::string synilVersion;
+  RewardScaling rewardScaling;  // applied to the training reward (config.rewardNormalization)
+  bool hasDiagnostics = false;  // IQL only: the weight diagnostics of the last evaluation point
+  AwrDiagnostics diagnostics;
 };
 
 class Policy {

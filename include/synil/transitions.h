@@ -40,6 +40,9 @@ struct Transitions {
   long size() const { return static_cast<long>(states.rows()); }
 };
 
+// One transition per step, except that an episode ending in a timeout (not a success) without a
+// recorded final state s_T loses its last step: it has no next state to bootstrap from
+// (D4RL's qlearning_dataset drops it too). Terminal (done = 1): the last step of a success.
 Transitions buildTransitions(const Dataset& dataset, const std::vector<Eigen::VectorXd>& rewards);
 
 // Count of action values outside [-1, 1] (the tanh actor cannot reach them; tools warn).

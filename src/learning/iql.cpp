@@ -1,8 +1,10 @@
 #include "synil/iql.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <stdexcept>
 #include <thread>
 
 #include "progress.h"
@@ -71,6 +73,10 @@ struct IqlLearner::Impl {
 
   // The dataset as float32 tensors; states normalised with the stored statistics.
   torch::Tensor states, actions, rewards, nextStates, dones;
+  torch::Tensor stateMean, stateScale;  // float32, what the Policy applies too
+  torch::Tensor diagnosticIndex;        // evenly spaced rows of the data
+  bool hasDiagnostics = false;
+  AwrDiagnostics lastDiagnostics;
 
   torch::nn::Sequential actor{nullptr}, value{nullptr}, q1{nullptr}, q2{nullptr};
   torch::nn::Sequential q1Target{nullptr}, q2Target{nullptr};
@@ -105,6 +111,16 @@ struct IqlLearner::Impl {
       qOpt->step();
     }
     return qLoss.item<double>();
+  }
+
+  CriticValues criticValuesOf(const torch::Tensor& s, const torch::Tensor& a) const {
+    if (!critics) throw std::logic_error("IqlLearner: BC has no critics");
+    torch::NoGradGuard noGrad;
+    const torch::Tensor sa = torch::cat({s, a}, 1);
+    CriticValues out;
+    out.q = toVector(torch::min(q1Target->forward(sa), q2Target->forward(sa)).reshape({-1}));
+    out.v = toVector(value->forward(s).reshape({-1}));
+    return out;
   }
 
   IqlLosses update(const torch::Tensor& index, bool apply) {
@@ -188,14 +204,17 @@ IqlLearner::IqlLearner(const Transitions& data, const NormalizationStats& stats,
   detail::setThreads(config.parallelUpdates ? 1 : config.threads);
   torch::manual_seed(seed);
 
-  const torch::Tensor mean =
-      torch::from_blob(const_cast<double*>(stats.mean.data()), {ds}, torch::kFloat64)
-          .to(torch::kFloat32);
-  const torch::Tensor scale =
-      torch::from_blob(const_cast<double*>(stats.scale.data()), {ds}, torch::kFloat64)
-          .to(torch::kFloat32);
-  m.states = (detail::toFloatTensor(data.states) - mean) / scale;
-  m.nextStates = (detail::toFloatTensor(data.nextStates) - mean) / scale;
+  // The Policy standardises with the same float32 mean and scale (policyInputScale).
+  const Eigen::VectorXf meanF = stats.mean.head(ds).cast<float>();
+  const Eigen::VectorXf scaleF = policyInputScale(stats).cast<float>();
+  m.stateMean = torch::from_blob(const_cast<float*>(meanF.data()), {ds}, torch::kFloat32).clone();
+  m.stateScale = torch::from_blob(const_cast<float*>(scaleF.data()), {ds}, torch::kFloat32).clone();
+  m.states = (detail::toFloatTensor(data.states) - m.stateMean) / m.stateScale;
+  m.nextStates = (detail::toFloatTensor(data.nextStates) - m.stateMean) / m.stateScale;
+  const long rows = data.size(), diagnostic = std::min(rows, kDiagnosticBatch);
+  m.diagnosticIndex = torch::empty({diagnostic}, torch::kInt64);
+  int64_t* row = m.diagnosticIndex.data_ptr<int64_t>();
+  for (long i = 0; i < diagnostic; ++i) row[i] = i * rows / diagnostic;
   m.actions = detail::toFloatTensor(data.actions);
   m.rewards =
       torch::from_blob(const_cast<double*>(data.rewards.data()), {data.size()}, torch::kFloat64)
@@ -239,6 +258,26 @@ IqlLosses IqlLearner::evaluateLosses(long first, long count) {
 
 long IqlLearner::stepsDone() const { return impl_->steps; }
 
+CriticValues IqlLearner::criticValues(const RowMatrix& states, const RowMatrix& actions) const {
+  const Impl& m = *impl_;
+  if (states.cols() != m.info.stateDim || actions.cols() != m.info.actionDim ||
+      states.rows() != actions.rows())
+    throw std::invalid_argument("criticValues: states/actions do not match the learner's dims");
+  const torch::Tensor s = (detail::toFloatTensor(states) - m.stateMean) / m.stateScale;
+  return m.criticValuesOf(s, detail::toFloatTensor(actions));
+}
+
+CriticValues IqlLearner::diagnosticCriticValues() const {
+  const Impl& m = *impl_;
+  return m.criticValuesOf(m.states.index_select(0, m.diagnosticIndex),
+                    m.actions.index_select(0, m.diagnosticIndex));
+}
+
+AwrDiagnostics IqlLearner::diagnostics() const {
+  const CriticValues c = diagnosticCriticValues();
+  return awrDiagnostics(c.q, c.v, impl_->config.beta, impl_->config.weightClip);
+}
+
 Policy IqlLearner::policy() const {
   const Impl& m = *impl_;
   torch::NoGradGuard noGrad;
@@ -256,6 +295,8 @@ Policy IqlLearner::policy() const {
   weights.logStd = Eigen::Map<const FloatVector>(logStd.data_ptr<float>(), logStd.numel());
   PolicyInfo info = m.info;
   info.stepsTrained = m.steps;
+  info.hasDiagnostics = m.hasDiagnostics;
+  info.diagnostics = m.lastDiagnostics;
   return Policy(m.stats, info, weights);
 }
 
@@ -293,13 +334,23 @@ std::vector<IqlLosses> IqlLearner::train(const IqlTrainOptions& options) {
     if (config.checkpointEvery > 0 && done % config.checkpointEvery == 0 &&
         !options.checkpointPath.empty())
       policy().save(options.checkpointPath);
-    if (options.evaluate && config.evalEvery > 0 && done % config.evalEvery == 0) {
-      Policy current = policy();
-      evalText = "  eval@" + std::to_string(done) + ": " + options.evaluate(done, current);
+    const bool evalPoint = config.evalEvery > 0 && done % config.evalEvery == 0;
+    if (impl_->critics && (evalPoint || done == config.steps)) {
+      impl_->lastDiagnostics = diagnostics();
+      impl_->hasDiagnostics = true;
+    }
+    if (evalPoint && (options.evaluate || impl_->critics)) {
+      const AwrDiagnostics* d = impl_->critics ? &impl_->lastDiagnostics : nullptr;
+      evalText = "  eval@" + std::to_string(done) + ":";
+      if (options.evaluate) {
+        Policy current = policy();
+        evalText += " " + options.evaluate(done, current, d);
+      }
+      if (d) evalText += " " + describeAwrDiagnostics(*d);
       progress.message(evalText.substr(2));
     }
     if (progress.due() || done == config.steps) {
-      char detail[160];
+      char detail[120];
       const double elapsed = progress.elapsedSeconds();
       std::snprintf(detail, sizeof detail, "V %.4g Q %.4g actor %.4g  %.0f steps/s", l.value, l.q,
                     l.actor, elapsed > 0 ? done / elapsed : 0.0);

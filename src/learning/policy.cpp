@@ -14,7 +14,9 @@ namespace synil {
 namespace {
 
 constexpr const char* kKind = "synil_policy";
-constexpr int kFormatVersion = 1;
+// 2: input scale std + kPolicyInputStdEpsilon (format 1 divided by the raw std), reward
+// normalisation and weight diagnostics in the metadata. Older files are refused, not misread.
+constexpr int kFormatVersion = 2;
 
 std::string metaYaml(const PolicyInfo& info) {
   YAML::Node n;
@@ -41,6 +43,25 @@ std::string metaYaml(const PolicyInfo& info) {
   p["checkpoint_every"] = c.checkpointEvery;
   p["threads"] = c.threads;
   p["parallel_updates"] = c.parallelUpdates;
+  p["reward_normalization"] = rewardNormalizationName(c.rewardNormalization);
+  n["input_std_epsilon"] = kPolicyInputStdEpsilon;
+  YAML::Node r = n["reward_scaling"];
+  r["method"] = rewardNormalizationName(info.rewardScaling.method);
+  r["scale"] = info.rewardScaling.scale;
+  r["offset"] = info.rewardScaling.offset;
+  r["degenerate"] = info.rewardScaling.degenerate;
+  if (info.hasDiagnostics) {
+    const AwrDiagnostics& d = info.diagnostics;
+    YAML::Node w = n["weight_diagnostics"];
+    w["count"] = d.count;
+    w["advantage_mean"] = d.advantageMean;
+    w["advantage_std"] = d.advantageStd;
+    w["share_within_0.9_1.1"] = d.shareNearOne;
+    w["share_clipped"] = d.shareClipped;
+    w["effective_sample_size_fraction"] = d.effectiveSampleSize;
+    w["q_mean_abs"] = d.qMeanAbs;
+    w["v_mean_abs"] = d.vMeanAbs;
+  }
   n["seed"] = info.seed;
   n["steps_trained"] = info.stepsTrained;
   n["trained_on"] = info.trainedOn;
@@ -70,6 +91,15 @@ PolicyInfo parseMeta(const std::string& text, const std::string& path) {
   }
   if (field<std::string>(n["kind"], "kind", path) != kKind)
     throw InputError(path + ": not a synil policy (kind '" + n["kind"].as<std::string>() + "')");
+  const int format = field<int>(n["format"], "format", path);
+  if (format != kFormatVersion)
+    throw InputError(path + ": policy file format " + std::to_string(format) + ", this synil reads " +
+                     std::to_string(kFormatVersion) +
+                     " (format 1 standardised inputs without the std epsilon): retrain it");
+  if (field<double>(n["input_std_epsilon"], "input_std_epsilon", path) != kPolicyInputStdEpsilon)
+    throw InputError(path + ": policy trained with input std epsilon " +
+                     n["input_std_epsilon"].as<std::string>() + ", this synil applies " +
+                     std::to_string(kPolicyInputStdEpsilon));
   PolicyInfo info;
   info.stateDim = field<int>(n["state_dim"], "state_dim", path);
   info.actionDim = field<int>(n["action_dim"], "action_dim", path);
@@ -92,6 +122,31 @@ PolicyInfo parseMeta(const std::string& text, const std::string& path) {
   c.checkpointEvery = field<long>(p["checkpoint_every"], "policy.checkpoint_every", path);
   c.threads = field<int>(p["threads"], "policy.threads", path);
   c.parallelUpdates = p["parallel_updates"] && p["parallel_updates"].as<bool>();
+  c.rewardNormalization = parseRewardNormalization(
+      field<std::string>(p["reward_normalization"], "policy.reward_normalization", path),
+      path + ": policy.reward_normalization");
+  const YAML::Node r = n["reward_scaling"];
+  info.rewardScaling.method = parseRewardNormalization(
+      field<std::string>(r["method"], "reward_scaling.method", path),
+      path + ": reward_scaling.method");
+  info.rewardScaling.scale = field<double>(r["scale"], "reward_scaling.scale", path);
+  info.rewardScaling.offset = field<double>(r["offset"], "reward_scaling.offset", path);
+  info.rewardScaling.degenerate = field<bool>(r["degenerate"], "reward_scaling.degenerate", path);
+  if (const YAML::Node w = n["weight_diagnostics"]) {
+    info.hasDiagnostics = true;
+    AwrDiagnostics& d = info.diagnostics;
+    d.count = field<long>(w["count"], "weight_diagnostics.count", path);
+    d.advantageMean = field<double>(w["advantage_mean"], "weight_diagnostics.advantage_mean", path);
+    d.advantageStd = field<double>(w["advantage_std"], "weight_diagnostics.advantage_std", path);
+    d.shareNearOne =
+        field<double>(w["share_within_0.9_1.1"], "weight_diagnostics.share_within_0.9_1.1", path);
+    d.shareClipped = field<double>(w["share_clipped"], "weight_diagnostics.share_clipped", path);
+    d.effectiveSampleSize =
+        field<double>(w["effective_sample_size_fraction"],
+                      "weight_diagnostics.effective_sample_size_fraction", path);
+    d.qMeanAbs = field<double>(w["q_mean_abs"], "weight_diagnostics.q_mean_abs", path);
+    d.vMeanAbs = field<double>(w["v_mean_abs"], "weight_diagnostics.v_mean_abs", path);
+  }
   info.seed = field<uint64_t>(n["seed"], "seed", path);
   info.stepsTrained = field<long>(n["steps_trained"], "steps_trained", path);
   info.trainedOn = field<std::string>(n["trained_on"], "trained_on", path);
@@ -128,6 +183,13 @@ torch::Tensor readTensor(torch::serialize::InputArchive& archive, const std::str
 
 }  // namespace
 
+Eigen::VectorXd policyInputScale(const NormalizationStats& stats) {
+  Eigen::VectorXd scale(stats.stateDim);
+  for (int d = 0; d < stats.stateDim; ++d)
+    scale[d] = stats.std[d] < kConstantDimensionStd ? 1.0 : stats.std[d] + kPolicyInputStdEpsilon;
+  return scale;
+}
+
 Policy::Policy(const NormalizationStats& stats, const PolicyInfo& info, const ActorWeights& actor)
     : stats_(stats), info_(info), actor_(actor) {
   if (info_.synilVersion.empty()) info_.synilVersion = synilVersionString();
@@ -136,10 +198,10 @@ Policy::Policy(const NormalizationStats& stats, const PolicyInfo& info, const Ac
     throw std::invalid_argument("Policy: actor needs matching weights and biases");
   if (actor_.weights.front().cols() != info_.stateDim ||
       actor_.weights.back().rows() != info_.actionDim || stats_.stateDim != info_.stateDim ||
-      stats_.actionDim != info_.actionDim)
+      stats_.actionDim != info_.actionDim || stats_.std.size() != stats_.dims())
     throw std::invalid_argument("Policy: actor, statistics and dims disagree");
   stateMean_ = stats_.mean.head(info_.stateDim).cast<float>();
-  stateScale_ = stats_.scale.head(info_.stateDim).cast<float>();
+  stateScale_ = policyInputScale(stats_).cast<float>();
   input_.resize(info_.stateDim);
   for (const FloatMatrix& w : actor_.weights) activation_.emplace_back(w.rows());
 }

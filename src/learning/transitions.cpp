@@ -64,10 +64,20 @@ std::vector<Eigen::VectorXd> episodeRewards(const Dataset& dataset, const Reward
   return out;
 }
 
+namespace {
+
+// The last step of an episode that neither reached a terminal nor recorded s_T has no next state
+// (nextState() would repeat s_{T-1}); D4RL's qlearning_dataset drops such timeout transitions.
+bool lastTransitionKept(const Episode& e) { return e.info.success || e.finalState.size() > 0; }
+
+}  // namespace
+
 Transitions buildTransitions(const Dataset& dataset, const std::vector<Eigen::VectorXd>& rewards) {
   if (rewards.size() != dataset.episodes.size())
     throw std::invalid_argument("buildTransitions: one reward vector per episode needed");
-  const long m = dataset.totalSteps();
+  long m = 0;
+  for (const Episode& e : dataset.episodes)
+    m += e.steps() > 0 && !lastTransitionKept(e) ? e.steps() - 1 : e.steps();
   Transitions t;
   t.states.resize(m, dataset.stateDim);
   t.actions.resize(m, dataset.actionDim);
@@ -77,14 +87,15 @@ Transitions buildTransitions(const Dataset& dataset, const std::vector<Eigen::Ve
   long row = 0;
   for (size_t i = 0; i < dataset.episodes.size(); ++i) {
     const Episode& e = dataset.episodes[i];
-    const long steps = e.steps();
-    if (rewards[i].size() != steps)
+    if (rewards[i].size() != e.steps())
       throw std::invalid_argument("buildTransitions: episode '" + e.name + "' reward size");
-    t.states.middleRows(row, steps) = e.states;
-    t.actions.middleRows(row, steps) = e.actions;
+    const long steps = e.steps() > 0 && !lastTransitionKept(e) ? e.steps() - 1 : e.steps();
+    t.states.middleRows(row, steps) = e.states.topRows(steps);
+    t.actions.middleRows(row, steps) = e.actions.topRows(steps);
     for (long s = 0; s < steps; ++s) t.nextStates.row(row + s) = e.nextState(s);
-    t.rewards.segment(row, steps) = rewards[i];
-    // SPEC §6: terminal only where the episode ended in success; timeouts are not terminals.
+    t.rewards.segment(row, steps) = rewards[i].head(steps);
+    // Terminal only where the episode ended in success (for D4RL: at the dataset's terminal
+    // flag); timeouts are never terminals, their last transition bootstraps V(s_T).
     if (e.info.success && steps > 0) t.dones[row + steps - 1] = 1.0;
     row += steps;
   }

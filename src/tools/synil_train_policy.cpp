@@ -14,6 +14,7 @@
 #include "synil/learning_config.h"
 #include "synil/normalizer.h"
 #include "synil/policy_rollout.h"
+#include "synil/reward_normalization.h"
 #include "synil/training_input.h"
 #include "synil/transitions.h"
 
@@ -30,7 +31,8 @@ const char* kUsage =
                           --seed N --out policy.pt [--export-torchscript FILE.pt]
                           [--format auto|csv|bags|bag|robomimic|d4rl] [--stats-in stats.yaml]
                           [--curve FILE.csv [--curve-episodes 10] [--model FILE.xml]]
-                          [--quiet]
+                          [--reward-normalization none|return_range|standardize]
+                          [--weights-out FILE.csv] [--quiet]
 
 Trains an actor offline (SPEC section 6): IQL (twin Q, expectile V, advantage-weighted actor)
 or BC (the same actor with beta = 0, every weight 1).
@@ -43,7 +45,12 @@ or BC (the same actor with beta = 0, every weight 1).
                           (not needed for bc)
   --config FILE           section policy: (steps, batch, hidden, lr, gamma, expectile, beta,
                           weight_clip, polyak, log_std_min/max, eval_every, checkpoint_every,
-                          threads); see config/*.yaml
+                          threads, reward_normalization); see config/*.yaml
+  --reward-normalization M  overrides policy.reward_normalization: none, return_range
+                          (x 1000 / (max - min episode return), the IQL reference; the
+                          default) or standardize (zero mean, unit std per step); see
+                          docs/reward_scale.md. A zero return range or std (e.g. sparse reward,
+                          every demo a success) leaves the scale at 1 with a warning
   --seed N                seed of initialisation and batch sampling
   --out FILE              the policy: actor weights, statistics, dims, hyperparameters, reward
                           source and synil version; FILE.ckpt holds periodic checkpoints
@@ -52,7 +59,12 @@ or BC (the same actor with beta = 0, every weight 1).
   --curve FILE.csv        every policy.eval_every steps, roll the current policy out on the arm
                           task (--curve-episodes scenes of evaluation group 900, never a
                           demonstration or synil_evaluate seed) and append step, success rate,
-                          mean length and the seconds the rollouts took (a learning curve)
+                          mean length, the IQL weight diagnostics (advantage mean/std, share
+                          of weights in [0.9, 1.1], share clipped, effective sample size / n,
+                          mean |Q|, mean |V|; empty for bc) and, last, the seconds the
+                          rollouts took (a learning curve)
+  --weights-out FILE.csv  (iql) advantage and weight of each transition of the final
+                          diagnostic batch (up to 4096 evenly spaced transitions)
   --model FILE.xml        the arm task's MJCF for --curve (default: the built-in one)
   --quiet                 no progress line
   -h, --help              this text
@@ -61,7 +73,8 @@ exit status: 0 ok, 2 bad input, 1 internal error
 )";
 
 struct Options {
-  std::string input, algo, reward, config, out, torchscript, statsIn, curve;
+  std::string input, algo, reward, config, out, torchscript, statsIn, curve, weightsOut;
+  std::string rewardNormalization;  // empty: the profile's
   std::string model = std::string(SYNIL_SOURCE_DIR) + "/config/mujoco/arm_can.xml";
   int curveEpisodes = 10;
   synil::DatasetLoadOptions load;
@@ -94,6 +107,12 @@ Options parseOptions(int argc, char** argv) {
       o.curve = args.value();
     else if (args.is("--model"))
       o.model = args.value();
+    else if (args.is("--weights-out"))
+      o.weightsOut = args.value();
+    else if (args.is("--reward-normalization")) {
+      o.rewardNormalization = args.value();
+      synil::parseRewardNormalization(o.rewardNormalization, "--reward-normalization");
+    }
     else if (args.is("--curve-episodes")) {
       o.curveEpisodes = static_cast<int>(args.unsignedInteger());
       if (o.curveEpisodes < 1) throw synil::InputError("--curve-episodes must be >= 1");
@@ -115,24 +134,55 @@ Options parseOptions(int argc, char** argv) {
   if (o.algo == "iql" && o.reward.empty())
     throw synil::InputError("--algo iql needs --reward synergy:PATH|sparse|dataset");
   if (o.reward.empty()) o.reward = "none";
+  if (!o.weightsOut.empty() && o.algo != "iql")
+    throw synil::InputError("--weights-out needs --algo iql (BC has no advantage weights)");
   return o;
 }
 
+void writeWeights(const std::string& path, const synil::CriticValues& c, double beta,
+                  double clip) {
+  std::ofstream out(path);
+  if (!out) throw synil::InputError(path + ": cannot write the weights");
+  out << "q,v,advantage,weight\n";
+  out.precision(9);
+  std::vector<double> advantage(c.q.size());
+  for (size_t i = 0; i < c.q.size(); ++i) advantage[i] = c.q[i] - c.v[i];
+  const std::vector<double> weight = synil::advantageWeights(advantage, beta, clip);
+  for (size_t i = 0; i < c.q.size(); ++i)
+    out << c.q[i] << ',' << c.v[i] << ',' << advantage[i] << ',' << weight[i] << '\n';
+  if (!out) throw synil::InputError(path + ": write failed");
+}
+
 int run(const Options& o) {
-  const synil::LearningConfig config = synil::loadLearningConfig(o.config);
+  synil::LearningConfig config = synil::loadLearningConfig(o.config);
+  if (!o.rewardNormalization.empty())
+    config.policy.rewardNormalization =
+        synil::parseRewardNormalization(o.rewardNormalization, "--reward-normalization");
   const synil::RewardSource source = synil::parseRewardSource(o.reward);
   const synil::TrainingInput input = synil::loadTrainingInput(o.input, o.load, o.statsIn);
   const synil::Dataset& data = input.data;
   const synil::NormalizationStats& stats = input.stats;
-  const synil::Transitions transitions =
-      synil::buildTransitions(data, synil::episodeRewards(data, source, o.input));
+  std::vector<Eigen::VectorXd> rewards = synil::episodeRewards(data, source, o.input);
+  // BC reads no reward: nothing to normalise.
+  synil::RewardScaling scaling;
+  if (o.algo == "iql") {
+    scaling = synil::computeRewardScaling(config.policy.rewardNormalization, rewards);
+    synil::applyRewardScaling(scaling, rewards);
+  } else {
+    config.policy.rewardNormalization = synil::RewardNormalization::kNone;
+  }
+  const synil::Transitions transitions = synil::buildTransitions(data, rewards);
   std::printf(
-      "synil_train_policy: %s: %zu episodes, %ld transitions, state dim %d, action dim %d\n",
-      o.input.c_str(), data.episodes.size(), transitions.size(), data.stateDim, data.actionDim);
-  std::printf("algo %s, reward %s: mean %.6g, min %.6g, max %.6g; %.0f terminal transitions\n",
-              o.algo.c_str(), source.describe().c_str(), transitions.rewards.mean(),
-              transitions.rewards.minCoeff(), transitions.rewards.maxCoeff(),
-              transitions.dones.sum());
+      "synil_train_policy: %s: %zu episodes, %ld transitions (%ld timeout steps without a next "
+      "state dropped), state dim %d, action dim %d\n",
+      o.input.c_str(), data.episodes.size(), transitions.size(),
+      data.totalSteps() - transitions.size(), data.stateDim, data.actionDim);
+  std::printf(
+      "algo %s, reward %s, normalisation %s: mean %.6g, min %.6g, max %.6g; %.0f terminal "
+      "transitions\n",
+      o.algo.c_str(), source.describe().c_str(), synil::describeRewardScaling(scaling).c_str(),
+      transitions.rewards.mean(), transitions.rewards.minCoeff(), transitions.rewards.maxCoeff(),
+      transitions.dones.sum());
   const long outside = synil::actionsOutsideUnitRange(data);
   if (outside > 0)
     std::fprintf(stderr,
@@ -146,6 +196,7 @@ int run(const Options& o) {
   info.algo = o.algo;
   info.rewardSource = source.describe();
   info.trainedOn = o.input;
+  info.rewardScaling = scaling;
   synil::IqlLearner learner(transitions, stats, config.policy, info, o.seed);
   synil::IqlTrainOptions train;
   train.progress = !o.quiet;
@@ -158,11 +209,14 @@ int run(const Options& o) {
     task = std::make_unique<synil::ArmTask>(o.model);
     curve.open(o.curve);
     if (!curve) throw synil::InputError(o.curve + ": cannot write the learning curve");
-    curve << "step,success_rate,mean_length,episodes,eval_seconds\n";
-    train.evaluate = [&](long step, synil::Policy& current) {
+    // eval_seconds stays the last column (the pipeline's table sums it).
+    curve << "step,success_rate,mean_length,episodes," << synil::awrDiagnosticsCsvHeader()
+          << ",eval_seconds\n";
+    train.evaluate = [&](long step, synil::Policy& current, const synil::AwrDiagnostics* d) {
       const synil::EvaluationGroup g = synil::evaluatePolicy(*task, current, kCurveEvaluationGroup,
                                                              o.curveEpisodes, synil::kHorizon);
       curve << step << ',' << g.successRate << ',' << g.meanLength << ',' << o.curveEpisodes << ','
+            << (d ? synil::awrDiagnosticsCsv(*d) : std::string(",,,,,,")) << ','
             << g.wallSeconds << '\n'
             << std::flush;
       char text[64];
@@ -179,6 +233,15 @@ int run(const Options& o) {
     std::printf("final losses (mean of the last %ld steps): V %.6g, Q %.6g, actor %.6g\n",
                 synil::IqlLearner::kHistoryEvery, history.back().value, history.back().q,
                 history.back().actor);
+  if (policy.info().hasDiagnostics)
+    std::printf("final weight diagnostics (%ld transitions): %s\n",
+                policy.info().diagnostics.count,
+                synil::describeAwrDiagnostics(policy.info().diagnostics).c_str());
+  if (!o.weightsOut.empty()) {
+    writeWeights(o.weightsOut, learner.diagnosticCriticValues(), config.policy.beta,
+                 config.policy.weightClip);
+    std::printf("final advantages and weights written to %s\n", o.weightsOut.c_str());
+  }
   std::printf("policy written to %s%s%s\n", o.out.c_str(),
               o.torchscript.empty() ? "" : ", TorchScript actor to ", o.torchscript.c_str());
   return input.rejected > 0 ? kExitBadInput : kExitOk;
