@@ -38,8 +38,7 @@ struct IqlTrainOptions {
   // Called every config.evalEvery steps with the current policy and (IQL only, else nullptr)
   // the weight diagnostics of that step; its text (e.g. "success 0.62") goes into the progress
   // output beside the diagnostics.
-  std::function<std::string(long step, Policy& policy, const AwrDiagnostics* diagnostics)>
-      evaluate;
+  std::function<std::string(long step, Policy& policy, const AwrDiagnostics* diagnostics)> evaluate;
 };
 
 // The critics' values on transitions: min(Q1_target, Q2_target)(s, a) and V(s), the two terms

@@ -18,7 +18,7 @@ struct PipelineMethod {
   std::string label;  // the table's row
   std::string algo;   // synil_train_policy --algo
   bool synergyReward = false;
-  std::string paperCanMh;  // the paper's Can-MH success, mean ± std over 3 seeds
+  std::string paperCanMh;  // the paper's Can-MH success, mean ± std over 3 seeds ("": none)
   std::string paperExecutionSeconds;
   // Further synil_train_policy arguments of this row (a data subset, a reward normalisation);
   // part of the training stage's hash.
@@ -42,6 +42,8 @@ struct PipelineLayout {
   std::string logDir() const { return runDir + "/logs"; }
   std::string policy(const std::string& method, uint64_t seed) const;
   std::string curve(const std::string& method, uint64_t seed) const;
+  // synil_train_policy --weights-out of an IQL method (final advantages and weights).
+  std::string weights(const std::string& method, uint64_t seed) const;
   std::string evaluation(const std::string& method, uint64_t seed) const;  // .json
 };
 

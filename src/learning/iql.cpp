@@ -270,7 +270,7 @@ CriticValues IqlLearner::criticValues(const RowMatrix& states, const RowMatrix& 
 CriticValues IqlLearner::diagnosticCriticValues() const {
   const Impl& m = *impl_;
   return m.criticValuesOf(m.states.index_select(0, m.diagnosticIndex),
-                    m.actions.index_select(0, m.diagnosticIndex));
+                          m.actions.index_select(0, m.diagnosticIndex));
 }
 
 AwrDiagnostics IqlLearner::diagnostics() const {

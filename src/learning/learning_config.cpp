@@ -124,10 +124,11 @@ LearningConfig loadLearningConfig(const std::string& path) {
   }
   if (const YAML::Node n = root["policy"]["reward_normalization"]) {
     if (!n.IsScalar())
-      throw InputError(path + ": field 'policy.reward_normalization' must be one of none, "
-                              "return_range, standardize");
-    p.rewardNormalization =
-        parseRewardNormalization(n.as<std::string>(), path + ": field 'policy.reward_normalization'");
+      throw InputError(path +
+                       ": field 'policy.reward_normalization' must be one of none, "
+                       "return_range, standardize");
+    p.rewardNormalization = parseRewardNormalization(
+        n.as<std::string>(), path + ": field 'policy.reward_normalization'");
   }
   return c;
 }

@@ -93,8 +93,8 @@ PolicyInfo parseMeta(const std::string& text, const std::string& path) {
     throw InputError(path + ": not a synil policy (kind '" + n["kind"].as<std::string>() + "')");
   const int format = field<int>(n["format"], "format", path);
   if (format != kFormatVersion)
-    throw InputError(path + ": policy file format " + std::to_string(format) + ", this synil reads " +
-                     std::to_string(kFormatVersion) +
+    throw InputError(path + ": policy file format " + std::to_string(format) +
+                     ", this synil reads " + std::to_string(kFormatVersion) +
                      " (format 1 standardised inputs without the std epsilon): retrain it");
   if (field<double>(n["input_std_epsilon"], "input_std_epsilon", path) != kPolicyInputStdEpsilon)
     throw InputError(path + ": policy trained with input std epsilon " +
@@ -126,9 +126,9 @@ PolicyInfo parseMeta(const std::string& text, const std::string& path) {
       field<std::string>(p["reward_normalization"], "policy.reward_normalization", path),
       path + ": policy.reward_normalization");
   const YAML::Node r = n["reward_scaling"];
-  info.rewardScaling.method = parseRewardNormalization(
-      field<std::string>(r["method"], "reward_scaling.method", path),
-      path + ": reward_scaling.method");
+  info.rewardScaling.method =
+      parseRewardNormalization(field<std::string>(r["method"], "reward_scaling.method", path),
+                               path + ": reward_scaling.method");
   info.rewardScaling.scale = field<double>(r["scale"], "reward_scaling.scale", path);
   info.rewardScaling.offset = field<double>(r["offset"], "reward_scaling.offset", path);
   info.rewardScaling.degenerate = field<bool>(r["degenerate"], "reward_scaling.degenerate", path);

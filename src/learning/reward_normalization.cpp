@@ -72,14 +72,16 @@ RewardScaling computeRewardScaling(RewardNormalization method,
   return s;
 }
 
-void applyRewardScaling(const RewardScaling& scaling, std::vector<Eigen::VectorXd>& episodeRewards) {
+void applyRewardScaling(const RewardScaling& scaling,
+                        std::vector<Eigen::VectorXd>& episodeRewards) {
   for (Eigen::VectorXd& r : episodeRewards) r = scaling.scale * (r.array() - scaling.offset);
 }
 
 std::string describeRewardScaling(const RewardScaling& scaling) {
   char text[160];
-  std::snprintf(text, sizeof text, "%s: %s(r - %.6g) * %.6g", rewardNormalizationName(scaling.method),
-                scaling.degenerate ? "degenerate, " : "", scaling.offset, scaling.scale);
+  std::snprintf(text, sizeof text, "%s: %s(r - %.6g) * %.6g",
+                rewardNormalizationName(scaling.method), scaling.degenerate ? "degenerate, " : "",
+                scaling.offset, scaling.scale);
   return scaling.method == RewardNormalization::kNone ? std::string("none") : std::string(text);
 }
 

@@ -74,6 +74,21 @@ const std::vector<PipelineMethod>& pipelineMethods() {
   // and takes the next free core as soon as the reward model exists.
   static const std::vector<PipelineMethod> methods{
       {"synil", "SynIL (IQL + SSRR reward)", "iql", true, "94.0 ± 3.3", "1.3 ± 0.0"},
+      // Reward-normalisation ablation (docs/reward_scale.md); the rows above use the profile's.
+      {"synil_none",
+       "SynIL, reward normalisation none",
+       "iql",
+       true,
+       "",
+       "",
+       {"--reward-normalization", "none"}},
+      {"synil_standardize",
+       "SynIL, reward normalisation standardize",
+       "iql",
+       true,
+       "",
+       "",
+       {"--reward-normalization", "standardize"}},
       {"iql_sparse", "IQL (sparse reward)", "iql", false, "67.3 ± 5.0", "2.2 ± 0.2"},
       {"bc", "BC", "bc", false, "56.7 ± 10.0", "2.1 ± 0.2"},
   };
@@ -85,6 +100,9 @@ std::string PipelineLayout::policy(const std::string& method, uint64_t seed) con
 }
 std::string PipelineLayout::curve(const std::string& method, uint64_t seed) const {
   return runDir + "/curves/" + method + "_seed" + std::to_string(seed) + ".csv";
+}
+std::string PipelineLayout::weights(const std::string& method, uint64_t seed) const {
+  return runDir + "/curves/" + method + "_seed" + std::to_string(seed) + "_weights.csv";
 }
 std::string PipelineLayout::evaluation(const std::string& method, uint64_t seed) const {
   return runDir + "/eval/" + method + "_seed" + std::to_string(seed) + ".json";
@@ -184,7 +202,7 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
   const IqlConfig& pol = learning.policy;
   const double curveSeconds =
       static_cast<double>(pol.steps / pol.evalEvery) * profile.curveEpisodes * kSecondsPerRollout;
-  std::vector<std::string> evalIds, trainIds;
+  std::vector<std::string> evalIds, trainIds, iqlTrainIds;
   for (const PipelineMethod& m : pipelineMethods()) {
     for (uint64_t seed : profile.seeds) {
       PipelineTask train;
@@ -210,11 +228,16 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
                        layout.curve(m.id, seed),
                        "--curve-episodes",
                        std::to_string(profile.curveEpisodes)};
-      if (m.algo == "iql") train.command.insert(train.command.end(), {"--reward", rewardArg});
       train.command.insert(train.command.end(), m.trainArgs.begin(), m.trainArgs.end());
       std::string trainArgsText;
       for (const std::string& arg : m.trainArgs) trainArgsText += " " + arg;
       train.outputs = {layout.policy(m.id, seed), layout.curve(m.id, seed)};
+      if (m.algo == "iql") {
+        train.command.insert(train.command.end(),
+                             {"--reward", rewardArg, "--weights-out", layout.weights(m.id, seed)});
+        train.outputs.push_back(layout.weights(m.id, seed));
+        iqlTrainIds.push_back(train.id);
+      }
       train.deps = {"collect", "score"};
       if (m.synergyReward) train.deps.push_back("reward");
       train.keyText = profile.policyText + m.algo + " " + rewardArg.substr(0, 7) + " " +
@@ -290,12 +313,21 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
   curves.estimatedSeconds = 3.0;
   tasks.push_back(curves);
 
+  PipelineTask weights;
+  weights.id = "plot_weights";
+  weights.description = "distributions of the final advantage weights per IQL method";
+  weights.command = {layout.python, layout.sourceDir + "/scripts/plot_weights.py", layout.runDir};
+  weights.outputs = {layout.runDir + "/weight_distributions.png"};
+  weights.deps = iqlTrainIds;
+  weights.estimatedSeconds = 3.0;
+  tasks.push_back(weights);
+
   PipelineTask table;
   table.id = "table";
   table.description = "table.md";
   table.outputs = {layout.runDir + "/table.md"};
   table.deps = evalIds;
-  table.deps.insert(table.deps.end(), {"report", "plot_report", "plot_curves"});
+  table.deps.insert(table.deps.end(), {"report", "plot_report", "plot_curves", "plot_weights"});
   table.estimatedSeconds = 0.1;
   std::vector<std::string> stageIds;
   for (const PipelineTask& t : tasks) stageIds.push_back(t.id);

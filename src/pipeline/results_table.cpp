@@ -12,7 +12,9 @@
 #include <thread>
 
 #include "synil/arm_task.h"
+#include "synil/iql.h"
 #include "synil/pipeline_plan.h"
+#include "synil/policy.h"
 #include "synil/task_scheduler.h"
 
 namespace synil {
@@ -72,6 +74,35 @@ double curveSeconds(const std::string& path) {
     if (comma != std::string::npos) seconds += std::atof(line.c_str() + comma + 1);
   }
   return seconds;
+}
+
+std::string orDash(const std::string& text) { return text.empty() ? "—" : text; }
+
+// The final advantage-weight diagnostics of one method over its seeds (from the policy files).
+std::string weightRow(const PipelineMethod& m, const PipelineProfile& profile,
+                      const PipelineLayout& layout) {
+  std::vector<double> ess, near, clipped, advMean, advStd, scale;
+  std::string normalisation;
+  for (uint64_t seed : profile.seeds) {
+    const Policy policy = Policy::load(layout.policy(m.id, seed));
+    const PolicyInfo& info = policy.info();
+    if (!info.hasDiagnostics) return "";
+    ess.push_back(info.diagnostics.effectiveSampleSize);
+    near.push_back(info.diagnostics.shareNearOne);
+    clipped.push_back(info.diagnostics.shareClipped);
+    advMean.push_back(info.diagnostics.advantageMean);
+    advStd.push_back(info.diagnostics.advantageStd);
+    scale.push_back(info.rewardScaling.scale);
+    normalisation = rewardNormalizationName(info.rewardScaling.method);
+    if (info.rewardScaling.degenerate) normalisation += " (degenerate: scale 1)";
+  }
+  const MeanStd e = meanStd(ess), n = meanStd(near), c = meanStd(clipped), a = meanStd(advMean),
+                sd = meanStd(advStd), f = meanStd(scale);
+  return "| " + m.label + " | " + normalisation + format(", × %.4g (± %.2g)", f.mean, f.std) +
+         " | " + format("%.3f ± %.3f", e.mean, e.std) + " | " +
+         format("%.2f ± %.2f", n.mean, n.std) + " | " + format("%.3f ± %.3f", c.mean, c.std) +
+         " | " + format("%.3g ± %.2g", a.mean, a.std) + " | " +
+         format("%.3g ± %.2g", sd.mean, sd.std) + " |\n";
 }
 
 std::string machine() {
@@ -141,12 +172,24 @@ void writeResultsTable(const PipelineProfile& profile, const PipelineLayout& lay
     const MeanStd s = meanStd(success), x = meanStd(execution), t = meanStd(train),
                   v = meanStd(eval);
     md << "| " << m.label << " | " << format("%.1f ± %.1f", s.mean, s.std) << " | " << perSeed
-       << " | " << m.paperCanMh << " |\n";
+       << " | " << orDash(m.paperCanMh) << " |\n";
     times << "| " << m.label << " | " << format("%.2f ± %.2f", x.mean, x.std) << " | "
-          << m.paperExecutionSeconds << " | " << format("%.0f ± %.0f", t.mean, t.std) << " | "
-          << format("%.1f ± %.1f", v.mean, v.std) << " |\n";
+          << orDash(m.paperExecutionSeconds) << " | " << format("%.0f ± %.0f", t.mean, t.std)
+          << " | " << format("%.1f ± %.1f", v.mean, v.std) << " |\n";
   }
   md << "\n" << times.str() << "\n";
+
+  md << "## Advantage weights at the end of training (IQL methods, mean ± std over seeds)\n\n"
+     << "w = min(exp(beta A), clip) on up to " << IqlLearner::kDiagnosticBatch
+     << " evenly spaced training transitions, A = min(Q1, Q2)(s, a) - V(s). ESS: effective "
+        "sample size (sum w)^2 / (n sum w^2) as a fraction of n (1: every weight equal, i.e. "
+        "BC; BC itself has no row). Reward: the normalisation and factor the training reward "
+        "was run through (docs/reward_scale.md).\n\n"
+     << "| method | reward normalisation | ESS / n | share w in [0.9, 1.1] | share clipped | "
+        "mean A | std A |\n|---|---|---|---|---|---|---|\n";
+  for (const PipelineMethod& m : pipelineMethods())
+    if (m.algo == "iql") md << weightRow(m, profile, layout);
+  md << "\nDistributions: `weight_distributions.png`.\n\n";
 
   md << "## Reward model vs the true dense progress; synergy per tier\n\n"
      << "Window sums of the SSRR reward against the task's dense progress reward (replayed from "

@@ -112,8 +112,7 @@ Options parseOptions(int argc, char** argv) {
     else if (args.is("--reward-normalization")) {
       o.rewardNormalization = args.value();
       synil::parseRewardNormalization(o.rewardNormalization, "--reward-normalization");
-    }
-    else if (args.is("--curve-episodes")) {
+    } else if (args.is("--curve-episodes")) {
       o.curveEpisodes = static_cast<int>(args.unsignedInteger());
       if (o.curveEpisodes < 1) throw synil::InputError("--curve-episodes must be >= 1");
     } else if (args.is("--format"))
@@ -139,8 +138,7 @@ Options parseOptions(int argc, char** argv) {
   return o;
 }
 
-void writeWeights(const std::string& path, const synil::CriticValues& c, double beta,
-                  double clip) {
+void writeWeights(const std::string& path, const synil::CriticValues& c, double beta, double clip) {
   std::ofstream out(path);
   if (!out) throw synil::InputError(path + ": cannot write the weights");
   out << "q,v,advantage,weight\n";
@@ -216,8 +214,8 @@ int run(const Options& o) {
       const synil::EvaluationGroup g = synil::evaluatePolicy(*task, current, kCurveEvaluationGroup,
                                                              o.curveEpisodes, synil::kHorizon);
       curve << step << ',' << g.successRate << ',' << g.meanLength << ',' << o.curveEpisodes << ','
-            << (d ? synil::awrDiagnosticsCsv(*d) : std::string(",,,,,,")) << ','
-            << g.wallSeconds << '\n'
+            << (d ? synil::awrDiagnosticsCsv(*d) : std::string(",,,,,,")) << ',' << g.wallSeconds
+            << '\n'
             << std::flush;
       char text[64];
       std::snprintf(text, sizeof text, "success %.2f", g.successRate);
@@ -234,8 +232,7 @@ int run(const Options& o) {
                 synil::IqlLearner::kHistoryEvery, history.back().value, history.back().q,
                 history.back().actor);
   if (policy.info().hasDiagnostics)
-    std::printf("final weight diagnostics (%ld transitions): %s\n",
-                policy.info().diagnostics.count,
+    std::printf("final weight diagnostics (%ld transitions): %s\n", policy.info().diagnostics.count,
                 synil::describeAwrDiagnostics(policy.info().diagnostics).c_str());
   if (!o.weightsOut.empty()) {
     writeWeights(o.weightsOut, learner.diagnosticCriticValues(), config.policy.beta,

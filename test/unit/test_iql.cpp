@@ -242,11 +242,13 @@ TEST_F(IqlTest, EvaluationCallbackAndCheckpoints) {
   std::vector<long> evaluated;
   const std::string checkpoint = tempPath("checkpoint.pt");
   std::remove(checkpoint.c_str());
-  learner.train({false, checkpoint, [&](long step, synil::Policy& policy) {
-                   evaluated.push_back(step);
-                   EXPECT_EQ(policy.info().stepsTrained, step);
-                   return std::string("ok");
-                 }});
+  learner.train(
+      {false, checkpoint, [&](long step, synil::Policy& policy, const synil::AwrDiagnostics* d) {
+         evaluated.push_back(step);
+         EXPECT_EQ(policy.info().stepsTrained, step);
+         EXPECT_NE(d, nullptr) << "IQL reports its weight diagnostics";
+         return std::string("ok");
+       }});
   EXPECT_EQ(evaluated, (std::vector<long>{10, 20, 30}));
   EXPECT_EQ(synil::Policy::load(checkpoint).info().stepsTrained, 30);  // written at 15 and 30
 }

@@ -1,0 +1,426 @@
+// Reward scale and what IQL's weights do with it (docs/reward_scale.md): normalisation factors
+// and AWR weight diagnostics against hand-computed values, the toy MDP where a negative per-step
+// reward prefers the short path (terminal at success) or the early fall (terminal at failure),
+// the dropped timeout transition, the policy input std epsilon and the refused format-1 file.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "synil/awr_diagnostics.h"
+#include "synil/errors.h"
+#include "synil/iql.h"
+#include "synil/learning_config.h"
+#include "synil/reward_normalization.h"
+
+namespace synil {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = fs::temp_directory_path().string() + "/synil_reward_scale_XXXXXX";
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = pattern;
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+Eigen::VectorXd vec(std::initializer_list<double> values) {
+  Eigen::VectorXd v(values.size());
+  int i = 0;
+  for (double x : values) v[i++] = x;
+  return v;
+}
+
+TEST(RewardNormalization, ReturnRangeFactorByHand) {
+  // Returns 6, -1 and 0.5: range 7, factor 1000 / 7.
+  std::vector<Eigen::VectorXd> r{vec({1, 2, 3}), vec({-1, 0}), vec({0.5})};
+  const RewardScaling s = computeRewardScaling(RewardNormalization::kReturnRange, r);
+  EXPECT_FALSE(s.degenerate);
+  EXPECT_DOUBLE_EQ(s.offset, 0.0);
+  EXPECT_NEAR(s.scale, 1000.0 / 7.0, 1e-12);
+  applyRewardScaling(s, r);
+  EXPECT_NEAR(r[0][2], 3000.0 / 7.0, 1e-9);
+  EXPECT_NEAR(r[1][0], -1000.0 / 7.0, 1e-9);
+  EXPECT_NEAR(r[0].sum() - r[1].sum(), 1000.0, 1e-9);  // the returns now span 1000
+}
+
+TEST(RewardNormalization, StandardizeByHand) {
+  // Steps 1..5: mean 3, population variance (4 + 1 + 0 + 1 + 4) / 5 = 2.
+  std::vector<Eigen::VectorXd> r{vec({1, 2}), vec({3, 4, 5})};
+  const RewardScaling s = computeRewardScaling(RewardNormalization::kStandardize, r);
+  EXPECT_FALSE(s.degenerate);
+  EXPECT_NEAR(s.offset, 3.0, 1e-12);
+  EXPECT_NEAR(s.scale, 1.0 / std::sqrt(2.0), 1e-12);
+  applyRewardScaling(s, r);
+  EXPECT_NEAR(r[0][0], -2.0 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(r[1][2], 2.0 / std::sqrt(2.0), 1e-12);
+}
+
+TEST(RewardNormalization, NoneAndDegenerateCasesLeaveTheScale) {
+  std::vector<Eigen::VectorXd> r{vec({-0.25, 4})};
+  const RewardScaling none = computeRewardScaling(RewardNormalization::kNone, r);
+  EXPECT_EQ(none.scale, 1.0);
+  EXPECT_EQ(none.offset, 0.0);
+  applyRewardScaling(none, r);
+  EXPECT_EQ(r[0][0], -0.25);
+
+  // Sparse reward with every demo a success: all returns 1, the range is 0.
+  const std::vector<Eigen::VectorXd> sparse{vec({0, 0, 1}), vec({0, 1})};
+  const RewardScaling range = computeRewardScaling(RewardNormalization::kReturnRange, sparse);
+  EXPECT_TRUE(range.degenerate);
+  EXPECT_EQ(range.scale, 1.0);
+  // The same rewards still have a per-step spread: mean 2/5, variance 2/5 - 4/25 = 6/25.
+  const RewardScaling standard = computeRewardScaling(RewardNormalization::kStandardize, sparse);
+  EXPECT_FALSE(standard.degenerate);
+  EXPECT_NEAR(standard.offset, 0.4, 1e-12);
+  EXPECT_NEAR(standard.scale, 1.0 / std::sqrt(6.0 / 25.0), 1e-12);
+  // A constant reward has no std: only centred.
+  const RewardScaling constant =
+      computeRewardScaling(RewardNormalization::kStandardize, {vec({-2, -2, -2})});
+  EXPECT_TRUE(constant.degenerate);
+  EXPECT_EQ(constant.scale, 1.0);
+  EXPECT_EQ(constant.offset, -2.0);
+}
+
+TEST(RewardNormalization, NamesParseAndBadNamesAreNamed) {
+  for (RewardNormalization m : {RewardNormalization::kNone, RewardNormalization::kReturnRange,
+                                RewardNormalization::kStandardize})
+    EXPECT_EQ(parseRewardNormalization(rewardNormalizationName(m), "x"), m);
+  try {
+    parseRewardNormalization("zscore", "--reward-normalization");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--reward-normalization: 'zscore'"), std::string::npos);
+  }
+}
+
+TEST(RewardNormalization, ProfileFieldIsOptionalWithTheReturnRangeDefault) {
+  TempDir dir;
+  std::ifstream in(std::string(SYNIL_SOURCE_DIR) + "/config/quick.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  EXPECT_EQ(loadLearningConfig(std::string(SYNIL_SOURCE_DIR) + "/config/quick.yaml")
+                .policy.rewardNormalization,
+            RewardNormalization::kReturnRange);
+  const std::string key = "  reward_normalization: return_range";
+  const size_t at = yaml.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const auto withLine = [&](const std::string& line) {
+    std::string changed = yaml;
+    changed.replace(at, key.size(), line);
+    std::ofstream(dir.file("p.yaml")) << changed;
+    return dir.file("p.yaml");
+  };
+  EXPECT_EQ(loadLearningConfig(withLine("")).policy.rewardNormalization,
+            RewardNormalization::kReturnRange);
+  EXPECT_EQ(loadLearningConfig(withLine("  reward_normalization: standardize"))
+                .policy.rewardNormalization,
+            RewardNormalization::kStandardize);
+  try {
+    loadLearningConfig(withLine("  reward_normalization: scaled"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("policy.reward_normalization"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(AwrDiagnostics, HandSetValues) {
+  // A = 0, -0.1, 2, 0; beta 3, clip 100: w = 1, exp(-0.3), 100 (exp(6) = 403 clipped), 1.
+  const std::vector<double> q{1.0, 0.0, 2.0, -0.5}, v{1.0, 0.1, 0.0, -0.5};
+  const AwrDiagnostics d = awrDiagnostics(q, v, 3.0, 100.0);
+  const double w1 = std::exp(-0.3), sum = 102.0 + w1, squares = 10002.0 + w1 * w1;
+  EXPECT_EQ(d.count, 4);
+  EXPECT_NEAR(d.advantageMean, 1.9 / 4.0, 1e-12);
+  // Deviations -0.475, -0.575, 1.525, -0.475.
+  EXPECT_NEAR(d.advantageStd, std::sqrt((0.475 * 0.475 * 2 + 0.575 * 0.575 + 1.525 * 1.525) / 4.0),
+              1e-12);
+  EXPECT_DOUBLE_EQ(d.shareNearOne, 0.5);   // the two weights 1; exp(-0.3) = 0.74 is outside
+  EXPECT_DOUBLE_EQ(d.shareClipped, 0.25);  // the 100
+  EXPECT_NEAR(d.effectiveSampleSize, sum * sum / (4.0 * squares), 1e-12);
+  EXPECT_NEAR(d.qMeanAbs, 3.5 / 4.0, 1e-12);
+  EXPECT_NEAR(d.vMeanAbs, 1.6 / 4.0, 1e-12);
+
+  // Equal weights: ESS is all of n. One weight carrying everything: ESS -> 1/n.
+  EXPECT_DOUBLE_EQ(awrDiagnostics({0.3, 0.3, 0.3}, {0.3, 0.3, 0.3}, 3.0, 100.0).effectiveSampleSize,
+                   1.0);
+  EXPECT_NEAR(
+      awrDiagnostics({10.0, 0.0, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.0}, 3.0, 1e30).effectiveSampleSize,
+      0.25, 1e-9);
+  EXPECT_THROW(awrDiagnostics({1.0}, {}, 3.0, 100.0), std::invalid_argument);
+}
+
+// ---- the toy MDP ---------------------------------------------------------------------------
+
+constexpr double kGamma = 0.9, kTau = 0.7;
+constexpr double kS = 0.0, kA = 1.0, kEnd = 2.0;  // 1-D states: start, middle, end
+constexpr double kQuick = 0.5, kSlow = -0.5;      // the two actions at the start
+
+Episode episode(const std::string& name, std::vector<double> states, std::vector<double> actions,
+                double finalState, bool terminal, double reward) {
+  Episode e;
+  e.name = name;
+  e.states = RowMatrix::Map(states.data(), static_cast<long>(states.size()), 1);
+  e.actions = RowMatrix::Map(actions.data(), static_cast<long>(actions.size()), 1);
+  e.finalState = Eigen::RowVectorXd::Constant(1, finalState);
+  e.rewards = Eigen::VectorXd::Constant(static_cast<long>(states.size()), reward);
+  e.info.success = terminal;  // done = 1 on the last transition (the dataset's terminal flag)
+  return e;
+}
+
+IqlConfig toyConfig() {
+  IqlConfig c;
+  c.steps = 3000;
+  c.batch = 64;
+  c.hidden = 64;
+  c.lr = 1e-3;
+  c.gamma = kGamma;
+  c.expectile = kTau;
+  c.polyak = 1.0;  // the target is the current Q: fixed-point iteration at Adam's pace
+  c.threads = 1;
+  c.evalEvery = 0;
+  c.checkpointEvery = 0;
+  c.rewardNormalization = RewardNormalization::kNone;
+  return c;
+}
+
+struct ToyValues {
+  double qQuick, qSlow, vStart;
+};
+
+ToyValues learnToy(const Dataset& d) {
+  torch::set_num_threads(1);
+  const Transitions t =
+      buildTransitions(d, episodeRewards(d, RewardSource{RewardKind::kDataset, ""}, "toy"));
+  PolicyInfo info;
+  info.stateDim = info.actionDim = 1;
+  info.algo = "iql";
+  info.rewardSource = "dataset";
+  IqlLearner learner(t, computeStats(d), toyConfig(), info, 1);
+  learner.train({false, "", nullptr});
+  RowMatrix s(2, 1), a(2, 1);
+  s << kS, kS;
+  a << kQuick, kSlow;
+  const CriticValues c = learner.criticValues(s, a);
+  return {c.q[0], c.q[1], c.v[0]};
+}
+
+// tau-expectile of two equally frequent values lo < hi: tau (hi - v) = (1 - tau) (v - lo).
+double expectileOfTwo(double lo, double hi) { return kTau * hi + (1.0 - kTau) * lo; }
+
+void expectClose(double learned, double exact, const char* what) {
+  EXPECT_NEAR(learned, exact, 0.05 + 0.05 * std::abs(exact)) << what;
+}
+
+TEST(ToyMdp, NegativeRewardWithTerminalAtSuccessPrefersTheShortPath) {
+  // Reward -1 per step, terminal at the goal. Quick: start -> goal in 1 step. Slow: start ->
+  // middle -> goal. By hand: Q(mid) = V(mid) = -1, Q(start, quick) = -1,
+  // Q(start, slow) = -1 + gamma V(mid) = -1.9, V(start) = expectile of {-1.9, -1} = -1.27.
+  Dataset d;
+  d.stateDim = d.actionDim = 1;
+  for (int i = 0; i < 20; ++i) {
+    d.episodes.push_back(episode("quick", {kS}, {kQuick}, kEnd, true, -1.0));
+    d.episodes.push_back(episode("slow", {kS, kA}, {kSlow, 0.0}, kEnd, true, -1.0));
+  }
+  const double qQuick = -1.0, qSlow = -1.0 - kGamma, v = expectileOfTwo(qSlow, qQuick);
+  const ToyValues learned = learnToy(d);
+  expectClose(learned.qQuick, qQuick, "Q(start, quick)");
+  expectClose(learned.qSlow, qSlow, "Q(start, slow)");
+  expectClose(learned.vStart, v, "V(start)");
+  EXPECT_GT(learned.qQuick - learned.vStart, 0.0) << "the short path has the positive advantage";
+  EXPECT_LT(learned.qSlow - learned.vStart, 0.0);
+}
+
+TEST(ToyMdp, NegativeRewardWithTerminalAtFailurePrefersFailingEarly) {
+  // Reward -1 per step. Fall: start -> terminal in 1 step (a hopper falling). Survive: start ->
+  // middle, which loops on itself until a timeout (never a terminal, so it bootstraps). By hand:
+  // V(mid) = -1 / (1 - gamma) = -10, Q(start, survive) = -1 + gamma (-10) = -10,
+  // Q(start, fall) = -1, V(start) = expectile of {-10, -1} = -3.7: falling early wins.
+  Dataset d;
+  d.stateDim = d.actionDim = 1;
+  for (int i = 0; i < 20; ++i) {
+    d.episodes.push_back(episode("fall", {kS}, {kQuick}, kEnd, true, -1.0));
+    d.episodes.push_back(
+        episode("survive", {kS, kA, kA, kA, kA}, {kSlow, 0.0, 0.0, 0.0, 0.0}, kA, false, -1.0));
+  }
+  const double vMid = -1.0 / (1.0 - kGamma);
+  const double qFall = -1.0, qSurvive = -1.0 + kGamma * vMid, v = expectileOfTwo(qSurvive, qFall);
+  const ToyValues learned = learnToy(d);
+  expectClose(learned.qQuick, qFall, "Q(start, fall)");
+  expectClose(learned.qSlow, qSurvive, "Q(start, survive)");
+  expectClose(learned.vStart, v, "V(start)");
+  EXPECT_GT(learned.qQuick - learned.vStart, 0.0) << "falling early has the positive advantage";
+}
+
+// ---- transitions, diagnostics of a learner, input epsilon, format ---------------------------
+
+TEST(Transitions, TimeoutWithoutFinalStateDropsItsLastTransition) {
+  Dataset d;
+  d.stateDim = d.actionDim = 1;
+  Episode timeout = episode("timeout", {0.0, 1.0, 2.0}, {0.1, 0.2, 0.3}, 0.0, false, -1.0);
+  timeout.finalState.resize(0);  // D4RL style: no s_T
+  Episode success = timeout;
+  success.name = "success";
+  success.info.success = true;  // terminal: s_T is never bootstrapped, the step stays
+  Episode recorded = episode("recorded", {5.0, 6.0}, {0.5, 0.6}, 7.0, false, -1.0);
+  d.episodes = {timeout, success, recorded};
+  const Transitions t = buildTransitions(d, {vec({1, 2, 3}), vec({4, 5, 6}), vec({7, 8})});
+  ASSERT_EQ(t.size(), 2 + 3 + 2);
+  // timeout: (0 -> 1), (1 -> 2); its step at state 2 is gone.
+  EXPECT_EQ(t.states(1, 0), 1.0);
+  EXPECT_EQ(t.nextStates(1, 0), 2.0);
+  EXPECT_EQ(t.rewards[1], 2.0);
+  EXPECT_EQ(t.dones[1], 0.0);
+  // success: all three, terminal on the last.
+  EXPECT_EQ(t.states(4, 0), 2.0);
+  EXPECT_EQ(t.rewards[4], 6.0);
+  EXPECT_EQ(t.dones[4], 1.0);
+  // recorded final state: the last step bootstraps s_T = 7, not a terminal.
+  EXPECT_EQ(t.nextStates(6, 0), 7.0);
+  EXPECT_EQ(t.dones[6], 0.0);
+  EXPECT_EQ(t.dones.sum(), 1.0);
+}
+
+TEST(Diagnostics, LearnerReportsTheAwrFiguresOfItsCritics) {
+  Dataset d;
+  d.stateDim = d.actionDim = 1;
+  for (int i = 0; i < 30; ++i)
+    d.episodes.push_back(
+        episode("e", {0.1 * i, 0.1 * i + 0.05}, {0.3, -0.2}, 4.0, i % 2 == 0, -0.1 * (i % 3)));
+  const Transitions t =
+      buildTransitions(d, episodeRewards(d, RewardSource{RewardKind::kDataset, ""}, "toy"));
+  IqlConfig config = toyConfig();
+  config.steps = 20;
+  config.evalEvery = 10;
+  PolicyInfo info;
+  info.stateDim = info.actionDim = 1;
+  info.algo = "iql";
+  IqlLearner learner(t, computeStats(d), config, info, 3);
+  std::vector<long> seen;
+  learner.train({false, "", [&](long step, Policy&, const AwrDiagnostics* diag) {
+                   EXPECT_NE(diag, nullptr);
+                   if (diag) EXPECT_EQ(diag->count, t.size());
+                   seen.push_back(step);
+                   return std::string("ok");
+                 }});
+  EXPECT_EQ(seen, (std::vector<long>{10, 20}));
+  // Fewer transitions than the diagnostic batch: the batch is every transition, in order, so
+  // the critics on the raw rows give the same values (the same input standardisation).
+  const CriticValues batch = learner.diagnosticCriticValues(),
+                     raw = learner.criticValues(t.states, t.actions);
+  ASSERT_EQ(batch.q.size(), static_cast<size_t>(t.size()));
+  for (long i = 0; i < t.size(); ++i) {
+    EXPECT_NEAR(batch.q[i], raw.q[i], 1e-6);
+    EXPECT_NEAR(batch.v[i], raw.v[i], 1e-6);
+  }
+  const AwrDiagnostics expected = awrDiagnostics(raw.q, raw.v, config.beta, config.weightClip);
+  const Policy policy = learner.policy();
+  ASSERT_TRUE(policy.info().hasDiagnostics);
+  EXPECT_NEAR(policy.info().diagnostics.effectiveSampleSize, expected.effectiveSampleSize, 1e-6);
+  EXPECT_NEAR(policy.info().diagnostics.advantageMean, expected.advantageMean, 1e-6);
+  EXPECT_NEAR(policy.info().diagnostics.qMeanAbs, expected.qMeanAbs, 1e-6);
+
+  // The diagnostics and the reward scaling survive the policy file.
+  TempDir dir;
+  PolicyInfo scaled = policy.info();
+  scaled.rewardScaling = {RewardNormalization::kStandardize, 2.5, -0.125, false};
+  Policy(policy.stats(), scaled, policy.actor()).save(dir.file("p.pt"));
+  const PolicyInfo loaded = Policy::load(dir.file("p.pt")).info();
+  EXPECT_EQ(loaded.rewardScaling.method, RewardNormalization::kStandardize);
+  EXPECT_EQ(loaded.rewardScaling.scale, 2.5);
+  EXPECT_EQ(loaded.rewardScaling.offset, -0.125);
+  EXPECT_EQ(loaded.diagnostics.effectiveSampleSize, policy.info().diagnostics.effectiveSampleSize);
+  EXPECT_EQ(loaded.diagnostics.shareClipped, policy.info().diagnostics.shareClipped);
+
+  // BC has no critics.
+  info.algo = "bc";
+  IqlLearner bc(t, computeStats(d), config, info, 3);
+  EXPECT_THROW(bc.diagnostics(), std::logic_error);
+  EXPECT_FALSE(bc.policy().info().hasDiagnostics);
+}
+
+// A one-layer identity actor: act() returns tanh of the standardised observation itself.
+Policy identityPolicy(const NormalizationStats& stats) {
+  PolicyInfo info;
+  info.stateDim = stats.stateDim;
+  info.actionDim = stats.stateDim;
+  info.algo = "bc";
+  ActorWeights actor;
+  actor.weights.push_back(FloatMatrix::Identity(stats.stateDim, stats.stateDim));
+  actor.biases.push_back(FloatVector::Zero(stats.stateDim));
+  actor.logStd = FloatVector::Zero(stats.stateDim);
+  return Policy(stats, info, actor);
+}
+
+TEST(InputStandardisation, PolicyAddsTheEpsilonToTheStd) {
+  NormalizationStats stats;
+  stats.stateDim = stats.actionDim = 3;
+  stats.mean = vec({1.0, -2.0, 0.5, 0.0, 0.0, 0.0});
+  stats.std = vec({0.002, 4.0, 0.0, 1.0, 1.0, 1.0});  // states: nearly constant, ordinary, constant
+  stats.scale = vec({0.002, 4.0, 1.0, 1.0, 1.0, 1.0});
+  // By hand: scales 0.002 + 0.001, 4.001 and 1 (a constant dimension is only centred).
+  const Eigen::VectorXd scale = policyInputScale(stats);
+  EXPECT_DOUBLE_EQ(scale[0], 0.003);
+  EXPECT_DOUBLE_EQ(scale[1], 4.001);
+  EXPECT_DOUBLE_EQ(scale[2], 1.0);
+  Policy policy = identityPolicy(stats);
+  const double obs[3] = {1.0 + 0.003, -2.0 - 4.001 * 0.5, 0.5 + 0.25};
+  double action[3];
+  policy.act(obs, action);
+  EXPECT_NEAR(action[0], std::tanh(1.0), 1e-5);  // without the epsilon: tanh(1.5)
+  EXPECT_NEAR(action[1], std::tanh(-0.5), 1e-5);
+  EXPECT_NEAR(action[2], std::tanh(0.25), 1e-5);
+}
+
+TEST(InputStandardisation, FormatOnePolicyIsRefused) {
+  TempDir dir;
+  NormalizationStats stats;
+  stats.stateDim = stats.actionDim = 1;
+  stats.count = 1;
+  stats.mean = vec({0.0, 0.0});
+  stats.std = stats.scale = vec({1.0, 1.0});
+  stats.names = {"s_0", "a_0"};
+  identityPolicy(stats).save(dir.file("new.pt"));
+  EXPECT_NO_THROW(Policy::load(dir.file("new.pt")));
+  // The same file with its metadata claiming format 1 (inputs divided by the raw std).
+  torch::serialize::InputArchive in;
+  in.load_from(dir.file("new.pt"));
+  torch::serialize::OutputArchive out;
+  for (const std::string& key : in.keys()) {
+    c10::IValue value;
+    ASSERT_TRUE(in.try_read(key, value)) << key;
+    if (key == "meta") {
+      std::string meta = value.toStringRef();
+      const size_t at = meta.find("format: 2");
+      ASSERT_NE(at, std::string::npos) << meta;
+      meta.replace(at, 9, "format: 1");
+      value = c10::IValue(meta);
+    }
+    if (value.isTensor())
+      out.write(key, value.toTensor());
+    else
+      out.write(key, value);
+  }
+  out.save_to(dir.file("old.pt"));
+  try {
+    Policy::load(dir.file("old.pt"));
+    FAIL() << "a format-1 policy loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("format 1"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace synil
