@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """learning_curves.png of a synil_pipeline run: success rate vs training steps per method, the
 mean over seeds with the per-seed curves faint (like the paper's Robomimic learning curves).
-Reads RUN_DIR/curves/<method>_seed<N>.csv (step,success_rate,mean_length,episodes,eval_seconds)."""
+Reads RUN_DIR/curves/<method>_seed<N>.csv (step,success_rate,mean_length,episodes, the IQL
+weight diagnostics, eval_seconds; only step and success_rate are plotted)."""
 import argparse
 import csv
 import glob
@@ -15,6 +16,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 METHODS = [("synil", "SynIL (IQL + SSRR reward)", "tab:green"),
+           ("synil_none", "SynIL, reward normalisation none", "tab:olive"),
+           ("synil_standardize", "SynIL, reward normalisation standardize", "tab:purple"),
            ("iql_sparse", "IQL (sparse reward)", "tab:blue"),
            ("bc", "BC", "tab:red")]
 

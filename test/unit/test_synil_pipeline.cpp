@@ -22,7 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kMethods{"synil", "iql_sparse", "bc"};
+const std::vector<std::string> kMethods{"synil", "synil_none", "synil_standardize", "iql_sparse",
+                                        "bc"};
 const std::vector<int> kSeeds{0, 1};
 constexpr int kDemos = 12, kSteps = 200, kEvalEvery = 100, kEvalEpisodes = 3;
 
@@ -122,10 +123,29 @@ TEST_F(PipelineTest, EveryArtefactExistsLoadsAndIsSane) {
 
       const auto curve = readCsv(run() + "/curves/" + m + "_seed" + std::to_string(s) + ".csv");
       ASSERT_EQ(curve.size(), 1u + kSteps / kEvalEvery) << m;
+      ASSERT_EQ(curve[0].size(), 12u);
+      EXPECT_EQ(curve[0][8], "weight_ess");
+      EXPECT_EQ(curve[0].back(), "eval_seconds");
       for (size_t i = 1; i < curve.size(); ++i) {
         EXPECT_EQ(std::stol(curve[i][0]), static_cast<long>(i) * kEvalEvery);
         const double success = std::stod(curve[i][1]);
         EXPECT_TRUE(success >= 0.0 && success <= 1.0) << success;
+        if (m != "bc") {
+          const double ess = std::stod(curve[i][8]);
+          EXPECT_TRUE(ess > 0.0 && ess <= 1.0 + 1e-12) << m << " ESS " << ess;
+        }
+      }
+      if (m != "bc") {
+        // The final diagnostics ride in the policy file; the weights file holds the batch.
+        ASSERT_TRUE(policy.info().hasDiagnostics) << m;
+        EXPECT_GT(policy.info().diagnostics.effectiveSampleSize, 0.0);
+        const auto weights =
+            readCsv(run() + "/curves/" + m + "_seed" + std::to_string(s) + "_weights.csv");
+        EXPECT_EQ(static_cast<long>(weights.size()) - 1, policy.info().diagnostics.count) << m;
+        const char* expected = m == "synil_none"          ? "none"
+                               : m == "synil_standardize" ? "standardize"
+                                                          : "return_range";
+        EXPECT_STREQ(rewardNormalizationName(policy.info().rewardScaling.method), expected) << m;
       }
       const std::string json =
           readAll(run() + "/eval/" + m + "_seed" + std::to_string(s) + ".json");
@@ -148,14 +168,17 @@ TEST_F(PipelineTest, EveryArtefactExistsLoadsAndIsSane) {
   EXPECT_EQ(rows, 2) << correlation;
   const std::string table = readAll(run() + "/table.md");
   for (const char* label :
-       {"| SynIL (IQL + SSRR reward) | ", "| IQL (sparse reward) | ", "| BC | "})
+       {"| SynIL (IQL + SSRR reward) | ", "| IQL (sparse reward) | ", "| BC | ",
+        "| SynIL, reward normalisation none | ", "| SynIL, reward normalisation standardize | ",
+        "| ESS / n |"})
     EXPECT_NE(table.find(label), std::string::npos) << label << "\n" << table;
   EXPECT_NE(table.find("94.0 ± 3.3"), std::string::npos);   // the paper's column
   EXPECT_NE(table.find("| 20-step |"), std::string::npos);  // the correlation table inside
 
   // The plots are PNG files.
   for (const char* png :
-       {"/learning_curves.png", "/report/reward_scatter.png", "/report/tier_scores.png"}) {
+       {"/learning_curves.png", "/report/reward_scatter.png", "/report/tier_scores.png",
+        "/weight_distributions.png"}) {
     const std::string bytes = readAll(run() + png);
     ASSERT_GT(bytes.size(), 8u) << png;
     EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
@@ -169,7 +192,7 @@ TEST_F(PipelineTest, RerunSkipsEveryStageAndAChangedPolicyConfigRerunsTraining) 
 
   const PipelineRun again = pipeline("");
   ASSERT_EQ(again.exitCode, 0) << again.out;
-  EXPECT_NE(again.out.find("1 ran, 18 skipped, 0 failed"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("1 ran, 27 skipped, 0 failed"), std::string::npos) << again.out;
   for (const char* stage : {"collect", "score", "reward", "train_bc_seed0", "eval_synil_seed1",
                             "report", "plot_curves"})
     EXPECT_NE(again.out.find(std::string("skipped ") + stage + " "), std::string::npos) << stage;
