@@ -113,7 +113,7 @@ struct IqlLearner::Impl {
     return qLoss.item<double>();
   }
 
-  CriticValues criticValuesOf(const torch::Tensor& s, const torch::Tensor& a) const {
+  CriticValues criticValuesOf(const torch::Tensor& s, const torch::Tensor& a) {
     if (!critics) throw std::logic_error("IqlLearner: BC has no critics");
     torch::NoGradGuard noGrad;
     const torch::Tensor sa = torch::cat({s, a}, 1);
@@ -259,7 +259,7 @@ IqlLosses IqlLearner::evaluateLosses(long first, long count) {
 long IqlLearner::stepsDone() const { return impl_->steps; }
 
 CriticValues IqlLearner::criticValues(const RowMatrix& states, const RowMatrix& actions) const {
-  const Impl& m = *impl_;
+  Impl& m = *impl_;  // forward() is non-const in LibTorch; nothing is changed
   if (states.cols() != m.info.stateDim || actions.cols() != m.info.actionDim ||
       states.rows() != actions.rows())
     throw std::invalid_argument("criticValues: states/actions do not match the learner's dims");
@@ -268,7 +268,7 @@ CriticValues IqlLearner::criticValues(const RowMatrix& states, const RowMatrix& 
 }
 
 CriticValues IqlLearner::diagnosticCriticValues() const {
-  const Impl& m = *impl_;
+  Impl& m = *impl_;
   return m.criticValuesOf(m.states.index_select(0, m.diagnosticIndex),
                           m.actions.index_select(0, m.diagnosticIndex));
 }
@@ -331,14 +331,14 @@ std::vector<IqlLosses> IqlLearner::train(const IqlTrainOptions& options) {
       sum = IqlLosses{};
       inSum = 0;
     }
-    if (config.checkpointEvery > 0 && done % config.checkpointEvery == 0 &&
-        !options.checkpointPath.empty())
-      policy().save(options.checkpointPath);
     const bool evalPoint = config.evalEvery > 0 && done % config.evalEvery == 0;
     if (impl_->critics && (evalPoint || done == config.steps)) {
       impl_->lastDiagnostics = diagnostics();
       impl_->hasDiagnostics = true;
     }
+    if (config.checkpointEvery > 0 && done % config.checkpointEvery == 0 &&
+        !options.checkpointPath.empty())
+      policy().save(options.checkpointPath);
     if (evalPoint && (options.evaluate || impl_->critics)) {
       const AwrDiagnostics* d = impl_->critics ? &impl_->lastDiagnostics : nullptr;
       evalText = "  eval@" + std::to_string(done) + ":";

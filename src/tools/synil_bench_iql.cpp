@@ -122,7 +122,13 @@ int main(int argc, char** argv) {
     std::printf("RESULT synil_steps_per_s_parallel %.3f\n", parallel);
     synil::IqlConfig config;
     config.steps = 1;
-    synil::PolicyInfo info{kStateDim, kActionDim, "iql", "sparse", config, kSeed, 0, "", ""};
+    synil::PolicyInfo info;
+    info.stateDim = kStateDim;
+    info.actionDim = kActionDim;
+    info.algo = "iql";
+    info.rewardSource = "sparse";
+    info.config = config;
+    info.seed = kSeed;
     synil::IqlLearner learner(t, stats, config, info, kSeed);
     synil::Policy policy = learner.policy();
     inferenceLatency(policy, t);

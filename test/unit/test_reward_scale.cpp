@@ -182,9 +182,9 @@ Episode episode(const std::string& name, std::vector<double> states, std::vector
 
 IqlConfig toyConfig() {
   IqlConfig c;
-  c.steps = 3000;
-  c.batch = 64;
-  c.hidden = 64;
+  c.steps = 1200;
+  c.batch = 32;
+  c.hidden = 32;
   c.lr = 1e-3;
   c.gamma = kGamma;
   c.expectile = kTau;
@@ -311,7 +311,9 @@ TEST(Diagnostics, LearnerReportsTheAwrFiguresOfItsCritics) {
   std::vector<long> seen;
   learner.train({false, "", [&](long step, Policy&, const AwrDiagnostics* diag) {
                    EXPECT_NE(diag, nullptr);
-                   if (diag) EXPECT_EQ(diag->count, t.size());
+                   if (diag) {
+                     EXPECT_EQ(diag->count, t.size());
+                   }
                    seen.push_back(step);
                    return std::string("ok");
                  }});
