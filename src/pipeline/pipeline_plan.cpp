@@ -74,21 +74,12 @@ const std::vector<PipelineMethod>& pipelineMethods() {
   // and takes the next free core as soon as the reward model exists.
   static const std::vector<PipelineMethod> methods{
       {"synil", "SynIL (IQL + SSRR reward)", "iql", true, "94.0 ± 3.3", "1.3 ± 0.0"},
-      // Reward-normalisation ablation (docs/reward_scale.md); the rows above use the profile's.
-      {"synil_none",
-       "SynIL, reward normalisation none",
-       "iql",
-       true,
-       "",
-       "",
-       {"--reward-normalization", "none"}},
-      {"synil_standardize",
-       "SynIL, reward normalisation standardize",
-       "iql",
-       true,
-       "",
-       "",
-       {"--reward-normalization", "standardize"}},
+      // Reward-normalisation ablation (docs/reward_scale.md); the other IQL rows use the
+      // profile's policy.reward_normalization.
+      // clang-format off
+      {"synil_none", "SynIL, reward normalisation none", "iql", true, "", "", {"--reward-normalization", "none"}},
+      {"synil_standardize", "SynIL, reward normalisation standardize", "iql", true, "", "", {"--reward-normalization", "standardize"}},
+      // clang-format on
       {"iql_sparse", "IQL (sparse reward)", "iql", false, "67.3 ± 5.0", "2.2 ± 0.2"},
       {"bc", "BC", "bc", false, "56.7 ± 10.0", "2.1 ± 0.2"},
   };
