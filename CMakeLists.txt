@@ -80,7 +80,8 @@ target_link_libraries(synil_sim PRIVATE mujoco::mujoco yaml-cpp)
 add_library(synil_learning
   src/learning/learning_config.cpp src/learning/progress.cpp src/learning/torch_util.cpp
   src/learning/reward_model.cpp src/learning/ssrr_trainer.cpp src/learning/transitions.cpp
-  src/learning/policy.cpp src/learning/iql.cpp)
+  src/learning/policy.cpp src/learning/iql.cpp src/learning/reward_normalization.cpp
+  src/learning/awr_diagnostics.cpp)
 target_include_directories(synil_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_learning PUBLIC synil_data yaml-cpp PRIVATE ${TORCH_LIBRARIES})
 add_dependencies(synil_learning synil_version)
@@ -196,7 +197,7 @@ if(CATKIN_ENABLE_TESTING)
   # Every tool the pipeline runs must be built before its test runs.
   add_dependencies(test_synil_pipeline synil_pipeline synil_collect synil_score
     synil_train_reward synil_train_policy synil_evaluate synil_report)
-  foreach(t test_reward_model test_iql)
+  foreach(t test_reward_model test_iql test_reward_scale)
     synil_add_unit_test(${t} synil_learning ${TORCH_LIBRARIES})
     target_include_directories(${t} SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
   endforeach()
