@@ -80,8 +80,9 @@ add_library(synil_learning
 target_include_directories(synil_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_learning PUBLIC synil_data yaml-cpp PRIVATE ${TORCH_LIBRARIES})
 
-# evaluation: rollouts of a trained policy on the arm task (sim + policy).
-add_library(synil_evaluation src/eval/policy_rollout.cpp src/eval/correlation.cpp)
+# evaluation: rollouts of a trained policy on the arm task (sim + policy), demonstration statistics.
+add_library(synil_evaluation src/eval/policy_rollout.cpp src/eval/correlation.cpp
+  src/eval/dataset_stats.cpp)
 target_link_libraries(synil_evaluation synil_sim synil_learning)
 
 # ---- ROS nodes (thin shells) ------------------------------------------------------------
@@ -131,6 +132,9 @@ add_executable(synil_report src/tools/synil_report.cpp)
 target_link_libraries(synil_report synil_evaluation)
 target_compile_definitions(synil_report PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+add_executable(synil_dataset_stats src/tools/synil_dataset_stats.cpp)
+target_link_libraries(synil_dataset_stats synil_evaluation)
+
 add_executable(synil_convert src/tools/synil_convert.cpp)
 target_link_libraries(synil_convert synil_data)
 
@@ -151,7 +155,7 @@ target_compile_definitions(synil_bench_sim PRIVATE SYNIL_SOURCE_DIR="${CMAKE_CUR
 
 install(TARGETS synil_synergy synil_data synil_sim synil_learning synil_evaluation
   synil_pipeline_core synil_pipeline synil_score synil_convert synil_collect synil_train_reward synil_train_policy synil_evaluate
-  synil_report synil_bench_iql synil_bench_synergy synil_bench_sim synil_bench_scoring_latency
+  synil_report synil_dataset_stats synil_bench_iql synil_bench_synergy synil_bench_sim synil_bench_scoring_latency
   synil_bench_recorder arm_bridge demonstrator recorder policy reward_service scoring
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -193,14 +197,15 @@ if(CATKIN_ENABLE_TESTING)
     SYNIL_PIPELINE_BIN="$<TARGET_FILE:synil_pipeline>")
   # Every tool the pipeline runs must be built before its test runs.
   add_dependencies(test_synil_pipeline synil_pipeline synil_collect synil_score
-    synil_train_reward synil_train_policy synil_evaluate synil_report)
+    synil_train_reward synil_train_policy synil_evaluate synil_report synil_dataset_stats)
   foreach(t test_reward_model test_iql)
     synil_add_unit_test(${t} synil_learning ${TORCH_LIBRARIES})
     target_include_directories(${t} SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
   endforeach()
   synil_add_unit_test(test_correlation synil_evaluation)
   synil_add_unit_test(test_arm_task synil_sim)
-  synil_add_unit_test(test_demonstrator synil_sim)
+  synil_add_unit_test(test_demonstrator synil_evaluation)
+  synil_add_unit_test(test_dataset_stats synil_evaluation)
   synil_add_unit_test(test_command_check synil_sim)
   synil_add_unit_test(test_robot_description synil_sim)
 

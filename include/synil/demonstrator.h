@@ -1,6 +1,7 @@
-// Scripted operators for the arm task: seeded stochastic controllers over the task stages whose
-// skill shows in their motion (smoothness, directness, tremor, hesitation, overshoot, failed
-// grasps), standing in for Robomimic's multi-human operators (ARCHITECTURE.md).
+// Scripted operators for the arm task: seeded stochastic people-with-devices over the task
+// stages, standing in for Robomimic's multi-human operators. Skill shows where it shows in real
+// mixed-proficiency data: duration, hesitation and idle time, corrective submovements, regrasps,
+// and a per-demo choice among incompatible strategies.
 #pragma once
 
 #include <cstdint>
@@ -12,28 +13,52 @@
 
 namespace synil {
 
-// Motor-behaviour parameters of one operator (config/operators.yaml). Distances in m, times in
-// control steps (50 ms) unless named otherwise.
+// One operator = a person (motor skill and habits) x an input device. Distances in m, times in
+// control steps (50 ms) unless named otherwise; every value is chosen from published statistics
+// of human teleoperation (see the comments in config/operators.yaml).
 struct OperatorParams {
   std::string name;
-  std::string tier;                  // "better" | "okay" | "worse"; metadata for evaluation only
-  uint32_t seed_offset = 0;          // decorrelates operators that run the same task seeds
-  double peak_speed = 0.4;           // peak eef speed of a minimum-jerk movement [m/s]
-  int submovements = 1;              // a movement is split into this many stop-and-go pieces
-  int pause_min = 0, pause_max = 0;  // pause between pieces
-  double hesitation_prob = 0.0;      // chance per movement of pausing before it
-  int hesitation_min = 0, hesitation_max = 0;
-  double tremor_amplitude = 0.0;  // std of band-limited positional tremor
+  std::string tier;          // "better" | "okay" | "worse"; metadata for evaluation only
+  uint32_t seed_offset = 0;  // decorrelates operators that run the same task seeds
+  // Person: movements are minimum-jerk submovements; the primary one lands with an endpoint
+  // error whose std grows with its mean speed, then corrective submovements follow.
+  double peak_speed = 0.4;              // peak eef speed of a primary submovement [m/s]
+  double endpoint_sd_per_speed = 0.02;  // endpoint std [m] per m/s of mean speed, i.e. [s]
+  double correction_tolerance = 0.006;  // endpoint error the person accepts without correcting
+  double correction_speed = 0.5;        // corrective submovements' peak speed / peak_speed
+  int max_corrections = 3;              // then a final exact approach
+  int reaction_min = 0, reaction_max = 0;  // look-then-correct pause before a correction
+  int dwell_min = 0, dwell_max = 0;        // verification dwell before closing / opening
+  double idle_prob = 0.0;                  // chance per movement of an idle bout before it
+  int idle_min = 0, idle_max = 0;
+  double tremor_amplitude = 0.0;  // std of band-limited positional tremor (kept small)
   double tremor_freq_hz = 5.0;    // centre and width of the tremor band (20 Hz sampling)
   double tremor_bandwidth_hz = 2.0;
   double rot_tremor = 0.0;       // std of orientation tremor [rad]
-  double overshoot = 0.0;        // lateral overshoot as a fraction of the move, then corrected
-  double curvature = 0.0;        // sideways bow of the path as a fraction of its length
-  double aim_error = 0.0;        // std of the grasp aim point in x and y
-  double grasp_fail_prob = 0.0;  // chance an attempt closes too high and misses the can
-  int max_failed_grasps = 2;     // deliberate misses per episode at most
+  double curvature = 0.0;        // sideways bow of transport paths as a fraction of their length
+  double aim_error = 0.0;        // std of the grasp / drop aim point in x and y
+  double regrasp_prob = 0.0;     // chance per demo of closing too high, reopening, regrasping
+  int max_regrasps = 1;          // such deliberate misses per demo at most
   int grip_close_steps = 6;      // steps spent closing before lifting
   int release_steps = 4;
+  // Strategy preferences, drawn once per demonstration.
+  double p_down_first = 0.5;   // descend near the bin first, then across (else across then down)
+  double p_high_grasp = 0.5;   // grasp the can high on its body (else low)
+  double p_high_carry = 0.5;   // carry well above the walls (else just above)
+  double p_offset_place = 0.3; // drop off-centre (near or far side) in the goal bin
+  // Device: "pose" (phone/VR pose following with latency), "spacemouse" (rate control with a
+  // deadband), "keyboard" (fixed single-axis impulses).
+  std::string device = "pose";
+  int latency_steps = 0;       // pose device: the arm follows the hand this many steps late
+  double deadband = 0.0;       // spacemouse: translation commands below this read zero
+  double rot_deadband = 0.0;   // spacemouse: rotation commands below this read zero
+  double keyboard_step = 0.2;  // keyboard: size of one key impulse (action units)
+};
+
+// The strategy one demonstration uses (drawn in reset()).
+struct OperatorStrategy {
+  bool down_first = false, high_grasp = false, high_carry = false, regrasp = false;
+  int place_side = 0;  // -1 near, 0 centre, +1 far (goal-bin x offset)
 };
 
 // Loads all operators from YAML (a top-level `operators:` map keyed by name). Throws
@@ -59,6 +84,7 @@ class ScriptedOperator {
   const OperatorParams& params() const;
   const std::string& name() const { return params().name; }
   int failedGrasps() const;  // attempts that closed on nothing or dropped the can
+  const OperatorStrategy& strategy() const;  // this demonstration's strategy
   std::string stageName() const;
 
  private:

@@ -76,6 +76,9 @@ const std::vector<PipelineMethod>& pipelineMethods() {
       {"synil", "SynIL (IQL + SSRR reward)", "iql", true, "94.0 ± 3.3", "1.3 ± 0.0"},
       {"iql_sparse", "IQL (sparse reward)", "iql", false, "67.3 ± 5.0", "2.2 ± 0.2"},
       {"bc", "BC", "bc", false, "56.7 ± 10.0", "2.1 ± 0.2"},
+      // Does the data's quality matter? BC on one operator tier (the tier is metadata).
+      {"bc_better", "BC, better operators only", "bc", false, "", "", {"--tiers", "better"}},
+      {"bc_worse", "BC, worse operators only", "bc", false, "", "", {"--tiers", "worse"}},
   };
   return methods;
 }
@@ -126,6 +129,7 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
   collect.keyText = std::string(collectModeName(profile.collect)) + " " +
                     std::to_string(profile.demosPerOperator) + "\n" +
                     fileText(layout.sourceDir + "/config/operators.yaml") +
+                    fileText(layout.sourceDir + "/src/sim/demonstrator.cpp") +
                     fileText(layout.sourceDir + "/config/mujoco/arm_can.xml");
   collect.prepare = [demosDir, mode = profile.collect] {
     if (mode == CollectMode::kRecorder && !std::getenv("ROS_PACKAGE_PATH"))
@@ -268,6 +272,24 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
   report.estimatedSeconds = 1.0 + kReportSecondsPerDemo * demos;
   report.prepare = [dir = layout.reportDir()] { fs::create_directories(dir); };
   tasks.push_back(report);
+
+  PipelineTask datasetStats;  // the demonstrations' motion statistics, beside the MH figures
+  const std::string statsDir = layout.reportDir() + "/dataset";
+  datasetStats.id = "dataset_stats";
+  datasetStats.description = "per-operator / per-tier demonstration statistics";
+  datasetStats.command = {bin + "synil_dataset_stats", "--input", demosDir, "--out-dir", statsDir};
+  datasetStats.outputs = {statsDir + "/dataset_stats.md", statsDir + "/dataset_stats.csv"};
+  datasetStats.deps = {"collect"};
+  datasetStats.estimatedSeconds = 2.0 + 0.01 * demos;
+  tasks.push_back(datasetStats);
+  PipelineTask statsPlot;
+  statsPlot.id = "plot_dataset_stats";
+  statsPlot.description = "demonstration statistics plot";
+  statsPlot.command = {layout.python, layout.sourceDir + "/scripts/plot_dataset_stats.py", statsDir};
+  statsPlot.outputs = {statsDir + "/dataset_stats.png"};
+  statsPlot.deps = {"dataset_stats"};
+  statsPlot.estimatedSeconds = 3.0;
+  tasks.push_back(statsPlot);
 
   PipelineTask reportPlots;
   reportPlots.id = "plot_report";

@@ -141,9 +141,9 @@ void writeResultsTable(const PipelineProfile& profile, const PipelineLayout& lay
     const MeanStd s = meanStd(success), x = meanStd(execution), t = meanStd(train),
                   v = meanStd(eval);
     md << "| " << m.label << " | " << format("%.1f ± %.1f", s.mean, s.std) << " | " << perSeed
-       << " | " << m.paperCanMh << " |\n";
+       << " | " << (m.paperCanMh.empty() ? "—" : m.paperCanMh) << " |\n";
     times << "| " << m.label << " | " << format("%.2f ± %.2f", x.mean, x.std) << " | "
-          << m.paperExecutionSeconds << " | " << format("%.0f ± %.0f", t.mean, t.std) << " | "
+          << (m.paperExecutionSeconds.empty() ? "—" : m.paperExecutionSeconds) << " | " << format("%.0f ± %.0f", t.mean, t.std) << " | "
           << format("%.1f ± %.1f", v.mean, v.std) << " |\n";
   }
   md << "\n" << times.str() << "\n";

@@ -1,6 +1,8 @@
 // Scripted operators: a stage machine (reach above can, descend, grasp, lift, carry, place,
-// release, retreat) whose movements are minimum-jerk segments shaped by the operator's motor
-// parameters. The action is feedback on a reference path: (p_ref(t+1) + tremor - p_eef) / 0.05.
+// release, retreat) whose movements are minimum-jerk primary plus corrective submovements
+// (optimised-submovement model), with idle bouts, verification dwells and a per-demo strategy.
+// The person's hand target goes through a device model (pose following with latency, rate
+// control with a deadband, or keyboard impulses) that turns it into the action.
 #include "synil/demonstrator.h"
 
 #include <Eigen/Geometry>
@@ -22,6 +24,10 @@ constexpr double kCarryZ = 0.21;           // eef height while carrying (can cle
 constexpr double kPlaceClearance = 0.008;  // can bottom above the table when releasing
 constexpr double kRetreatUp = 0.08;
 constexpr double kMissHeight = 0.09;  // a misjudged grasp closes this far too high
+constexpr double kHighGraspOffset = 0.03;  // "high" grasp strategy: upper half of the can body
+constexpr double kHighCarryZ = 0.27;       // "high" carry strategy
+constexpr double kLowApproach = 0.10;      // "down first": slide across this far above the can
+constexpr double kPlaceSideOffset = 0.03;  // near / far drop spot in the goal bin (x)
 constexpr double kRotGain = 0.5;      // fraction of the orientation error corrected per step
 constexpr int kMaxAttempts = 6;       // grasp attempts before the operator gives up
 
@@ -91,7 +97,9 @@ struct ScriptedOperator::Impl {
   std::mt19937 rng;
   Tremor tremor, rot_tremor;
   std::deque<Segment> queue;
+  std::deque<Vec3> hand;  // recent hand targets: the pose device replays them latency_steps late
   Stage stage = Stage::kStart;
+  OperatorStrategy strategy;
   Vec3 ref = Vec3::Zero();
   double yaw = 0.0;  // desired rotation of the down-pointing gripper about world z
   double grip = -1.0;
@@ -109,62 +117,51 @@ struct ScriptedOperator::Impl {
     s.n = n;
     queue.push_back(s);
   }
-  int steps(double dist) const {
+  int steps(double dist, double speed) const {
     // Min-jerk peak speed is 1.875 × the mean speed.
-    return std::max(3, static_cast<int>(std::ceil(1.875 * dist / (p.peak_speed * kDt))));
+    return std::max(3, static_cast<int>(std::ceil(1.875 * dist / (speed * kDt))));
   }
-  // Plans a movement from the current reference to `to` with the operator's motor style.
-  // Transport moves (lateral) may overshoot and bow; vertical approach moves may stop short.
-  void move(const Vec3& to, bool lateral, bool vertical_undershoot) {
-    if (uniform01(rng) < p.hesitation_prob)
-      pause(uniformInt(rng, p.hesitation_min, p.hesitation_max));
-    Vec3 primary = to;
-    const Vec3 d = to - ref;
-    Vec3 dh(d.x(), d.y(), 0.0);
-    if (lateral && p.overshoot > 0) primary += p.overshoot * uniform(rng, 0.5, 1.5) * dh;
-    if (vertical_undershoot && p.overshoot > 0 && d.z() < 0) {
-      primary.z() -= p.overshoot * uniform(rng, 0.5, 1.5) * 0.3 * d.z();  // stop short, above
-    }
+  // One minimum-jerk submovement from ref to `to` (with an optional sideways bow).
+  void submove(const Vec3& to, double speed, double bow_fraction) {
     Segment s;
     s.from = ref;
-    s.delta = primary - ref;
+    s.delta = to - ref;
     const double len = s.delta.norm();
-    // Indirect path: bow sideways (horizontal perpendicular) or upward, random sign and size.
     Vec3 side = s.delta.cross(Vec3::UnitZ());
     if (side.norm() < 1e-6) side = Vec3::UnitX();
     side.normalize();
-    if (uniform01(rng) < 0.3)
-      side = Vec3::UnitZ();
-    else if (uniform01(rng) < 0.5)
-      side = -side;
-    s.bow = lateral ? Vec3(side * (p.curvature * uniform(rng, 0.5, 1.5) * len)) : Vec3::Zero();
-    const int pieces = len < 0.04 ? 1 : std::max(1, p.submovements);
-    double u = 0.0;
-    for (int i = 0; i < pieces; ++i) {
-      const double nominal = static_cast<double>(i + 1) / pieces;
-      const double jitter = i + 1 < pieces ? uniform(rng, -0.3, 0.3) / pieces : 0.0;
-      Segment piece = s;
-      piece.u0 = u;
-      piece.u1 = nominal + jitter;
-      const double plen = (s.at(piece.u1) - s.at(piece.u0)).norm() * (1.0 + 2.0 * p.curvature);
-      piece.n = steps(plen);
-      queue.push_back(piece);
-      u = piece.u1;
-      if (i + 1 < pieces) {
-        ref = s.at(u);
-        pause(uniformInt(rng, p.pause_min, p.pause_max));
-      }
+    if (uniform01(rng) < 0.5) side = -side;
+    s.bow = side * (bow_fraction * uniform(rng, 0.5, 1.5) * len);
+    s.n = steps(len * (1.0 + 2.0 * bow_fraction), speed);
+    queue.push_back(s);
+    ref = to;
+    // Move-and-wait: with a laggy device the person waits for the arm to catch up.
+    pause(p.latency_steps);
+  }
+  // A movement to `to`: an idle bout now and then, a primary submovement whose endpoint error
+  // grows with its mean speed, then corrections (each after a reaction pause) until the error is
+  // within the person's tolerance; the last allowed correction lands exactly. `precise` moves
+  // (approach, transport) get the error and corrections; others (lift, retreat) go straight.
+  // `from_above` keeps the error of a descent above the target (people stop short, not into
+  // the can).
+  void move(const Vec3& to, bool precise, bool from_above, double bow_fraction = 0.0) {
+    if (uniform01(rng) < p.idle_prob) pause(uniformInt(rng, p.idle_min, p.idle_max));
+    double speed = p.peak_speed;
+    if (!precise) {
+      submove(to, speed, bow_fraction);
+      return;
     }
-    ref = primary;
-    if ((primary - to).norm() > 1e-6) {  // corrective sub-movement onto the real target
-      if (p.pause_max > 0) pause(uniformInt(rng, 1, std::max(1, p.pause_max / 2)));
-      Segment c;
-      c.from = primary;
-      c.delta = to - primary;
-      c.bow = Vec3::Zero();
-      c.n = steps(c.delta.norm()) + 2;  // corrections are slower and more careful
-      queue.push_back(c);
-      ref = to;
+    for (int k = 0; k <= p.max_corrections; ++k) {
+      const double dist = (to - ref).norm();
+      if (k > 0 && dist <= p.correction_tolerance) break;
+      const double mean_speed = dist / (steps(dist, speed) * kDt);
+      const double sd = p.endpoint_sd_per_speed * mean_speed;
+      Vec3 err(sd * normal(rng), sd * normal(rng), sd * normal(rng));
+      if (from_above) err.z() = std::abs(err.z());
+      if (k == p.max_corrections) err.setZero();
+      if (k > 0) pause(uniformInt(rng, p.reaction_min, p.reaction_max));
+      submove(to + err, speed, k == 0 ? bow_fraction : 0.0);
+      speed = p.peak_speed * p.correction_speed;
     }
   }
 
@@ -173,8 +170,7 @@ struct ScriptedOperator::Impl {
     const Vec3 can(o[obs::kCanPos], o[obs::kCanPos + 1], o[obs::kCanPos + 2]);
     aim_offset = Vec3(p.aim_error * normal(rng), p.aim_error * normal(rng), 0.0);
     const Vec3 aim = can + aim_offset;
-    miss_this_attempt =
-        deliberate_misses < p.max_failed_grasps && uniform01(rng) < p.grasp_fail_prob;
+    miss_this_attempt = strategy.regrasp && deliberate_misses < p.max_regrasps;
     if (miss_this_attempt) ++deliberate_misses;
     // A tipped can is grasped across its axis: turn the fingers' closing direction (eef y)
     // perpendicular to the can's axis projected on the table.
@@ -193,55 +189,75 @@ struct ScriptedOperator::Impl {
     stage = Stage::kReach;
     grip = -1.0;
     const double top = std::max(can.z() + kAboveCan, ref.z());
-    move(Vec3(ref.x(), ref.y(), top), false, false);  // clear whatever is below first
-    move(Vec3(aim.x(), aim.y(), top), true, false);
+    if (strategy.down_first && attempts == 1) {
+      // Down then across: drop to just above the walls first, then slide over to the can.
+      const double low = can.z() + kLowApproach;
+      move(Vec3(ref.x(), ref.y(), std::min(ref.z(), low)), false, false);
+      move(Vec3(aim.x(), aim.y(), ref.z()), true, false, p.curvature);
+    } else {
+      move(Vec3(ref.x(), ref.y(), top), false, false);  // clear whatever is below first
+      move(Vec3(aim.x(), aim.y(), top), true, false, p.curvature);
+    }
   }
 
   void advanceStage(const Observation& o, const Vec3& eef) {
     const Vec3 can(o[obs::kCanPos], o[obs::kCanPos + 1], o[obs::kCanPos + 2]);
     const double fingers = 0.5 * (o[obs::kFingers] + o[obs::kFingers + 1]);
     const bool holding = fingers > kCanRadius - 0.008 && (can - eef).norm() < 0.04;
+    const double carry_z = strategy.high_carry ? kHighCarryZ : kCarryZ;
     switch (stage) {
       case Stage::kStart:
         startAttempt(o, eef);
         break;
       case Stage::kReach: {
         stage = Stage::kDescend;
-        double z = can.z() + kGraspOffset + (miss_this_attempt ? kMissHeight : 0.0);
+        double z = can.z() + (strategy.high_grasp ? kHighGraspOffset : kGraspOffset) +
+                   (miss_this_attempt ? kMissHeight : 0.0);
         if (lying) z = can.z() + 0.002;
         const Vec3 aim = can + aim_offset;  // re-aimed at where the can is now
-        move(Vec3(aim.x(), aim.y(), z), false, true);
+        move(Vec3(aim.x(), aim.y(), z), true, true);
         break;
       }
       case Stage::kDescend:
         stage = Stage::kGrasp;
-        grip = 1.0;
-        pause(p.grip_close_steps);
+        pause(uniformInt(rng, p.dwell_min, p.dwell_max));  // verification before closing
+        grip_pending = true;
         break;
       case Stage::kGrasp:
       case Stage::kLift:
-        if (!holding) {  // closed on nothing, or the can slipped out: open and try again
+        if (grip_pending) {
+          grip_pending = false;
+          grip = 1.0;
+          pause(p.grip_close_steps);
+        } else if (!holding) {  // closed on nothing, or the can slipped out: open and try again
           ++failures;
           stage = Stage::kAbort;
           grip = -1.0;
           pause(p.release_steps + 2);
         } else if (stage == Stage::kGrasp) {
           stage = Stage::kLift;
-          move(Vec3(ref.x(), ref.y(), kCarryZ), false, false);
+          move(Vec3(ref.x(), ref.y(), carry_z), false, false);
         } else {
           stage = Stage::kCarry;
-          const Vec3 goal(kGoalBinX + p.aim_error * normal(rng),
-                          kGoalBinY + p.aim_error * normal(rng), kCarryZ);
-          move(goal, true, false);
+          const double dx = strategy.place_side * kPlaceSideOffset;
+          const Vec3 goal(kGoalBinX + dx + p.aim_error * normal(rng),
+                          kGoalBinY + p.aim_error * normal(rng), carry_z);
+          move(goal, true, false, p.curvature);
         }
         break;
       case Stage::kCarry: {
         stage = Stage::kPlace;
         const double lower = can.z() - (kCanHalfHeight + kPlaceClearance);
-        move(ref - Vec3(0, 0, std::max(0.0, lower)), false, true);
+        move(ref - Vec3(0, 0, std::max(0.0, lower)), true, true);
         break;
       }
       case Stage::kPlace:
+        if (!release_pending) {
+          release_pending = true;
+          pause(uniformInt(rng, p.dwell_min, p.dwell_max));  // verification before opening
+          break;
+        }
+        release_pending = false;
         stage = Stage::kRelease;
         grip = -1.0;
         pause(p.release_steps);
@@ -263,6 +279,39 @@ struct ScriptedOperator::Impl {
         break;
     }
   }
+  bool grip_pending = false, release_pending = false;
+
+  // The device between the person's hand target and the action stream.
+  Action device(const Vec3& target, const Vec3& rot_cmd, const Vec3& eef) {
+    Action a{};
+    Vec3 dp = (target - eef) / kPositionScale;
+    Vec3 dr = rot_cmd / kRotationScale;
+    if (p.device == "spacemouse") {
+      // Rate control: the puck's deflection is the velocity; small deflections read zero.
+      for (int k = 0; k < 3; ++k) {
+        if (std::abs(dp(k)) < p.deadband) dp(k) = 0.0;
+        if (std::abs(dr(k)) < p.rot_deadband) dr(k) = 0.0;
+      }
+    } else if (p.device == "keyboard") {
+      // One key at a time, fixed-size impulse; rotation keys only for large orientation errors.
+      int axis = 0;
+      dp.cwiseAbs().maxCoeff(&axis);
+      const double v = dp(axis);
+      dp.setZero();
+      if (std::abs(v) >= 0.5 * p.keyboard_step) dp(axis) = v > 0 ? p.keyboard_step : -p.keyboard_step;
+      int raxis = 0;
+      dr.cwiseAbs().maxCoeff(&raxis);
+      const double r = dr(raxis);
+      dr.setZero();
+      if (dp.isZero() && std::abs(r) >= 0.5 * p.keyboard_step)
+        dr(raxis) = r > 0 ? p.keyboard_step : -p.keyboard_step;
+    }
+    for (int k = 0; k < 3; ++k) {
+      a[k] = std::clamp(dp(k), -1.0, 1.0);
+      a[3 + k] = std::clamp(dr(k), -1.0, 1.0);
+    }
+    return a;
+  }
 };
 
 ScriptedOperator::ScriptedOperator(OperatorParams params) : impl_(std::make_unique<Impl>()) {
@@ -275,6 +324,7 @@ ScriptedOperator& ScriptedOperator::operator=(ScriptedOperator&&) noexcept = def
 
 const OperatorParams& ScriptedOperator::params() const { return impl_->p; }
 int ScriptedOperator::failedGrasps() const { return impl_->failures; }
+const OperatorStrategy& ScriptedOperator::strategy() const { return impl_->strategy; }
 std::string ScriptedOperator::stageName() const {
   return kStageNames[static_cast<int>(impl_->stage)];
 }
@@ -286,11 +336,19 @@ void ScriptedOperator::reset(uint32_t episode_seed) {
   I.tremor.configure(I.p.tremor_freq_hz, I.p.tremor_bandwidth_hz);
   I.rot_tremor.configure(I.p.tremor_freq_hz * 0.8, I.p.tremor_bandwidth_hz);
   I.queue.clear();
+  I.hand.clear();
   I.stage = Stage::kStart;
   I.grip = -1.0;
   I.yaw = 0.0;
   I.attempts = I.failures = I.deliberate_misses = 0;
-  I.miss_this_attempt = I.lying = false;
+  I.miss_this_attempt = I.lying = I.grip_pending = I.release_pending = false;
+  // This demonstration's strategy, from the person's preferences.
+  OperatorStrategy& s = I.strategy;
+  s.down_first = uniform01(I.rng) < I.p.p_down_first;
+  s.high_grasp = uniform01(I.rng) < I.p.p_high_grasp;
+  s.high_carry = uniform01(I.rng) < I.p.p_high_carry;
+  s.place_side = uniform01(I.rng) < I.p.p_offset_place ? (uniform01(I.rng) < 0.5 ? -1 : 1) : 0;
+  s.regrasp = uniform01(I.rng) < I.p.regrasp_prob;
 }
 
 Action ScriptedOperator::act(const Observation& o) {
@@ -304,18 +362,20 @@ Action ScriptedOperator::act(const Observation& o) {
     I.ref = eef;
     I.stage = Stage::kAbort;
     I.grip = -1.0;
+    I.release_pending = false;
     I.pause(I.p.release_steps);
   }
   while (I.queue.empty()) I.advanceStage(o, eef);
   Segment& s = I.queue.front();
   ++s.k;
   const double u = s.u0 + (s.u1 - s.u0) * minJerk(static_cast<double>(s.k) / s.n);
-  const Vec3 target = s.at(u);
+  const Vec3 hand = s.at(u) + I.p.tremor_amplitude * I.tremor.next(I.rng);
   if (s.k >= s.n) I.queue.pop_front();
+  // Pose following with latency: the arm is sent where the hand was latency_steps ago.
+  I.hand.push_back(hand);
+  while (static_cast<int>(I.hand.size()) > I.p.latency_steps + 1) I.hand.pop_front();
+  const Vec3 cmd = I.p.device == "pose" ? I.hand.front() : hand;
 
-  Action a{};
-  const Vec3 cmd = target + I.p.tremor_amplitude * I.tremor.next(I.rng);
-  const Vec3 dp = (cmd - eef) / kPositionScale;
   // Orientation: hold the gripper pointing down at the desired yaw, plus rotational tremor.
   const Quat down(0.0, 0.0, 1.0, 0.0);
   const Quat want = Quat(Eigen::AngleAxisd(I.yaw, Vec3::UnitZ())) * down;
@@ -324,12 +384,8 @@ Action ScriptedOperator::act(const Observation& o) {
   Quat err = want * cur.conjugate();
   if (err.w() < 0) err.coeffs() *= -1.0;
   const Eigen::AngleAxisd aa(err);
-  const Vec3 dr = (kRotGain * aa.angle() * aa.axis() + I.p.rot_tremor * I.rot_tremor.next(I.rng)) /
-                  kRotationScale;
-  for (int k = 0; k < 3; ++k) {
-    a[k] = std::clamp(dp(k), -1.0, 1.0);
-    a[3 + k] = std::clamp(dr(k), -1.0, 1.0);
-  }
+  const Vec3 rot = kRotGain * aa.angle() * aa.axis() + I.p.rot_tremor * I.rot_tremor.next(I.rng);
+  Action a = I.device(cmd, rot, eef);
   a[6] = I.grip;
   return a;
 }

@@ -55,23 +55,40 @@ std::vector<OperatorParams> loadOperatorParams(const std::string& path) {
     }
     read(n, path, p.name, "seed_offset", p.seed_offset, 0, 4294967295.0);
     read(n, path, p.name, "peak_speed", p.peak_speed, 0.05, 1.0);
-    read(n, path, p.name, "submovements", p.submovements, 1, 10);
-    read(n, path, p.name, "pause_min", p.pause_min, 0, 100);
-    read(n, path, p.name, "pause_max", p.pause_max, p.pause_min, 100);
-    read(n, path, p.name, "hesitation_prob", p.hesitation_prob, 0, 1);
-    read(n, path, p.name, "hesitation_min", p.hesitation_min, 0, 100);
-    read(n, path, p.name, "hesitation_max", p.hesitation_max, p.hesitation_min, 100);
+    read(n, path, p.name, "endpoint_sd_per_speed", p.endpoint_sd_per_speed, 0, 0.5);
+    read(n, path, p.name, "correction_tolerance", p.correction_tolerance, 0.001, 0.05);
+    read(n, path, p.name, "correction_speed", p.correction_speed, 0.05, 1.0);
+    read(n, path, p.name, "max_corrections", p.max_corrections, 0, 10);
+    read(n, path, p.name, "reaction_min", p.reaction_min, 0, 100);
+    read(n, path, p.name, "reaction_max", p.reaction_max, p.reaction_min, 100);
+    read(n, path, p.name, "dwell_min", p.dwell_min, 0, 100);
+    read(n, path, p.name, "dwell_max", p.dwell_max, p.dwell_min, 100);
+    read(n, path, p.name, "idle_prob", p.idle_prob, 0, 1);
+    read(n, path, p.name, "idle_min", p.idle_min, 0, 200);
+    read(n, path, p.name, "idle_max", p.idle_max, p.idle_min, 200);
     read(n, path, p.name, "tremor_amplitude", p.tremor_amplitude, 0, 0.02);
     read(n, path, p.name, "tremor_freq_hz", p.tremor_freq_hz, 0.1, 9.9);  // below Nyquist
     read(n, path, p.name, "tremor_bandwidth_hz", p.tremor_bandwidth_hz, 0.1, 10);
     read(n, path, p.name, "rot_tremor", p.rot_tremor, 0, 0.2);
-    read(n, path, p.name, "overshoot", p.overshoot, 0, 0.5);
     read(n, path, p.name, "curvature", p.curvature, 0, 0.5);
     read(n, path, p.name, "aim_error", p.aim_error, 0, 0.02);
-    read(n, path, p.name, "grasp_fail_prob", p.grasp_fail_prob, 0, 1);
-    read(n, path, p.name, "max_failed_grasps", p.max_failed_grasps, 0, 5);
+    read(n, path, p.name, "regrasp_prob", p.regrasp_prob, 0, 1);
+    read(n, path, p.name, "max_regrasps", p.max_regrasps, 0, 5);
     read(n, path, p.name, "grip_close_steps", p.grip_close_steps, 2, 40);
     read(n, path, p.name, "release_steps", p.release_steps, 1, 40);
+    read(n, path, p.name, "p_down_first", p.p_down_first, 0, 1);
+    read(n, path, p.name, "p_high_grasp", p.p_high_grasp, 0, 1);
+    read(n, path, p.name, "p_high_carry", p.p_high_carry, 0, 1);
+    read(n, path, p.name, "p_offset_place", p.p_offset_place, 0, 1);
+    if (!n["device"]) throw InputError(path + ": operator '" + p.name + "' lacks 'device'");
+    p.device = n["device"].as<std::string>();
+    if (p.device != "pose" && p.device != "spacemouse" && p.device != "keyboard")
+      throw InputError(path + ": operator '" + p.name + "' device '" + p.device +
+                       "' is not pose, spacemouse or keyboard");
+    read(n, path, p.name, "latency_steps", p.latency_steps, 0, 20);
+    read(n, path, p.name, "deadband", p.deadband, 0, 0.5);
+    read(n, path, p.name, "rot_deadband", p.rot_deadband, 0, 0.5);
+    read(n, path, p.name, "keyboard_step", p.keyboard_step, 0.01, 1.0);
     all.push_back(p);
   }
   return all;

@@ -3,6 +3,7 @@
 // Ground truth is the task's dense progress, recomputed by replaying each episode from its seed.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "synil/command_line.h"
 #include "synil/correlation.h"
 #include "synil/dataset_io.h"
+#include "synil/dataset_stats.h"
 #include "synil/errors.h"
 #include "synil/reward_model.h"
 #include "synil/synergy.h"
@@ -22,8 +24,11 @@ const char* kUsage = R"(usage: synil_report --input DATA --reward-model reward.p
 
 For every window of the reward model's horizon H (stride S) and of --long-window steps (stride
 half of it), sums the predicted per-step reward and the true dense progress reward (replayed
-from each episode's seed), and reports their Pearson and Spearman correlation; also the mean
-synergy score per tier. Writes DIR/windows.csv and DIR/correlation.md.
+from each episode's seed), and reports their Pearson and Spearman correlation; the same for the
+progress made within the window (dense progress at its end minus at its start); per episode,
+the correlation of the episode-summed reward with time to success and with idle fraction; and
+the mean synergy score per tier. Writes DIR/windows.csv, DIR/episodes.csv and
+DIR/correlation.md (DIR is created if missing).
 )";
 
 struct WindowRow {
@@ -31,7 +36,23 @@ struct WindowRow {
   long start = 0;
   int length = 0;
   double predicted = 0.0, truth = 0.0, score = std::nan("");
+  double progressMade = 0.0;  // dense progress after the window's last step minus before its first
 };
+
+struct EpisodeRow {
+  std::string episode, tier;
+  double predicted = 0.0;  // episode-summed predicted reward
+  long stepsToSuccess = 0;  // the episode's length when it succeeded, else -1
+  double idleFraction = 0.0;
+};
+
+std::string correlationLine(const char* what, const std::vector<double>& x,
+                            const std::vector<double>& y) {
+  char line[256];
+  std::snprintf(line, sizeof line, "| %s | %zu | %.3f | %.3f |\n", what, x.size(),
+                synil::pearson(x, y), synil::spearman(x, y));
+  return line;
+}
 
 }  // namespace
 
@@ -66,10 +87,18 @@ int main(int argc, char** argv) {
     synil::SynergyScorer scorer(data.dims(), params.horizon, params.eta);
 
     std::vector<WindowRow> rows;
+    std::vector<EpisodeRow> episodeRows;
     std::map<std::string, std::vector<double>> tierScores;
     for (const synil::Episode& e : data.episodes) {
       const Eigen::VectorXd truth = synil::replayDenseProgress(task, e);
       const Eigen::VectorXd predicted = reward.predictEpisode(e);
+      const double initial = [&] {
+        task.reset(e.info.seed);
+        return task.denseProgress();
+      }();
+      episodeRows.push_back({e.name, e.info.tier, predicted.sum(),
+                             e.info.success ? e.steps() : -1,
+                             synil::episodeMotionStats(e, synil::kControlHz).idleFraction});
       synil::RowMatrix normalized = synil::stateActionRows(e);
       reward.stats().normalizeRows(normalized);
       for (int pass = 0; pass < 2; ++pass) {
@@ -82,6 +111,7 @@ int main(int argc, char** argv) {
                       h,
                       predicted.segment(start, h).sum(),
                       truth.segment(start, h).sum()};
+          r.progressMade = truth[start + h - 1] - (start > 0 ? truth[start - 1] : initial);
           if (pass == 0) {
             const synil::WindowScore w = scorer.scoreWindow(normalized.middleRows(start, h));
             if (w.valid) {
@@ -93,14 +123,23 @@ int main(int argc, char** argv) {
         }
       }
     }
+    std::filesystem::create_directories(outDir);
     std::ofstream csv(outDir + "/windows.csv");
     if (!csv)
       throw std::runtime_error(outDir + "/windows.csv: cannot write (does the directory exist?)");
     csv.precision(17);
-    csv << "episode,tier,window_start,length,predicted_sum,true_sum,synergy_score\n";
+    csv << "episode,tier,window_start,length,predicted_sum,true_sum,synergy_score,"
+           "progress_made\n";
     for (const WindowRow& r : rows)
       csv << r.episode << "," << r.tier << "," << r.start << "," << r.length << "," << r.predicted
-          << "," << r.truth << "," << (std::isnan(r.score) ? "" : std::to_string(r.score)) << "\n";
+          << "," << r.truth << "," << (std::isnan(r.score) ? "" : std::to_string(r.score)) << ","
+          << r.progressMade << "\n";
+    std::ofstream episodesCsv(outDir + "/episodes.csv");
+    episodesCsv.precision(17);
+    episodesCsv << "episode,tier,predicted_sum,steps_to_success,idle_fraction\n";
+    for (const EpisodeRow& r : episodeRows)
+      episodesCsv << r.episode << "," << r.tier << "," << r.predicted << "," << r.stepsToSuccess
+                  << "," << r.idleFraction << "\n";
 
     std::ostringstream md;
     md << "| windows | count | Pearson | Spearman |\n|---|---|---|---|\n";
@@ -113,6 +152,33 @@ int main(int argc, char** argv) {
                     synil::pearson(p, t), synil::spearman(p, t));
       md << line;
       if (h == longWindow && h == params.horizon) break;
+    }
+    // Progress made within the window: the per-window counterpart of the paper's true
+    // cumulative reward (the task's return over the window), where the summed progress level
+    // above mostly measures where in the task the window lies.
+    md << "\nThe paper's \"true cumulative reward over 200 steps\" is the D4RL locomotion return "
+          "over the window, whose per-step reward is essentially forward progress: its analogue "
+          "here is the progress made within the window (below). The summed progress level above "
+          "is a shaped, robosuite-style reward that mostly says how far into the task a window "
+          "lies.\n\n| window-summed reward vs | count | Pearson | Spearman |\n|---|---|---|---|\n";
+    for (int h : {params.horizon, longWindow}) {
+      std::vector<double> p, d;
+      for (const WindowRow& r : rows)
+        if (r.length == h) p.push_back(r.predicted), d.push_back(r.progressMade);
+      md << correlationLine(("progress made in " + std::to_string(h) + "-step windows").c_str(), p,
+                            d);
+      if (h == longWindow && h == params.horizon) break;
+    }
+    {
+      std::vector<double> p, t, pAll, idle;
+      for (const EpisodeRow& r : episodeRows) {
+        pAll.push_back(r.predicted);
+        idle.push_back(r.idleFraction);
+        if (r.stepsToSuccess >= 0) p.push_back(r.predicted), t.push_back(r.stepsToSuccess);
+      }
+      md << "\n| episode-summed reward vs | episodes | Pearson | Spearman |\n|---|---|---|---|\n"
+         << correlationLine("time to success [steps] (successful episodes)", p, t)
+         << correlationLine("idle fraction", pAll, idle);
     }
     md << "\n| tier | windows | mean synergy score | std |\n|---|---|---|---|\n";
     for (const auto& [tier, scores] : tierScores) {

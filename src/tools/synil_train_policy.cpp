@@ -2,10 +2,12 @@
 //
 // Exit codes: 0 ok; 2 bad input (the message names file and field/episode/step); 1 internal
 // error. Progress (step, V/Q/actor losses, steps/s, ETA) on stderr; the summary on stdout.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "synil/command_line.h"
 #include "synil/dataset_io.h"
@@ -30,7 +32,7 @@ const char* kUsage =
                           --seed N --out policy.pt [--export-torchscript FILE.pt]
                           [--format auto|csv|bags|bag|robomimic|d4rl] [--stats-in stats.yaml]
                           [--curve FILE.csv [--curve-episodes 10] [--model FILE.xml]]
-                          [--quiet]
+                          [--tiers better[,okay,worse]] [--quiet]
 
 Trains an actor offline (SPEC section 6): IQL (twin Q, expectile V, advantage-weighted actor)
 or BC (the same actor with beta = 0, every weight 1).
@@ -49,6 +51,9 @@ or BC (the same actor with beta = 0, every weight 1).
                           source and synil version; FILE.ckpt holds periodic checkpoints
   --export-torchscript F  also write a TorchScript actor (raw obs in, mean action out)
   --stats-in FILE         normalise with saved statistics instead of this input's
+  --tiers LIST            train only on the episodes whose operator tier (dataset metadata,
+                          e.g. synil bags) is in LIST; normalisation statistics stay those of
+                          the whole input (or --stats-in)
   --curve FILE.csv        every policy.eval_every steps, roll the current policy out on the arm
                           task (--curve-episodes scenes of evaluation group 900, never a
                           demonstration or synil_evaluate seed) and append step, success rate,
@@ -62,6 +67,7 @@ exit status: 0 ok, 2 bad input, 1 internal error
 
 struct Options {
   std::string input, algo, reward, config, out, torchscript, statsIn, curve;
+  std::vector<std::string> tiers;  // empty: every episode
   std::string model = std::string(SYNIL_SOURCE_DIR) + "/config/mujoco/arm_can.xml";
   int curveEpisodes = 10;
   synil::DatasetLoadOptions load;
@@ -118,10 +124,30 @@ Options parseOptions(int argc, char** argv) {
   return o;
 }
 
+// Keeps the episodes of the wanted tiers; the tier is metadata chosen by the experimenter, never
+// a feature.
+void keepTiers(synil::Dataset& data, const std::vector<std::string>& tiers,
+               const std::string& path) {
+  if (tiers.empty()) return;
+  bool anyTier = false;
+  std::vector<synil::Episode> kept;
+  for (synil::Episode& e : data.episodes) {
+    anyTier = anyTier || !e.info.tier.empty();
+    if (std::find(tiers.begin(), tiers.end(), e.info.tier) != tiers.end())
+      kept.push_back(std::move(e));
+  }
+  if (!anyTier)
+    throw synil::InputError("--tiers: " + path + " carries no operator tiers");
+  if (kept.empty())
+    throw synil::InputError("--tiers: no episode of " + path + " has one of the given tiers");
+  data.episodes = std::move(kept);
+}
+
 int run(const Options& o) {
   const synil::LearningConfig config = synil::loadLearningConfig(o.config);
   const synil::RewardSource source = synil::parseRewardSource(o.reward);
-  const synil::TrainingInput input = synil::loadTrainingInput(o.input, o.load, o.statsIn);
+  synil::TrainingInput input = synil::loadTrainingInput(o.input, o.load, o.statsIn);
+  keepTiers(input.data, o.tiers, o.input);
   const synil::Dataset& data = input.data;
   const synil::NormalizationStats& stats = input.stats;
   const synil::Transitions transitions =
@@ -146,6 +172,11 @@ int run(const Options& o) {
   info.algo = o.algo;
   info.rewardSource = source.describe();
   info.trainedOn = o.input;
+  if (!o.tiers.empty()) {
+    info.trainedOn += " (tiers";
+    for (const std::string& t : o.tiers) info.trainedOn += " " + t;
+    info.trainedOn += ")";
+  }
   synil::IqlLearner learner(transitions, stats, config.policy, info, o.seed);
   synil::IqlTrainOptions train;
   train.progress = !o.quiet;

@@ -1,5 +1,6 @@
-// Scripted operators: config loading, episode records, success, and that skill tiers differ in
-// measured motor behaviour (smoothness, length, failed grasps) in the intended order.
+// Scripted operators: config loading, episode records, devices, and that the kept demonstrations
+// show the statistics of real mixed-proficiency data (worse operators ~2x slower with more idle
+// time, every operator with several strategies) on fixed seeds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "synil/arm_dataset.h"
+#include "synil/dataset_stats.h"
 #include "synil/demonstrator.h"
 #include "synil/errors.h"
 
@@ -19,14 +22,9 @@ namespace {
 const std::string kSrc = SYNIL_SOURCE_DIR;
 const std::string kModel = kSrc + "/config/mujoco/arm_can.xml";
 const std::string kOperators = kSrc + "/config/operators.yaml";
-constexpr int kSeeds = 10;
+constexpr int kSeeds = 5;
 
-struct TierStats {
-  int attempts = 0, successes = 0, failed_grasps = 0;
-  double jerk = 0, length = 0;  // means over successful episodes
-};
-
-// Runs every operator on seeds 0..kSeeds-1 once for the whole suite (≈ 60 episodes).
+// Runs every operator on seeds 0..kSeeds-1 once for the whole suite (30 episodes).
 class Operators : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -43,23 +41,6 @@ class Operators : public ::testing::Test {
     delete params_;
     delete episodes_;
   }
-  static TierStats tier(const std::string& prefix) {
-    TierStats t;
-    for (const auto& [name, eps] : *episodes_) {
-      if (name.rfind(prefix, 0) != 0) continue;
-      for (const auto& e : eps) {
-        ++t.attempts;
-        t.failed_grasps += e.failed_grasps;
-        if (!e.success) continue;
-        ++t.successes;
-        t.jerk += meanSquaredJerk(e);
-        t.length += e.length;
-      }
-    }
-    t.jerk /= t.successes;
-    t.length /= t.successes;
-    return t;
-  }
   static std::vector<OperatorParams>* params_;
   static std::map<std::string, std::vector<EpisodeRecord>>* episodes_;
 };
@@ -75,33 +56,129 @@ TEST_F(Operators, ConfigHasTheSixNamedOperatorsWithMatchingTiers) {
   EXPECT_THROW(findOperator(*params_, "expert_operator_9"), InputError);
 }
 
-// Seeds 0, 1, 2: the better and okay operators must succeed on all three, the worse ones (which
-// fail now and then by design: misses, slips, timeouts) on at least two.
-TEST_F(Operators, EachOperatorSucceedsOnFixedSeeds) {
-  for (const auto& name : operatorNames()) {
-    int ok = 0;
-    for (int s : {0, 1, 2}) ok += (*episodes_)[name][s].success;
-    EXPECT_GE(ok, name.rfind("worse", 0) == 0 ? 2 : 3) << name;
+// The kept set of an in-process collection (10 successful demos per operator, seeds from 0) has
+// the published shape of Robomimic MH: worse demos take ~2x as long as better ones with a path
+// only modestly longer, idle time rises with the tier, each operator mixes strategies.
+class OperatorStatistics : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    CollectOptions options;
+    options.operators = operatorNames();
+    options.keptPerOperator = 10;
+    options.maxAttemptsPerOperator = 20;
+    collect_ = new std::vector<OperatorCollectStats>();
+    data_ = new Dataset(
+        collectArmDemonstrations(kModel, loadOperatorParams(kOperators), options, collect_));
+    stats_ = new std::vector<EpisodeMotionStats>(datasetMotionStats(*data_, kControlHz));
+  }
+  static void TearDownTestSuite() {
+    delete collect_;
+    delete data_;
+    delete stats_;
+  }
+  static const GroupMotionStats& group(const std::vector<GroupMotionStats>& groups,
+                                       const std::string& name) {
+    for (const auto& g : groups)
+      if (g.name == name) return g;
+    throw std::runtime_error("no group " + name);
+  }
+  static std::vector<OperatorCollectStats>* collect_;
+  static Dataset* data_;
+  static std::vector<EpisodeMotionStats>* stats_;
+};
+std::vector<OperatorCollectStats>* OperatorStatistics::collect_ = nullptr;
+Dataset* OperatorStatistics::data_ = nullptr;
+std::vector<EpisodeMotionStats>* OperatorStatistics::stats_ = nullptr;
+
+TEST_F(OperatorStatistics, EveryOperatorFillsItsQuotaWithSuccesses) {
+  ASSERT_EQ(collect_->size(), 6u);
+  for (const auto& s : *collect_) EXPECT_EQ(s.kept, 10) << s.name << " " << s.attempts;
+  ASSERT_EQ(data_->episodes.size(), 60u);
+  for (const Episode& e : data_->episodes) {
+    EXPECT_TRUE(e.info.success) << e.name;
+    EXPECT_LT(e.steps(), 400) << e.name;  // well inside the 500-step horizon
   }
 }
 
-TEST_F(Operators, SuccessRatesPerTier) {
-  EXPECT_GE(tier("better").successes, 19);  // of 20 attempts
-  EXPECT_GE(tier("okay").successes, 17);
-  EXPECT_GE(tier("worse").successes, 14);
+TEST_F(OperatorStatistics, WorseOperatorsAreAboutTwiceAsSlowWithModestlyLongerPaths) {
+  const auto tiers = groupMotionStats(*stats_, true);
+  const GroupMotionStats &b = group(tiers, "better"), &o = group(tiers, "okay"),
+                         &w = group(tiers, "worse");
+  const double duration = w.steps / b.steps, path = w.pathLength / b.pathLength;
+  EXPECT_GE(duration, 1.6) << b.steps << " vs " << w.steps;
+  EXPECT_LE(duration, 2.5) << b.steps << " vs " << w.steps;
+  EXPECT_LT(b.steps, o.steps);
+  EXPECT_LT(o.steps, w.steps);
+  EXPECT_GT(path, 1.0);
+  EXPECT_LT(path, duration - 0.3);  // time, not distance, separates the tiers
 }
 
-TEST_F(Operators, TiersDifferInSmoothnessLengthAndGraspFailures) {
-  const TierStats b = tier("better"), o = tier("okay"), w = tier("worse");
-  EXPECT_LT(b.jerk, o.jerk);
-  EXPECT_LT(o.jerk, w.jerk);
-  EXPECT_LT(b.length, o.length);
-  EXPECT_LT(o.length, w.length);
-  EXPECT_EQ(b.failed_grasps, 0);
-  EXPECT_GT(w.failed_grasps, o.failed_grasps);
-  // Demo lengths in the intended range.
-  EXPECT_GT(b.length, 60);
-  EXPECT_LT(w.length, 450);
+TEST_F(OperatorStatistics, IdleFractionRisesFromBetterToWorse) {
+  const auto tiers = groupMotionStats(*stats_, true);
+  EXPECT_LT(group(tiers, "better").idleFraction, group(tiers, "okay").idleFraction);
+  EXPECT_LT(group(tiers, "okay").idleFraction, group(tiers, "worse").idleFraction);
+  EXPECT_LT(group(tiers, "better").pauses, group(tiers, "worse").pauses);
+}
+
+TEST_F(OperatorStatistics, EachOperatorUsesSeveralStrategies) {
+  std::map<std::string, int> approaches;
+  for (const auto& g : groupMotionStats(*stats_, false)) {
+    EXPECT_GE(g.strategies.size(), 2u) << g.name;
+    EXPECT_EQ(g.strategies.count("unknown"), 0u) << g.name;
+    for (const auto& [a, n] : g.approaches) approaches[a] += n;
+  }
+  EXPECT_GT(approaches["across"], 0);  // both incompatible approach orders occur
+  EXPECT_GT(approaches["down"], 0);
+}
+
+// The approach order the classifier reads off the path is the one the operator drew.
+TEST_F(Operators, ClassifiedApproachMatchesTheDrawnStrategy) {
+  ArmTask task(kModel);
+  int checked = 0;
+  for (const auto& name : {"better_operator_1", "better_operator_2"}) {
+    ScriptedOperator op(findOperator(*params_, name));
+    for (int s = 0; s < 6; ++s) {
+      const EpisodeRecord r = runEpisode(task, op, s, kHorizon);
+      if (!r.success) continue;
+      const EpisodeMotionStats m = episodeMotionStats(armEpisodeFromRecord(r, "e"), kControlHz);
+      EXPECT_EQ(m.approach, op.strategy().down_first ? "down" : "across") << name << " " << s;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 10);
+}
+
+// Devices shape the action stream: keyboard = one axis, fixed impulse; SpaceMouse = a deadband.
+TEST_F(Operators, DevicesShapeTheActionStream) {
+  ArmTask task(kModel);
+  OperatorParams keys = findOperator(*params_, "okay_operator_1");
+  keys.device = "keyboard";
+  ScriptedOperator keyboard(keys);
+  const EpisodeRecord k = runEpisode(task, keyboard, 0, 200);
+  int moving = 0;
+  for (const auto& a : k.actions) {
+    int axes = 0;
+    for (int i = 0; i < 3; ++i) {
+      if (a[i] == 0.0) continue;
+      ++axes;
+      EXPECT_DOUBLE_EQ(std::abs(a[i]), keys.keyboard_step);
+    }
+    EXPECT_LE(axes, 1);
+    moving += axes;
+  }
+  EXPECT_GT(moving, 10);
+  OperatorParams mouse = findOperator(*params_, "okay_operator_1");
+  mouse.device = "spacemouse";
+  mouse.deadband = 0.1;
+  ScriptedOperator spacemouse(mouse);
+  const EpisodeRecord m = runEpisode(task, spacemouse, 0, 200);
+  int zeros = 0;
+  for (const auto& a : m.actions)
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_TRUE(a[i] == 0.0 || std::abs(a[i]) >= 0.1) << a[i];
+      zeros += a[i] == 0.0;
+    }
+  EXPECT_GT(zeros, 0);
 }
 
 TEST_F(Operators, EpisodeRecordIsConsistent) {
@@ -178,6 +255,7 @@ TEST(OperatorConfig, MissingFileAndBadFieldAreReported) {
     const auto at = text.find("peak_speed: 0.45");
     ASSERT_NE(at, std::string::npos);
     text.replace(at, 16, "peak_speed: -3.0");
+    ASSERT_EQ(text.find("peak_speed: -3.0"), text.find("peak_speed:"));  // better_operator_1's
     std::ofstream(path) << text;
   }
   try {
