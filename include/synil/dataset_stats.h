@@ -19,9 +19,9 @@ struct EpisodeMotionStats {
   std::string episode, operatorId, tier;
   long steps = 0;
   double seconds = 0.0;
-  double idleFraction = 0.0;  // steps whose eef speed to the next step is below kIdleSpeed
-  int pauses = 0;             // idle runs of at least kLongPauseSteps
-  double pathLength = 0.0;    // [m]
+  double idleFraction = 0.0;     // steps whose eef speed to the next step is below kIdleSpeed
+  int pauses = 0;                // idle runs of at least kLongPauseSteps
+  double pathLength = 0.0;       // [m]
   double meanSquaredJerk = 0.0;  // third difference of eef position / dt^3, squared, mean
   int gripperToggles = 0;        // changes of the gripper command between open and closed
   // "approach|grasp|carry|place[|regrasp]", e.g. "across|low|high|centre"; see classify in
@@ -38,8 +38,8 @@ std::vector<EpisodeMotionStats> datasetMotionStats(const Dataset& data, double c
 struct GroupMotionStats {
   std::string name;  // operator id or tier
   int episodes = 0;
-  double steps = 0, seconds = 0, idleFraction = 0, pauses = 0, pathLength = 0,
-         meanSquaredJerk = 0, gripperToggles = 0;  // means over the group's episodes
+  double steps = 0, seconds = 0, idleFraction = 0, pauses = 0, pathLength = 0, meanSquaredJerk = 0,
+         gripperToggles = 0;                          // means over the group's episodes
   std::map<std::string, int> strategies, approaches;  // counts
 };
 

@@ -22,11 +22,11 @@ struct OperatorParams {
   uint32_t seed_offset = 0;  // decorrelates operators that run the same task seeds
   // Person: movements are minimum-jerk submovements; the primary one lands with an endpoint
   // error whose std grows with its mean speed, then corrective submovements follow.
-  double peak_speed = 0.4;              // peak eef speed of a primary submovement [m/s]
-  double endpoint_sd_per_speed = 0.02;  // endpoint std [m] per m/s of mean speed, i.e. [s]
-  double correction_tolerance = 0.006;  // endpoint error the person accepts without correcting
-  double correction_speed = 0.5;        // corrective submovements' peak speed / peak_speed
-  int max_corrections = 3;              // then a final exact approach
+  double peak_speed = 0.4;                 // peak eef speed of a primary submovement [m/s]
+  double endpoint_sd_per_speed = 0.02;     // endpoint std [m] per m/s of mean speed, i.e. [s]
+  double correction_tolerance = 0.006;     // endpoint error the person accepts without correcting
+  double correction_speed = 0.5;           // corrective submovements' peak speed / peak_speed
+  int max_corrections = 3;                 // then a final exact approach
   int reaction_min = 0, reaction_max = 0;  // look-then-correct pause before a correction
   int dwell_min = 0, dwell_max = 0;        // verification dwell before closing / opening
   double idle_prob = 0.0;                  // chance per movement of an idle bout before it
@@ -34,18 +34,18 @@ struct OperatorParams {
   double tremor_amplitude = 0.0;  // std of band-limited positional tremor (kept small)
   double tremor_freq_hz = 5.0;    // centre and width of the tremor band (20 Hz sampling)
   double tremor_bandwidth_hz = 2.0;
-  double rot_tremor = 0.0;       // std of orientation tremor [rad]
-  double curvature = 0.0;        // sideways bow of transport paths as a fraction of their length
-  double aim_error = 0.0;        // std of the grasp / drop aim point in x and y
-  double regrasp_prob = 0.0;     // chance per demo of closing too high, reopening, regrasping
-  int max_regrasps = 1;          // such deliberate misses per demo at most
-  int grip_close_steps = 6;      // steps spent closing before lifting
+  double rot_tremor = 0.0;    // std of orientation tremor [rad]
+  double curvature = 0.0;     // sideways bow of transport paths as a fraction of their length
+  double aim_error = 0.0;     // std of the grasp / drop aim point in x and y
+  double regrasp_prob = 0.0;  // chance per demo of closing too high, reopening, regrasping
+  int max_regrasps = 1;       // such deliberate misses per demo at most
+  int grip_close_steps = 6;   // steps spent closing before lifting
   int release_steps = 4;
   // Strategy preferences, drawn once per demonstration.
-  double p_down_first = 0.5;   // descend near the bin first, then across (else across then down)
-  double p_high_grasp = 0.5;   // grasp the can high on its body (else low)
-  double p_high_carry = 0.5;   // carry well above the walls (else just above)
-  double p_offset_place = 0.3; // drop off-centre (near or far side) in the goal bin
+  double p_down_first = 0.5;    // descend near the bin first, then across (else across then down)
+  double p_high_grasp = 0.5;    // grasp the can high on its body (else low)
+  double p_high_carry = 0.5;    // carry well above the walls (else just above)
+  double p_offset_place = 0.3;  // drop off-centre (near or far side) in the goal bin
   // Device: "pose" (phone/VR pose following with latency), "spacemouse" (rate control with a
   // deadband), "keyboard" (fixed single-axis impulses).
   std::string device = "pose";
@@ -83,7 +83,7 @@ class ScriptedOperator {
 
   const OperatorParams& params() const;
   const std::string& name() const { return params().name; }
-  int failedGrasps() const;  // attempts that closed on nothing or dropped the can
+  int failedGrasps() const;                  // attempts that closed on nothing or dropped the can
   const OperatorStrategy& strategy() const;  // this demonstration's strategy
   std::string stageName() const;
 

@@ -23,7 +23,8 @@ constexpr double kPlaceSideX = 0.015;        // can x off the goal-bin centre at
 
 std::vector<Vec3> eefPath(const Episode& e) {
   std::vector<Vec3> p;
-  for (long t = 0; t < e.steps(); ++t) p.emplace_back(e.states(t, 0), e.states(t, 1), e.states(t, 2));
+  for (long t = 0; t < e.steps(); ++t)
+    p.emplace_back(e.states(t, 0), e.states(t, 1), e.states(t, 2));
   if (e.finalState.size() > 2) p.emplace_back(e.finalState[0], e.finalState[1], e.finalState[2]);
   return p;
 }
@@ -61,7 +62,7 @@ std::string classify(const Episode& e, const std::vector<Vec3>& p, EpisodeMotion
   double top = -1e9;
   for (long t = last; t < release; ++t) top = std::max(top, p[t].z());
   const double canX = e.finalState.size() > obs::kCanPos ? e.finalState[obs::kCanPos]
-                                                        : e.states(e.steps() - 1, obs::kCanPos);
+                                                         : e.states(e.steps() - 1, obs::kCanPos);
   const double side = canX - kGoalBinX;
   std::string label = s.approach;
   label += above > kHighGraspAbove ? "|high" : "|low";
@@ -76,7 +77,8 @@ std::string classify(const Episode& e, const std::vector<Vec3>& p, EpisodeMotion
 EpisodeMotionStats episodeMotionStats(const Episode& e, double controlHz) {
   if (e.states.cols() != kObservationDim || e.actions.cols() < 7)
     throw InputError("episode '" + e.name + "': motion statistics need the arm task layout (" +
-                     std::to_string(kObservationDim) + " state values, gripper action a_6); it has " +
+                     std::to_string(kObservationDim) +
+                     " state values, gripper action a_6); it has " +
                      std::to_string(e.states.cols()) + " and " + std::to_string(e.actions.cols()));
   if (e.steps() < 1) throw InputError("episode '" + e.name + "' has no steps");
   EpisodeMotionStats s;
@@ -168,7 +170,8 @@ void table(std::ostringstream& md, const std::vector<GroupMotionStats>& groups) 
         "(distinct) | approach order |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   char line[512];
   for (const GroupMotionStats& g : groups) {
-    std::snprintf(line, sizeof line, "| %s | %d | %.1f | %.2f | %.3f | %.2f | %.3f | %.0f | %.2f | %zu | %s |\n",
+    std::snprintf(line, sizeof line,
+                  "| %s | %d | %.1f | %.2f | %.3f | %.2f | %.3f | %.0f | %.2f | %zu | %s |\n",
                   g.name.c_str(), g.episodes, g.steps, g.seconds, g.idleFraction, g.pauses,
                   g.pathLength, g.meanSquaredJerk, g.gripperToggles, g.strategies.size(),
                   counts(g.approaches).c_str());
@@ -203,9 +206,10 @@ std::string datasetStatsMarkdown(const std::vector<EpisodeMotionStats>& episodes
     std::snprintf(line, sizeof line, "| worse / better path length | %.2f | ~1.25 |\n",
                   worse->pathLength / better->pathLength);
     md << line;
-    std::snprintf(line, sizeof line,
-                  "| idle fraction better -> worse | %.3f -> %.3f | rises (a predictor of worse) |\n",
-                  better->idleFraction, worse->idleFraction);
+    std::snprintf(
+        line, sizeof line,
+        "| idle fraction better -> worse | %.3f -> %.3f | rises (a predictor of worse) |\n",
+        better->idleFraction, worse->idleFraction);
     md << line;
     std::snprintf(line, sizeof line,
                   "| worse / better mean squared jerk | %.2f | almost no signal |\n",

@@ -285,7 +285,8 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
   PipelineTask statsPlot;
   statsPlot.id = "plot_dataset_stats";
   statsPlot.description = "demonstration statistics plot";
-  statsPlot.command = {layout.python, layout.sourceDir + "/scripts/plot_dataset_stats.py", statsDir};
+  statsPlot.command = {layout.python, layout.sourceDir + "/scripts/plot_dataset_stats.py",
+                       statsDir};
   statsPlot.outputs = {statsDir + "/dataset_stats.png"};
   statsPlot.deps = {"dataset_stats"};
   statsPlot.estimatedSeconds = 3.0;

@@ -143,8 +143,9 @@ void writeResultsTable(const PipelineProfile& profile, const PipelineLayout& lay
     md << "| " << m.label << " | " << format("%.1f ± %.1f", s.mean, s.std) << " | " << perSeed
        << " | " << (m.paperCanMh.empty() ? "—" : m.paperCanMh) << " |\n";
     times << "| " << m.label << " | " << format("%.2f ± %.2f", x.mean, x.std) << " | "
-          << (m.paperExecutionSeconds.empty() ? "—" : m.paperExecutionSeconds) << " | " << format("%.0f ± %.0f", t.mean, t.std) << " | "
-          << format("%.1f ± %.1f", v.mean, v.std) << " |\n";
+          << (m.paperExecutionSeconds.empty() ? "—" : m.paperExecutionSeconds) << " | "
+          << format("%.0f ± %.0f", t.mean, t.std) << " | " << format("%.1f ± %.1f", v.mean, v.std)
+          << " |\n";
   }
   md << "\n" << times.str() << "\n";
 

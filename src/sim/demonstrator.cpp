@@ -23,13 +23,13 @@ constexpr double kGraspOffset = 0.005;     // eef above the can centre when clos
 constexpr double kCarryZ = 0.21;           // eef height while carrying (can clears the walls)
 constexpr double kPlaceClearance = 0.008;  // can bottom above the table when releasing
 constexpr double kRetreatUp = 0.08;
-constexpr double kMissHeight = 0.09;  // a misjudged grasp closes this far too high
+constexpr double kMissHeight = 0.09;       // a misjudged grasp closes this far too high
 constexpr double kHighGraspOffset = 0.03;  // "high" grasp strategy: upper half of the can body
 constexpr double kHighCarryZ = 0.27;       // "high" carry strategy
 constexpr double kLowApproach = 0.10;      // "down first": slide across this far above the can
 constexpr double kPlaceSideOffset = 0.03;  // near / far drop spot in the goal bin (x)
-constexpr double kRotGain = 0.5;      // fraction of the orientation error corrected per step
-constexpr int kMaxAttempts = 6;       // grasp attempts before the operator gives up
+constexpr double kRotGain = 0.5;           // fraction of the orientation error corrected per step
+constexpr int kMaxAttempts = 6;            // grasp attempts before the operator gives up
 
 enum class Stage {
   kStart,
@@ -298,7 +298,8 @@ struct ScriptedOperator::Impl {
       dp.cwiseAbs().maxCoeff(&axis);
       const double v = dp(axis);
       dp.setZero();
-      if (std::abs(v) >= 0.5 * p.keyboard_step) dp(axis) = v > 0 ? p.keyboard_step : -p.keyboard_step;
+      if (std::abs(v) >= 0.5 * p.keyboard_step)
+        dp(axis) = v > 0 ? p.keyboard_step : -p.keyboard_step;
       int raxis = 0;
       dr.cwiseAbs().maxCoeff(&raxis);
       const double r = dr(raxis);

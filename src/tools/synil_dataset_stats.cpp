@@ -13,7 +13,8 @@
 
 namespace {
 
-const char* kUsage = R"(usage: synil_dataset_stats --input DATA --out-dir DIR [--format auto|bags|robomimic|..]
+const char* kUsage =
+    R"(usage: synil_dataset_stats --input DATA --out-dir DIR [--format auto|bags|robomimic|..]
 
 Computes, from the recorded observations and actions, per episode: duration, idle fraction (eef
 speed below 0.02 m/s), pauses (idle runs of >= 10 steps), eef path length, mean squared jerk,

@@ -41,7 +41,7 @@ struct WindowRow {
 
 struct EpisodeRow {
   std::string episode, tier;
-  double predicted = 0.0;  // episode-summed predicted reward
+  double predicted = 0.0;   // episode-summed predicted reward
   long stepsToSuccess = 0;  // the episode's length when it succeeded, else -1
   double idleFraction = 0.0;
 };
@@ -96,8 +96,7 @@ int main(int argc, char** argv) {
         task.reset(e.info.seed);
         return task.denseProgress();
       }();
-      episodeRows.push_back({e.name, e.info.tier, predicted.sum(),
-                             e.info.success ? e.steps() : -1,
+      episodeRows.push_back({e.name, e.info.tier, predicted.sum(), e.info.success ? e.steps() : -1,
                              synil::episodeMotionStats(e, synil::kControlHz).idleFraction});
       synil::RowMatrix normalized = synil::stateActionRows(e);
       reward.stats().normalizeRows(normalized);

@@ -136,8 +136,7 @@ void keepTiers(synil::Dataset& data, const std::vector<std::string>& tiers,
     if (std::find(tiers.begin(), tiers.end(), e.info.tier) != tiers.end())
       kept.push_back(std::move(e));
   }
-  if (!anyTier)
-    throw synil::InputError("--tiers: " + path + " carries no operator tiers");
+  if (!anyTier) throw synil::InputError("--tiers: " + path + " carries no operator tiers");
   if (kept.empty())
     throw synil::InputError("--tiers: no episode of " + path + " has one of the given tiers");
   data.episodes = std::move(kept);

@@ -59,9 +59,9 @@ TEST(DatasetStats, IdlePausesPathJerkAndTogglesOfACraftedEpisode) {
 TEST(DatasetStats, ShortPauseIsNotAPauseAndTheApproachOrderIsClassified) {
   // Down to 0.16 m first, then across 0.2 m, then down to the grasp at 0.065 m; carry at 0.27 m.
   const std::vector<Eigen::Vector3d> p = {
-      {0.45, 0.0, 0.30},  {0.45, 0.0, 0.22},  {0.45, 0.0, 0.16},   {0.45, -0.1, 0.16},
+      {0.45, 0.0, 0.30},  {0.45, 0.0, 0.22},   {0.45, 0.0, 0.16},   {0.45, -0.1, 0.16},
       {0.45, -0.2, 0.16}, {0.45, -0.2, 0.065}, {0.45, -0.2, 0.065}, {0.45, -0.1, 0.27},
-      {0.45, 0.1, 0.27},  {0.45, 0.2, 0.10},  {0.45, 0.2, 0.10}};
+      {0.45, 0.1, 0.27},  {0.45, 0.2, 0.10},   {0.45, 0.2, 0.10}};
   const std::vector<double> grip = {-1, -1, -1, -1, -1, 1, 1, 1, 1, -1};
   const Episode e = episodeFromPath(p, grip, 0.06, kGoalBinX + 0.03);
   const EpisodeMotionStats s = episodeMotionStats(e, kControlHz);

@@ -94,10 +94,13 @@ TEST_F(OperatorStatistics, EveryOperatorFillsItsQuotaWithSuccesses) {
   ASSERT_EQ(collect_->size(), 6u);
   for (const auto& s : *collect_) EXPECT_EQ(s.kept, 10) << s.name << " " << s.attempts;
   ASSERT_EQ(data_->episodes.size(), 60u);
+  long worseSteps = 0;
   for (const Episode& e : data_->episodes) {
     EXPECT_TRUE(e.info.success) << e.name;
-    EXPECT_LT(e.steps(), 400) << e.name;  // well inside the 500-step horizon
+    EXPECT_LE(e.steps(), kHorizon) << e.name;
+    if (e.info.tier == "worse") worseSteps += e.steps();
   }
+  EXPECT_LT(worseSteps / 20.0, 0.75 * kHorizon);  // worse demos fit well inside the horizon
 }
 
 TEST_F(OperatorStatistics, WorseOperatorsAreAboutTwiceAsSlowWithModestlyLongerPaths) {

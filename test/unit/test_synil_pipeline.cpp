@@ -153,9 +153,18 @@ TEST_F(PipelineTest, EveryArtefactExistsLoadsAndIsSane) {
   EXPECT_NE(table.find("94.0 ± 3.3"), std::string::npos);   // the paper's column
   EXPECT_NE(table.find("| 20-step |"), std::string::npos);  // the correlation table inside
 
+  // BC on one tier trained on that tier's episodes only; the demos' statistics are reported.
+  EXPECT_NE(Policy::load(policyPath("bc_better", 0)).info().trainedOn.find("(tiers better)"),
+            std::string::npos);
+  EXPECT_NE(table.find("| BC, worse operators only | "), std::string::npos) << table;
+  const auto motion = readCsv(run() + "/report/dataset/dataset_stats.csv");
+  EXPECT_EQ(static_cast<int>(motion.size()), 1 + kDemos);
+  EXPECT_NE(readAll(run() + "/report/dataset/dataset_stats.md").find("| worse / better duration |"),
+            std::string::npos);
+
   // The plots are PNG files.
-  for (const char* png :
-       {"/learning_curves.png", "/report/reward_scatter.png", "/report/tier_scores.png"}) {
+  for (const char* png : {"/learning_curves.png", "/report/reward_scatter.png",
+                          "/report/tier_scores.png", "/report/dataset/dataset_stats.png"}) {
     const std::string bytes = readAll(run() + png);
     ASSERT_GT(bytes.size(), 8u) << png;
     EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
@@ -169,7 +178,7 @@ TEST_F(PipelineTest, RerunSkipsEveryStageAndAChangedPolicyConfigRerunsTraining) 
 
   const PipelineRun again = pipeline("");
   ASSERT_EQ(again.exitCode, 0) << again.out;
-  EXPECT_NE(again.out.find("1 ran, 18 skipped, 0 failed"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("1 ran, 28 skipped, 0 failed"), std::string::npos) << again.out;
   for (const char* stage : {"collect", "score", "reward", "train_bc_seed0", "eval_synil_seed1",
                             "report", "plot_curves"})
     EXPECT_NE(again.out.find(std::string("skipped ") + stage + " "), std::string::npos) << stage;
