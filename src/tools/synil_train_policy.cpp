@@ -103,7 +103,9 @@ Options parseOptions(int argc, char** argv) {
     else if (args.is("--curve-episodes")) {
       o.curveEpisodes = static_cast<int>(args.unsignedInteger());
       if (o.curveEpisodes < 1) throw synil::InputError("--curve-episodes must be >= 1");
-    } else if (args.is("--format"))
+    } else if (args.is("--tiers"))
+      o.tiers = synil::commaList(args.value());
+    else if (args.is("--format"))
       o.load.format = synil::parseDatasetFormat(args.value());
     else if (args.is("--seed")) {
       o.seed = args.unsignedInteger();
