@@ -1,5 +1,6 @@
 #include "synil/pipeline_plan.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 
 #include "synil/bag_io.h"
 #include "synil/results_table.h"
+#include "synil/version.h"
 
 namespace synil {
 namespace {
@@ -42,6 +44,53 @@ std::string number(double v) {
   std::snprintf(text, sizeof text, "%.17g", v);
   return text;
 }
+
+// FNV-1a over a file's bytes, continuing from `h` (a missing file hashes as its name).
+uint64_t hashFile(const std::string& path, uint64_t h) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fnv1a64(path) ^ h;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i)
+      h = (h ^ static_cast<unsigned char>(buffer[i])) * 1099511628211ull;
+  }
+  return h;
+}
+
+// The code a stage runs, as text for its key: synil's version and commit, the bytes of synil's
+// libraries and of the stage's own programs (executables and scripts on its command line, plus
+// `extra` programs it starts), so a rerun after an update or rebuild re-runs what changed.
+class CodeKey {
+ public:
+  explicit CodeKey(const PipelineLayout& layout) : layout_(layout) {
+    libraries_ = fnv1a64(std::string(kSynilVersion) + " " + kSynilGitHash);
+    std::vector<std::string> libs;
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(fs::path(layout.binDir).parent_path(), error)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("libsynil_", 0) == 0 && entry.path().extension() == ".so")
+        libs.push_back(entry.path().string());
+    }
+    std::sort(libs.begin(), libs.end());
+    for (const std::string& lib : libs) libraries_ = hashFile(lib, libraries_);
+  }
+  std::string operator()(const std::vector<std::string>& command,
+                         const std::vector<std::string>& extra = {}) const {
+    uint64_t h = libraries_;
+    for (const std::string& arg : command)
+      if (arg.rfind(layout_.binDir + "/", 0) == 0 ||
+          (arg.size() > 3 && arg.substr(arg.size() - 3) == ".py"))
+        h = hashFile(arg, h);
+    for (const std::string& program : extra) h = hashFile(layout_.binDir + "/" + program, h);
+    char text[40];
+    std::snprintf(text, sizeof text, "\ncode %016llx", static_cast<unsigned long long>(h));
+    return text;
+  }
+
+ private:
+  const PipelineLayout& layout_;
+  uint64_t libraries_ = 0;
+};
 
 double widthFactor(int hidden) { return (hidden / 256.0) * (hidden / 256.0); }
 
@@ -112,6 +161,9 @@ const std::vector<PipelineMethod>& pipelineMethods() {
       // clang-format on
       {"iql_sparse", "IQL (sparse reward)", "iql", false, "67.3 ± 5.0", "2.2 ± 0.2"},
       {"bc", "BC", "bc", false, "56.7 ± 10.0", "2.1 ± 0.2"},
+      // Does the data's quality matter? BC on one operator tier (the tier is metadata).
+      {"bc_better", "BC, better operators only", "bc", false, "", "", {"--tiers", "better"}},
+      {"bc_worse", "BC, worse operators only", "bc", false, "", "", {"--tiers", "worse"}},
   };
   return methods;
 }
@@ -313,6 +365,25 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
   report.prepare = [dir = layout.reportDir()] { fs::create_directories(dir); };
   tasks.push_back(report);
 
+  PipelineTask datasetStats;  // the demonstrations' motion statistics, beside the MH figures
+  const std::string statsDir = layout.reportDir() + "/dataset";
+  datasetStats.id = "dataset_stats";
+  datasetStats.description = "per-operator / per-tier demonstration statistics";
+  datasetStats.command = {bin + "synil_dataset_stats", "--input", demosDir, "--out-dir", statsDir};
+  datasetStats.outputs = {statsDir + "/dataset_stats.md", statsDir + "/dataset_stats.csv"};
+  datasetStats.deps = {"collect"};
+  datasetStats.estimatedSeconds = 2.0 + 0.01 * demos;
+  tasks.push_back(datasetStats);
+  PipelineTask statsPlot;
+  statsPlot.id = "plot_dataset_stats";
+  statsPlot.description = "demonstration statistics plot";
+  statsPlot.command = {layout.python, layout.sourceDir + "/scripts/plot_dataset_stats.py",
+                       statsDir};
+  statsPlot.outputs = {statsDir + "/dataset_stats.png"};
+  statsPlot.deps = {"dataset_stats"};
+  statsPlot.estimatedSeconds = 3.0;
+  tasks.push_back(statsPlot);
+
   PipelineTask reportPlots;
   reportPlots.id = "plot_report";
   reportPlots.description = "reward scatter and per-tier score plots";
@@ -354,6 +425,12 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile,
   for (const PipelineTask& t : tasks) stageIds.push_back(t.id);
   table.finish = [profile, layout, stageIds] { writeResultsTable(profile, layout, stageIds); };
   tasks.push_back(table);
+
+  const CodeKey code(layout);
+  for (PipelineTask& t : tasks)
+    t.keyText += t.id == "collect" && profile.collect == CollectMode::kRecorder
+                     ? code(t.command, {"demonstrator", "arm_bridge", "recorder"})
+                     : code(t.command);
   return tasks;
 }
 
