@@ -23,8 +23,8 @@ enum class StampSource { kReceipt, kHeader };
 struct StateTopicConfig {
   std::string topic = "/joint_states";
   std::string type = "sensor_msgs/JointState";  // or std_msgs/Float64MultiArray
-  bool velocities = false;               // JointState: append velocities after the positions
-  std::vector<std::string> joints;       // JointState: select and order by name (empty: all)
+  bool velocities = false;                      // JointState: append velocities after the positions
+  std::vector<std::string> joints;              // JointState: select and order by name (empty: all)
 };
 
 struct ActionTopicConfig {

@@ -94,8 +94,9 @@ Transitions buildTransitions(const Dataset& dataset, const std::vector<Eigen::Ve
     t.actions.middleRows(row, steps) = e.actions.topRows(steps);
     for (long s = 0; s < steps; ++s) t.nextStates.row(row + s) = e.nextState(s);
     t.rewards.segment(row, steps) = rewards[i].head(steps);
-    // docs/method.md §6: terminal only where the episode ended in success (for D4RL: at the dataset's terminal
-    // flag); timeouts are never terminals, their last transition bootstraps V(s_T).
+    // docs/method.md §6: terminal only where the episode ended in success (for D4RL: at the
+    // dataset's terminal flag); timeouts are never terminals, their last transition bootstraps
+    // V(s_T).
     if (e.info.success && steps > 0) t.dones[row + steps - 1] = 1.0;
     row += steps;
   }

@@ -81,7 +81,7 @@ exit status: 0 ok, 2 bad input, 1 internal error
 struct Options {
   std::string input, algo, reward, config, out, torchscript, statsIn, curve, weightsOut;
   std::string rewardNormalization;  // empty: the profile's
-  std::vector<std::string> tiers;  // empty: every episode
+  std::vector<std::string> tiers;   // empty: every episode
   std::string model = synil::defaultArmModelPath();
   int curveEpisodes = 10;
   synil::DatasetLoadOptions load;

@@ -165,10 +165,9 @@ TEST_F(PipelineTest, EveryArtefactExistsLoadsAndIsSane) {
   }
   EXPECT_EQ(rows, 2) << correlation;
   const std::string table = readAll(run() + "/table.md");
-  for (const char* label :
-       {"| SynIL (IQL + SSRR reward) | ", "| IQL (sparse reward) | ", "| BC | ",
-        "| SynIL, reward normalisation none | ", "| SynIL, reward normalisation standardize | ",
-        "| ESS / n |"})
+  for (const char* label : {"| SynIL (IQL + SSRR reward) | ", "| IQL (sparse reward) | ", "| BC | ",
+                            "| SynIL, reward normalisation none | ",
+                            "| SynIL, reward normalisation standardize | ", "| ESS / n |"})
     EXPECT_NE(table.find(label), std::string::npos) << label << "\n" << table;
   EXPECT_NE(table.find("94.0 ± 3.3"), std::string::npos);   // the paper's column
   EXPECT_NE(table.find("| 20-step |"), std::string::npos);  // the correlation table inside
