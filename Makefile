@@ -8,7 +8,7 @@ DEVEL := $(WS)/devel
 BIN := $(DEVEL)/lib/synil
 RUN := source $(DEVEL)/setup.bash &&
 
-.PHONY: all deps build test demo bench clean help
+.PHONY: all deps build test test-unit demo bench clean help
 
 all: build
 
@@ -16,6 +16,7 @@ help:
 	@echo "make demo   - set up, build and run the whole pipeline (BC / SynIL / IQL-sparse table)"
 	@echo "              on the built-in arm task; ARGS=\"--profile paper\" for the paper's settings"
 	@echo "make test   - build and run every gtest and rostest; last line 'N passed, N failed'"
+	@echo "make test-unit - the plain gtests only (no ROS master), the fast tier"
 	@echo "make build  - install missing Debian packages and build the catkin workspace"
 	@echo "make bench  - benchmarks (synergy scorer vs NumPy; sim speed and 300-demo generation)"
 	@echo "make clean  - remove build/"
@@ -28,6 +29,9 @@ build: deps
 
 test: deps
 	@scripts/run_tests.sh
+
+test-unit: deps
+	@scripts/run_tests.sh unit
 
 demo: build
 	@scripts/demo.sh $(ARGS)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs every gtest and rostest of synil; the verdict comes from catkin_test_results
 # (catkin_make run_tests exits 0 even when tests fail). Last line: "N passed, N failed".
+# `run_tests.sh unit`: the plain gtests only (no ROS master), the fast tier of `make test-unit`.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 ws="$root/build/ws"
@@ -22,7 +23,9 @@ if ! catkin_make tests -j"$jobs" > "$ws/tests_build.log" 2>&1; then
   echo "0 passed, 1 failed"
   exit 1
 fi
-catkin_make run_tests -j1 > "$ws/run_tests.log" 2>&1
+target=run_tests
+[[ "${1:-}" == "unit" ]] && target=run_tests_synil_gtest
+catkin_make "$target" -j1 > "$ws/run_tests.log" 2>&1
 grep -E "^\[ *(RUN|OK|FAILED|PASSED|SKIPPED) *\]|Failure|rostest|SUMMARY|^ \* RESULT" "$ws/run_tests.log" \
   | grep -vE "^\[ *(RUN|OK) *\]" | tail -n 200
 
