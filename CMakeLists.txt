@@ -351,11 +351,7 @@ if(CATKIN_ENABLE_TESTING)
     ${PROJECT_NAME}_generate_messages_cpp)
   # The nodelets, checked by the executables' own clients.
   add_rostest(test/rostest/scoring_nodelet.test DEPENDENCIES test_scoring_node synil_nodelets)
-  # Quarantined again: with the probe step and end_step it passed 5 of 5 runs by hand, but a
-  # clean-clone CI run under load had the nodelet recorder count 1 of 250 burst messages as
-  # dropped (the same client passes against the recorder executable). Run it by hand with
-  # `rostest synil recorder_nodelet.test` until that drop is understood.
-  # add_rostest(test/rostest/recorder_nodelet.test DEPENDENCIES test_recorder synil_nodelets)
+  add_rostest(test/rostest/recorder_nodelet.test DEPENDENCIES test_recorder synil_nodelets)
   add_rostest(test/rostest/recorder_start_race.test DEPENDENCIES recorder demonstrator arm_bridge)
   add_rostest(test/rostest/private_graph.test)
   # A tiny BC policy made at build time for the policy-node rostest (determinism, not quality).
@@ -649,9 +645,9 @@ endif()
 
 # --- square task ---
 # The Robomimic Square stand-in (issue #17): the arm core in arm_task.cpp, the can and square
-# tasks beside it, the square plan of the scripted operators.
+# tasks beside it, the square plan of the scripted operators and the plan steps both share.
 target_sources(synil_sim PRIVATE src/sim/can_task.cpp src/sim/square_task.cpp
-  src/sim/square_plan.cpp)
+  src/sim/square_plan.cpp src/sim/plan_steps.cpp)
 if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_square_task synil_sim)
   synil_add_unit_test(test_square_pipeline synil_pipeline_core)

@@ -19,8 +19,8 @@ help:
 	@echo "make test-unit - the fast tier: plain gtests (no ROS master), not the pipeline end to end"
 	@echo "make build  - install missing Debian packages and build the catkin workspace"
 	@echo "make bench  - benchmarks (machine DGEMM floor; synergy scorer vs NumPy; synil_score on"
-	@echo "              300 bags; sim speed and 300-demo generation; IQL step vs PyTorch and"
-	@echo "              the 2-core floor)"
+	@echo "              300 bags; scoring-node latency, remote and nodelet; reward service;"
+	@echo "              sim speed and 300-demo generation; IQL step vs PyTorch and the 2-core floor)"
 	@echo "make fuzz   - libFuzzer + ASan/UBSan on every reader; SECONDS=N each (default 60),"
 	@echo "              TARGETS=\"csv bag hdf5 profile topics\" to choose"
 	@echo "make clean  - remove build/"
@@ -45,6 +45,8 @@ bench: build
 	  $$([[ -x $(BIN)/synil_bench_blas_floor ]] && echo --floor-bin $(BIN)/synil_bench_blas_floor)
 	@echo
 	@$(RUN) scripts/bench_score_bags.sh $(BIN)
+	@echo
+	@$(RUN) scripts/bench_ros.sh $(BIN)
 	@echo
 	@$(BIN)/synil_bench_sim
 	@echo

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "../sim/portable_random.h"  // header-only portable draws
 #include "synil/core/errors.h"
+#include "synil/core/portable_random.h"
 #include "synil/core/version.h"
 #include "synil/io/json_io.h"
 

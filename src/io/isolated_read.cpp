@@ -1,13 +1,17 @@
 #include "isolated_read.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 
 namespace synil {
@@ -54,7 +58,7 @@ bool writeAll(int fd, const void* data, size_t size) {
 }  // namespace
 
 bool readStringsIsolated(const std::function<std::vector<std::string>()>& read,
-                         std::vector<std::string>* out, std::string* why) {
+                         std::vector<std::string>* out, std::string* why, double timeLimitSeconds) {
   int fds[2];
   if (::pipe(fds) != 0) {
     *why = std::string("cannot create a pipe: ") + std::strerror(errno);
@@ -72,17 +76,40 @@ bool readStringsIsolated(const std::function<std::vector<std::string>()>& read,
     runChild(read, fds[1]);
   }
   ::close(fds[1]);
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(std::max(timeLimitSeconds, 0.0)));
   std::string bytes;
   char buffer[4096];
+  bool timedOut = false;
   for (;;) {
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+    if (left <= 0) {
+      timedOut = true;
+      break;
+    }
+    pollfd ready{fds[0], POLLIN, 0};
+    const int polled = ::poll(&ready, 1, static_cast<int>(std::min<long long>(left, 1000)));
+    if (polled < 0 && errno == EINTR) continue;
+    if (polled == 0) continue;  // the deadline is checked at the top
     const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     bytes.append(buffer, static_cast<size_t>(n));
   }
   ::close(fds[0]);
+  if (timedOut) ::kill(pid, SIGKILL);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (timedOut) {
+    char text[96];
+    std::snprintf(text, sizeof text, "the read did not finish within %.3g s and was stopped",
+                  timeLimitSeconds);
+    *why = text;
+    return false;
   }
   if (WIFSIGNALED(status)) {
     *why = std::string("the read crashed (") + ::strsignal(WTERMSIG(status)) + ")";

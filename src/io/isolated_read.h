@@ -12,10 +12,16 @@
 namespace synil {
 namespace detail {
 
+// How long a child may take before it is killed: a damaged file can also send the library into a
+// loop, and a reader that never returns loses the user's whole run just as a crash would.
+constexpr double kIsolatedReadTimeLimitSeconds = 30.0;
+
 // The strings `read` returns, computed in a child process. Returns false when the child did not
-// finish normally (a crash or an exception inside `read`); `*why` then says how it ended.
+// finish normally (a crash, an exception inside `read`, or no answer within `timeLimitSeconds`,
+// after which it is killed); `*why` then says how it ended.
 bool readStringsIsolated(const std::function<std::vector<std::string>()>& read,
-                         std::vector<std::string>* out, std::string* why);
+                         std::vector<std::string>* out, std::string* why,
+                         double timeLimitSeconds = kIsolatedReadTimeLimitSeconds);
 
 }  // namespace detail
 }  // namespace synil

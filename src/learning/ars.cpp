@@ -9,8 +9,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "../sim/portable_random.h"  // header-only portable draws (no MuJoCo, nothing linked)
 #include "synil/core/normalizer.h"
+#include "synil/core/portable_random.h"
 
 namespace synil {
 

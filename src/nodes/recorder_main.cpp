@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     ROS_FATAL("recorder: %s", e.what());
     return 1;
   }
-  // Several threads: StopEpisode waits for the stream to go quiet while messages keep arriving.
+  // The messages of several topics side by side (the services have a thread of their own).
   ros::AsyncSpinner spinner(3);
   spinner.start();
   while (!stopRequested && ros::ok()) ros::WallDuration(0.01).sleep();

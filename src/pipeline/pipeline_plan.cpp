@@ -210,6 +210,15 @@ const std::vector<PipelineMethod>& pipelineMethods() {
   return methods;
 }
 
+std::vector<PipelineMethod> selectedMethods(const PipelineProfile& profile) {
+  std::vector<PipelineMethod> out;
+  for (const PipelineMethod& m : pipelineMethods())
+    if (profile.methods.empty() ||
+        std::find(profile.methods.begin(), profile.methods.end(), m.id) != profile.methods.end())
+      out.push_back(m);
+  return out;
+}
+
 std::string PipelineLayout::policy(const std::string& method, uint64_t seed) const {
   return runDir + "/policies/" + method + "_seed" + std::to_string(seed) + ".pt";
 }
@@ -333,7 +342,7 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile, const Pip
   const double curveSeconds =
       static_cast<double>(pol.steps / pol.evalEvery) * profile.curveEpisodes * kSecondsPerRollout;
   std::vector<std::string> evalIds, trainIds, iqlTrainIds;
-  for (const PipelineMethod& m : pipelineMethods()) {
+  for (const PipelineMethod& m : selectedMethods(profile)) {
     for (uint64_t seed : profile.seeds) {
       PipelineTask train;
       train.id = trainTaskId(m.id, seed);

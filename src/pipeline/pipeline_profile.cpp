@@ -2,7 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+
 #include "synil/core/errors.h"
+#include "synil/pipeline/pipeline_plan.h"
 
 namespace synil {
 namespace {
@@ -34,6 +37,21 @@ int intField(const YAML::Node& section, const std::string& key, int minimum, int
 
 const char* collectModeName(CollectMode mode) {
   return mode == CollectMode::kRecorder ? "recorder" : "in_process";
+}
+
+void checkPipelineMethods(const std::vector<std::string>& ids, const std::string& where) {
+  std::string known;
+  for (const PipelineMethod& m : pipelineMethods()) known += (known.empty() ? "" : ", ") + m.id;
+  if (ids.empty())
+    throw InputError(where + " must be a non-empty list of method ids (" + known + ")");
+  for (size_t i = 0; i < ids.size(); ++i) {
+    bool found = false;
+    for (const PipelineMethod& m : pipelineMethods()) found = found || m.id == ids[i];
+    if (!found)
+      throw InputError(where + " holds '" + ids[i] + "', not a method id (" + known + ")");
+    if (std::find(ids.begin(), ids.begin() + i, ids[i]) != ids.begin() + i)
+      throw InputError(where + " lists '" + ids[i] + "' twice");
+  }
 }
 
 PipelineProfile loadPipelineProfile(const std::string& path) {
@@ -80,6 +98,13 @@ PipelineProfile loadPipelineProfile(const std::string& path) {
                          "', not a non-negative integer");
       }
     }
+  }
+  if (const YAML::Node methods = section["methods"]) {
+    const std::string where = path + ": field 'pipeline.methods'";
+    if (!methods.IsSequence()) checkPipelineMethods({}, where);  // says what is expected
+    for (const YAML::Node& m : methods)
+      p.methods.push_back(m.IsScalar() ? m.as<std::string>() : YAML::Dump(m));
+    checkPipelineMethods(p.methods, where);
   }
   if (p.learning.policy.evalEvery <= 0)
     throw InputError(path + ": field 'policy.eval_every' must be > 0 (the learning curves)");

@@ -161,7 +161,7 @@ void writeResultsTable(const PipelineProfile& profile, const PipelineLayout& lay
         << "| method | execution time s | paper " << (square ? "Square-MH" : "Can-MH")
         << " s | training wall s | evaluation wall s |\n"
         << "|---|---|---|---|---|\n";
-  for (const PipelineMethod& m : pipelineMethods()) {
+  for (const PipelineMethod& m : selectedMethods(profile)) {
     std::vector<double> success, execution, train, eval;
     std::string perSeed;
     for (uint64_t seed : profile.seeds) {
@@ -196,7 +196,7 @@ void writeResultsTable(const PipelineProfile& profile, const PipelineLayout& lay
         "was run through (docs/reward_scale.md).\n\n"
      << "| method | reward normalisation | ESS / n | share w in [0.9, 1.1] | share clipped | "
         "mean A | std A |\n|---|---|---|---|---|---|---|\n";
-  for (const PipelineMethod& m : pipelineMethods())
+  for (const PipelineMethod& m : selectedMethods(profile))
     if (m.algo == "iql") md << weightRow(m, profile, layout);
   md << "\nDistributions: `weight_distributions.png`.\n\n";
 

@@ -50,8 +50,14 @@ EpisodeRecorder::EpisodeRecorder(ros::NodeHandle& nh, const RecorderParams& para
     extraSubs_.push_back(nh.subscribe<topic_tools::ShapeShifter>(
         topic, params_.queueSize,
         [this, topic](const topic_tools::ShapeShifter::ConstPtr& m) { onExtra(topic, m); }));
-  startService_ = nh.advertiseService("recorder/start_episode", &EpisodeRecorder::onStart, this);
-  stopService_ = nh.advertiseService("recorder/stop_episode", &EpisodeRecorder::onStop, this);
+  ros::NodeHandle serviceNh(nh);
+  serviceNh.setCallbackQueue(&serviceQueue_);
+  startService_ =
+      serviceNh.advertiseService("recorder/start_episode", &EpisodeRecorder::onStart, this);
+  stopService_ =
+      serviceNh.advertiseService("recorder/stop_episode", &EpisodeRecorder::onStop, this);
+  serviceSpinner_ = std::make_unique<ros::AsyncSpinner>(1, &serviceQueue_);
+  serviceSpinner_->start();
   updater_.setHardwareID("synil_recorder");
   updater_.add("recorder", this, &EpisodeRecorder::diagnose);
   diagnosticsTimer_ = nh.createSteadyTimer(

@@ -54,8 +54,8 @@ class RecorderNodelet : public nodelet::Nodelet {
 
  private:
   void onInit() override {
-    // The multi-threaded queue: StopEpisode waits for the stream to go quiet while messages keep
-    // arriving (the executable runs three spinner threads for the same reason).
+    // The multi-threaded queue: the messages of several topics side by side, as the executable's
+    // three spinner threads (the services run on a thread of the recorder's own).
     try {
       recorder_ = std::make_unique<EpisodeRecorder>(getMTNodeHandle(),
                                                     readRecorderParams(getMTPrivateNodeHandle()));

@@ -17,7 +17,6 @@ constexpr double kAboveCan = 0.125;        // eef height above the can centre be
 constexpr double kGraspOffset = 0.005;     // eef above the can centre when closing
 constexpr double kCarryZ = 0.21;           // eef height while carrying (can clears the walls)
 constexpr double kPlaceClearance = 0.008;  // can bottom above the table when releasing
-constexpr double kRetreatUp = 0.08;
 constexpr double kMissHeight = 0.09;       // a misjudged grasp closes this far too high
 constexpr double kHighGraspOffset = 0.03;  // "high" grasp strategy: upper half of the can body
 constexpr double kHighCarryZ = 0.27;       // "high" carry strategy
@@ -27,12 +26,9 @@ constexpr double kPlaceSideOffset = 0.03;  // near / far drop spot in the goal b
 }  // namespace
 
 void ScriptedOperator::Impl::startCanAttempt(const Observation& o, const Vec3& eef) {
-  ++attempts;
+  beginAttempt();
   const Vec3 can(o[obs::kCanPos], o[obs::kCanPos + 1], o[obs::kCanPos + 2]);
-  aim_offset = Vec3(p.aim_error * normal(rng), p.aim_error * normal(rng), 0.0);
   const Vec3 aim = can + aim_offset;
-  miss_this_attempt = strategy.regrasp && deliberate_misses < p.max_regrasps;
-  if (miss_this_attempt) ++deliberate_misses;
   // A tipped can is grasped across its axis: turn the fingers' closing direction (eef y)
   // perpendicular to the can's axis projected on the table.
   const Quat qc(o[obs::kCanQuat], o[obs::kCanQuat + 1], o[obs::kCanQuat + 2], o[obs::kCanQuat + 3]);
@@ -45,19 +41,8 @@ void ScriptedOperator::Impl::startCanAttempt(const Observation& o, const Vec3& e
   } else {
     yaw = 0.0;
   }
-  ref = eef;
-  stage = Stage::kReach;
-  grip = -1.0;
-  const double top = std::max(can.z() + kAboveCan, ref.z());
-  if (strategy.down_first && attempts == 1) {
-    // Down then across: drop to just above the walls first, then slide over to the can.
-    const double low = can.z() + kLowApproach;
-    move(Vec3(ref.x(), ref.y(), std::min(ref.z(), low)), false, false);
-    move(Vec3(aim.x(), aim.y(), ref.z()), true, false, p.curvature);
-  } else {
-    move(Vec3(ref.x(), ref.y(), top), false, false);  // clear whatever is below first
-    move(Vec3(aim.x(), aim.y(), top), true, false, p.curvature);
-  }
+  // Down first: to just above the bin's walls, then across to the can.
+  approach(eef, aim, kAboveCan, kLowApproach);
 }
 
 void ScriptedOperator::Impl::advanceCanStage(const Observation& o, const Vec3& eef) {
@@ -79,22 +64,12 @@ void ScriptedOperator::Impl::advanceCanStage(const Observation& o, const Vec3& e
       break;
     }
     case Stage::kDescend:
-      stage = Stage::kGrasp;
-      pause(uniformInt(rng, p.dwell_min, p.dwell_max));  // verification before closing
-      grip_pending = true;
+      dwellBeforeGrasp();
       break;
     case Stage::kGrasp:
     case Stage::kLift:
-      if (grip_pending) {
-        grip_pending = false;
-        grip = 1.0;
-        pause(p.grip_close_steps);
-      } else if (!holding) {  // closed on nothing, or the can slipped out: open and try again
-        ++failures;
-        stage = Stage::kAbort;
-        grip = -1.0;
-        pause(p.release_steps + 2);
-      } else if (stage == Stage::kGrasp) {
+      if (closeGripOrAbort(holding)) break;
+      if (stage == Stage::kGrasp) {
         stage = Stage::kLift;
         move(Vec3(ref.x(), ref.y(), carry_z), false, false);
       } else {
@@ -112,30 +87,10 @@ void ScriptedOperator::Impl::advanceCanStage(const Observation& o, const Vec3& e
       break;
     }
     case Stage::kPlace:
-      if (!release_pending) {
-        release_pending = true;
-        pause(uniformInt(rng, p.dwell_min, p.dwell_max));  // verification before opening
-        break;
-      }
-      release_pending = false;
-      stage = Stage::kRelease;
-      grip = -1.0;
-      pause(p.release_steps);
+      dwellThenRelease();
       break;
-    case Stage::kRelease:
-      stage = Stage::kRetreat;
-      move(ref + Vec3(0, 0, kRetreatUp), false, false);
-      break;
-    case Stage::kAbort:
-      if (attempts < kMaxAttempts)
-        startAttempt(o, eef);
-      else
-        stage = Stage::kIdle;
-      break;
-    case Stage::kRetreat:
-    case Stage::kIdle:
-      stage = Stage::kIdle;
-      pause(1);
+    default:
+      advanceEndStage(o, eef);
       break;
   }
 }

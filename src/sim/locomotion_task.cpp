@@ -9,8 +9,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "portable_random.h"
 #include "synil/core/package_paths.h"
+#include "synil/core/portable_random.h"
 
 namespace synil {
 namespace {

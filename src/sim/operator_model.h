@@ -1,6 +1,7 @@
 // The scripted operator's person x device model (private to src/sim): minimum-jerk primary plus
 // corrective submovements, idle bouts and dwells, tremor, and the input devices. The task plans
-// (the stage targets) are demonstrator.cpp (can) and square_plan.cpp (square).
+// (the stage targets) are demonstrator.cpp (can) and square_plan.cpp (square), on the steps they
+// share (plan_steps.cpp).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -9,7 +10,7 @@
 #include <deque>
 #include <random>
 
-#include "portable_random.h"
+#include "synil/core/portable_random.h"
 #include "synil/sim/demonstrator.h"
 
 namespace synil {
@@ -19,8 +20,9 @@ using Vec3 = Eigen::Vector3d;
 using Quat = Eigen::Quaterniond;
 
 constexpr double kDt = 1.0 / kControlHz;
-constexpr double kRotGain = 0.5;  // fraction of the orientation error corrected per step
-constexpr int kMaxAttempts = 6;   // grasp attempts before the operator gives up
+constexpr double kRotGain = 0.5;     // fraction of the orientation error corrected per step
+constexpr int kMaxAttempts = 6;      // grasp attempts before the operator gives up
+constexpr double kRetreatUp = 0.08;  // eef rise after the release
 
 enum class Stage {
   kStart,
@@ -172,6 +174,15 @@ struct ScriptedOperator::Impl {
   void advanceSquareStage(const Observation& o, const Vec3& eef);
   bool squareObjectLost(const Observation& o, const Vec3& eef) const;
   int place_tries = 0;  // square: lowering attempts onto the peg in this attempt
+
+  // Steps both plans share (plan_steps.cpp): pick up an object, lower it, let go.
+  void beginAttempt();  // a new attempt's aiming error and whether it is a deliberate miss
+  void approach(const Vec3& eef, const Vec3& aim, double above, double low);
+  void dwellBeforeGrasp();
+  bool closeGripOrAbort(bool holding);
+  void abortAttempt();
+  void dwellThenRelease();
+  bool advanceEndStage(const Observation& o, const Vec3& eef);
 
   bool grip_pending = false, release_pending = false;
 

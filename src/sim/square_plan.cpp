@@ -23,8 +23,7 @@ constexpr double kDirectClearance = 0.02;  // nut bottom above the peg top, carr
 constexpr double kHighClearance = 0.08;    // "from above": carried high, then brought down
 constexpr double kHoverClearance = 0.01;   // nut bottom above the peg top before lowering
 constexpr double kSeatedDepth = 0.03;      // nut this far down the peg: it is on
-constexpr double kRetreatUp = 0.08;
-constexpr int kMaxPlaceTries = 3;  // lowering attempts before letting go and regrasping
+constexpr int kMaxPlaceTries = 3;          // lowering attempts before letting go and regrasping
 
 Vec3 nutPos(const Observation& o) {
   return Vec3(o[obs::kObjectPos], o[obs::kObjectPos + 1], o[obs::kObjectPos + 2]);
@@ -46,12 +45,9 @@ double wrapPi(double a) { return std::remainder(a, 2.0 * M_PI); }
 }  // namespace
 
 void ScriptedOperator::Impl::startSquareAttempt(const Observation& o, const Vec3& eef) {
-  ++attempts;
+  beginAttempt();
   place_tries = 0;
-  aim_offset = Vec3(p.aim_error * normal(rng), p.aim_error * normal(rng), 0.0);
   const Vec3 aim = handlePos(o) + aim_offset;
-  miss_this_attempt = strategy.regrasp && deliberate_misses < p.max_regrasps;
-  if (miss_this_attempt) ++deliberate_misses;
   // The fingers close along the eef y axis, which is world y turned by `yaw`: across the handle
   // means yaw = nut yaw (mod pi). The usual wrist turn is the one within a quarter turn; the
   // other side is the same grasp with the wrist turned half a turn further, where it reaches.
@@ -59,18 +55,7 @@ void ScriptedOperator::Impl::startSquareAttempt(const Observation& o, const Vec3
   const double other = usual > 0 ? usual - M_PI : usual + M_PI;
   yaw = strategy.high_grasp && std::abs(other) < 2.4 ? other : usual;
   lying = false;
-  ref = eef;
-  stage = Stage::kReach;
-  grip = -1.0;
-  const double top = std::max(aim.z() + kAboveHandle, ref.z());
-  if (strategy.down_first && attempts == 1) {
-    const double low = aim.z() + kLowApproach;
-    move(Vec3(ref.x(), ref.y(), std::min(ref.z(), low)), false, false);
-    move(Vec3(aim.x(), aim.y(), ref.z()), true, false, p.curvature);
-  } else {
-    move(Vec3(ref.x(), ref.y(), top), false, false);
-    move(Vec3(aim.x(), aim.y(), top), true, false, p.curvature);
-  }
+  approach(eef, aim, kAboveHandle, kLowApproach);
 }
 
 bool ScriptedOperator::Impl::squareObjectLost(const Observation& o, const Vec3& eef) const {
@@ -98,22 +83,12 @@ void ScriptedOperator::Impl::advanceSquareStage(const Observation& o, const Vec3
       break;
     }
     case Stage::kDescend:
-      stage = Stage::kGrasp;
-      pause(uniformInt(rng, p.dwell_min, p.dwell_max));  // verification before closing
-      grip_pending = true;
+      dwellBeforeGrasp();
       break;
     case Stage::kGrasp:
     case Stage::kLift:
-      if (grip_pending) {
-        grip_pending = false;
-        grip = 1.0;
-        pause(p.grip_close_steps);
-      } else if (!holding) {  // closed on nothing, or the handle slipped out: open, try again
-        ++failures;
-        stage = Stage::kAbort;
-        grip = -1.0;
-        pause(p.release_steps + 2);
-      } else if (stage == Stage::kGrasp) {
+      if (closeGripOrAbort(holding)) break;
+      if (stage == Stage::kGrasp) {
         stage = Stage::kLift;
         move(Vec3(ref.x(), ref.y(), eefZFor(clearance)), false, false);
       } else {
@@ -142,40 +117,17 @@ void ScriptedOperator::Impl::advanceSquareStage(const Observation& o, const Vec3
       if (nut.z() - kNutHalfThickness > kPegHeight - kSeatedDepth) {
         // Sitting on the peg's top edge: lift, re-aim, lower again; after a few tries regrasp.
         if (++place_tries > kMaxPlaceTries) {
-          ++failures;
-          stage = Stage::kAbort;
-          grip = -1.0;
-          pause(p.release_steps + 2);
+          abortAttempt();
         } else {
           stage = Stage::kCarry;
           move(ref + Vec3(0, 0, 0.03), false, false);
         }
         break;
       }
-      if (!release_pending) {
-        release_pending = true;
-        pause(uniformInt(rng, p.dwell_min, p.dwell_max));  // verification before opening
-        break;
-      }
-      release_pending = false;
-      stage = Stage::kRelease;
-      grip = -1.0;
-      pause(p.release_steps);
+      dwellThenRelease();
       break;
-    case Stage::kRelease:
-      stage = Stage::kRetreat;
-      move(ref + Vec3(0, 0, kRetreatUp), false, false);
-      break;
-    case Stage::kAbort:
-      if (attempts < kMaxAttempts)
-        startAttempt(o, eef);
-      else
-        stage = Stage::kIdle;
-      break;
-    case Stage::kRetreat:
-    case Stage::kIdle:
-      stage = Stage::kIdle;
-      pause(1);
+    default:
+      advanceEndStage(o, eef);
       break;
   }
 }

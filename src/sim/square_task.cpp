@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "portable_random.h"
+#include "synil/core/portable_random.h"
 
 namespace synil {
 namespace {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dataset_load_args.h"
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
 #include "synil/core/atomic_file.h"
@@ -107,14 +108,8 @@ Options parseOptions(int argc, char** argv) {
       o.reindex = args.value();
     else if (args.is("--compression"))
       o.compression = args.value();
-    else if (args.is("--format"))
-      o.load.format = synil::parseDatasetFormat(args.value());
-    else if (args.is("--obs-keys"))
-      o.load.obsKeys = synil::commaList(args.value());
-    else if (args.is("--filter-key"))
-      o.load.filterKey = args.value();
-    else if (args.is("--topics"))
-      o.load.topicsConfig = args.value();
+    else if (synil::parseDatasetLoadOption(args, o.load))
+      continue;
     else
       args.unknown();
   }

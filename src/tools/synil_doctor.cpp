@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <string>
 
+#include "dataset_load_args.h"
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
 #include "synil/core/errors.h"
@@ -133,15 +134,9 @@ Options parseOptions(int argc, char** argv) {
     else if (args.is("--fail-on")) {
       o.failOn = args.value();
       if (o.failOn != "never") synil::parseSeverity(o.failOn, "--fail-on");
-    } else if (args.is("--format"))
-      o.load.format = synil::parseDatasetFormat(args.value());
-    else if (args.is("--filter-key"))
-      o.load.filterKey = args.value();
-    else if (args.is("--topics"))
-      o.load.topicsConfig = args.value();
-    else if (args.is("--obs-keys")) {
-      for (const std::string& key : synil::commaList(args.value())) o.load.obsKeys.push_back(key);
-    } else if (args.is("--horizon"))
+    } else if (synil::parseDatasetLoadOption(args, o.load))
+      continue;
+    else if (args.is("--horizon"))
       o.params.synergy.horizon = args.integer(2);
     else if (args.is("--stride")) {
       o.params.synergy.stride = args.integer(1);

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
@@ -30,7 +31,7 @@ constexpr int kExitFailed = 1, kExitInterrupted = 130;
 
 const char* kUsage =
     R"(usage: synil_pipeline [--profile quick|paper|FILE.yaml] [--run-id ID] [--results DIR]
-                      [--jobs N] [--force] [--task can|square]
+                      [--jobs N] [--force] [--task can|square] [--methods ID,ID,..]
 
 Reproduces the paper's Robomimic table (BC / SynIL / IQL with sparse reward) on the built-in
 arm task, from nothing:
@@ -61,6 +62,9 @@ its bag); completed stages are kept.
   --force       ignore the stamps: run every stage again
   --task T      the built-in task: can (Robomimic Can-MH, default) or square (Square-MH);
                 overrides the profile's pipeline.task; the default run id gets a _square suffix
+  --methods L   only these rows of the table, by id (overrides pipeline.methods): synil,
+                synil_none, synil_standardize, iql_sparse, bc, bc_better, bc_worse; e.g.
+                synil,iql_sparse,bc for the paper's three methods (default: every row)
   -h, --help    this text
 
 exit status: 0 all stages succeeded, 1 a stage failed (its log is named), 2 bad input,
@@ -69,6 +73,7 @@ exit status: 0 all stages succeeded, 1 a stage failed (its log is named), 2 bad 
 
 struct Options {
   std::string profile = "quick", runId, results, task;
+  std::vector<std::string> methods;  // empty: the profile's
   int jobs = 0;
   bool force = false;
 };
@@ -89,6 +94,9 @@ Options parseOptions(int argc, char** argv) {
       o.task = args.value();
       if (o.task != "can" && o.task != "square")
         throw synil::InputError("--task: '" + o.task + "' is not can or square");
+    } else if (args.is("--methods")) {
+      o.methods = synil::commaList(args.value());
+      synil::checkPipelineMethods(o.methods, "--methods");
     } else if (args.is("--jobs")) {
       const std::string& value = args.value();
       char* end = nullptr;
@@ -149,6 +157,7 @@ int run(const Options& o) {
   synil::PipelineProfile profile = synil::loadPipelineProfile(path);
   if (o.jobs > 0) profile.jobs = o.jobs;
   if (!o.task.empty()) profile.task = o.task;
+  if (!o.methods.empty()) profile.methods = o.methods;
 
   synil::PipelineLayout layout;
   const std::string results = o.results.empty() ? defaultResultsDir() : o.results;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dataset_load_args.h"
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
 #include "synil/core/atomic_file.h"
@@ -49,15 +50,9 @@ Options parseOptions(int argc, char** argv) {
       o.output = args.value();
     else if (args.is("--reward-model"))
       o.rewardModel = args.value();
-    else if (args.is("--format"))
-      o.load.format = synil::parseDatasetFormat(args.value());
-    else if (args.is("--filter-key"))
-      o.load.filterKey = args.value();
-    else if (args.is("--topics"))
-      o.load.topicsConfig = args.value();
-    else if (args.is("--obs-keys")) {
-      for (const std::string& key : synil::commaList(args.value())) o.load.obsKeys.push_back(key);
-    } else
+    else if (synil::parseDatasetLoadOption(args, o.load))
+      continue;
+    else
       args.unknown();
   }
   synil::requireOption(o.input, "--input");

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "dataset_load_args.h"
 #include "score_shards.h"
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
@@ -103,16 +104,9 @@ Options parseOptions(int argc, char** argv) {
           "--reward-model moved to its own tool: synil_reward_annotate --input " +
           (o.input.empty() ? std::string("DATA") : o.input) + " --reward-model " + args.value() +
           " --output REWARDS.csv");
-    else if (args.is("--format"))
-      o.load.format = synil::parseDatasetFormat(args.value());
-    else if (args.is("--filter-key"))
-      o.load.filterKey = args.value();
-    else if (args.is("--topics"))
-      o.load.topicsConfig = args.value();
-    else if (args.is("--obs-keys")) {
-      // Repeated --obs-keys add up.
-      for (const std::string& key : synil::commaList(args.value())) o.load.obsKeys.push_back(key);
-    } else if (args.is("--params"))
+    else if (synil::parseDatasetLoadOption(args, o.load))
+      continue;
+    else if (args.is("--params"))
       o.paramsFile = args.value();
     else if (args.is("--threads"))
       o.threads = args.integer(1);

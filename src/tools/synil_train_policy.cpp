@@ -103,11 +103,7 @@ struct Options {
 
 Options parseOptions(int argc, char** argv) {
   Options o;
-  static const std::string usage = [] {
-    char text[8192];
-    std::snprintf(text, sizeof text, kUsage, synil::kTrainingRuntimeUsage);
-    return std::string(text);
-  }();
+  static const std::string usage = synil::trainingToolUsage(kUsage);
   synil::CommandLine args(argc, argv, usage.c_str(), {"--quiet"});
   while (args.next()) {
     if (o.runtime.parse(args))

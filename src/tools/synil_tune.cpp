@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dataset_load_args.h"
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
 #include "synil/core/atomic_file.h"
@@ -97,15 +98,9 @@ Options parseOptions(int argc, char** argv) {
       o.oracle = true;
     else if (args.is("--quiet"))
       o.quiet = true;
-    else if (args.is("--format"))
-      o.load.format = synil::parseDatasetFormat(args.value());
-    else if (args.is("--filter-key"))
-      o.load.filterKey = args.value();
-    else if (args.is("--topics"))
-      o.load.topicsConfig = args.value();
-    else if (args.is("--obs-keys")) {
-      for (const std::string& key : synil::commaList(args.value())) o.load.obsKeys.push_back(key);
-    } else if (args.is("--horizons")) {
+    else if (synil::parseDatasetLoadOption(args, o.load))
+      continue;
+    else if (args.is("--horizons")) {
       o.horizons.clear();
       for (const std::string& h : synil::commaList(args.value())) {
         char* end = nullptr;

@@ -2,6 +2,7 @@
 // --master (defaults from torchrun's or Slurm's environment variables).
 #pragma once
 
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -21,6 +22,13 @@ constexpr const char* kTrainingRuntimeUsage =
                           default 127.0.0.1:29500)
   --dist-timeout SECONDS  rendezvous and per-step timeout (default 300)
 )";
+
+// A training tool's usage: `format` with one %s where kTrainingRuntimeUsage goes.
+inline std::string trainingToolUsage(const char* format) {
+  char text[8192];
+  std::snprintf(text, sizeof text, format, kTrainingRuntimeUsage);
+  return text;
+}
 
 struct TrainingRuntimeArgs {
   std::string device = "cpu";

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <vector>
 
-#include "recorder_test_util.h"
+#include "test_common.h"
 
 using synil_test::spinUntil;
 
@@ -41,16 +41,9 @@ TEST(PairingTf, TheToolPoseFromTfJoinsTheState) {
   auto cmd = nh.advertise<geometry_msgs::TwistStamped>("/robot/cmd_vel", 100);
   auto tf = nh.advertise<tf2_msgs::TFMessage>("/tf", 100);
   auto tfStatic = nh.advertise<tf2_msgs::TFMessage>("/tf_static", 1, true);  // latched, as tf2
-  std::vector<synil::StateAction> received;
-  auto sub = nh.subscribe<synil::StateAction>(
-      "state_action", 1000, [&](const synil::StateAction::ConstPtr& m) { received.push_back(*m); });
-  ASSERT_TRUE(spinUntil(
-      [&] {
-        return joints.getNumSubscribers() > 0 && cmd.getNumSubscribers() > 0 &&
-               tf.getNumSubscribers() > 0 && tfStatic.getNumSubscribers() > 0 &&
-               sub.getNumPublishers() > 0;
-      },
-      20.0));
+  synil_test::StateActionLog log(nh, "state_action");
+  const std::vector<synil::StateAction>& received = log.received;
+  ASSERT_TRUE(synil_test::waitForConnections({joints, cmd, tf, tfStatic}, {log.subscriber}, 20.0));
   const double half = std::sqrt(0.5);
   tf2_msgs::TFMessage statics;
   statics.transforms.push_back(

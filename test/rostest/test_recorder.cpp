@@ -7,10 +7,10 @@
 #include <boost/filesystem.hpp>
 #include <thread>
 
-#include "recorder_test_util.h"
 #include "synil/StartEpisode.h"
 #include "synil/StopEpisode.h"
 #include "synil/data/bag_io.h"
+#include "test_common.h"
 
 using synil_test::sample;
 using synil_test::spinUntil;

@@ -10,11 +10,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "recorder_test_util.h"
-#include "synil/StartEpisode.h"
 #include "synil/core/errors.h"
 #include "synil/data/bag_io.h"
 #include "synil/ros/ros_node_pid.h"
+#include "test_common.h"
 
 using synil_test::sample;
 using synil_test::spinUntil;
@@ -34,16 +33,9 @@ TEST(RecorderKill, ReindexRecoversEveryCompletedChunk) {
   int chunkKb = 0;
   ASSERT_TRUE(ros::param::get("/recorder/chunk_kb", chunkKb));
   const long chunkBytes = 1024L * chunkKb;
-  auto start = nh.serviceClient<synil::StartEpisode>("recorder/start_episode");
   ros::Publisher pub = nh.advertise<synil::StateAction>("arm/state_action", 1000);
-  ASSERT_TRUE(start.waitForExistence(ros::Duration(20.0)));
-  ASSERT_TRUE(spinUntil([&] { return pub.getNumSubscribers() > 0; }, 10.0));
-  synil::StartEpisode srv;
-  srv.request.operator_id = "better_operator_1";
-  srv.request.seed = 5;
-  ASSERT_TRUE(start.call(srv));
-  ASSERT_TRUE(srv.response.success) << srv.response.message;
-  const std::string active = srv.response.bag_path;
+  std::string active;
+  ASSERT_TRUE(synil_test::startRecorderEpisode(nh, pub, "better_operator_1", 5, &active));
 
   const int n = 300;
   std::vector<synil::StateAction> sent;

@@ -8,59 +8,26 @@
 
 #include <set>
 
-#include "recorder_test_util.h"
-#include "synil/StartEpisode.h"
 #include "synil/StopEpisode.h"
 #include "synil/data/bag_io.h"
+#include "test_common.h"
 
 using synil_test::spinUntil;
 
 TEST(RecorderPaired, JointStateAndTwistArePairedAtTheConfiguredRate) {
   ros::NodeHandle nh;
-  auto start = nh.serviceClient<synil::StartEpisode>("recorder/start_episode");
   auto stop = nh.serviceClient<synil::StopEpisode>("recorder/stop_episode");
   ros::Publisher joints = nh.advertise<sensor_msgs::JointState>("/robot/joint_states", 100);
   ros::Publisher twist = nh.advertise<geometry_msgs::Twist>("/robot/cmd_vel", 100);
-  long republished = 0;
-  auto paired = nh.subscribe<synil::StateAction>(
-      "arm/state_action", 1000, [&](const synil::StateAction::ConstPtr&) { ++republished; });
-  ASSERT_TRUE(start.waitForExistence(ros::Duration(20.0)));
-  ASSERT_TRUE(spinUntil(
-      [&] {
-        return joints.getNumSubscribers() > 0 && twist.getNumSubscribers() > 0 &&
-               paired.getNumPublishers() > 0;
-      },
-      10.0));
-  synil::StartEpisode begin;
-  begin.request.operator_id = "lab_operator";
-  ASSERT_TRUE(start.call(begin));
-  ASSERT_TRUE(begin.response.success) << begin.response.message;
+  synil_test::StateActionLog paired(nh, "arm/state_action");
+  ASSERT_TRUE(synil_test::waitForConnections({twist}, {paired.subscriber}, 20.0));
+  std::string active;  // the recorder pairs the robot's topics itself: `joints` is its input
+  ASSERT_TRUE(synil_test::startRecorderEpisode(nh, joints, "lab_operator", 0, &active));
 
-  // State k: positions j1 = k, j2 = -k, velocities 0.5k, -0.5k (published in the order j1, j2).
-  // Action m: linear.x = m. Then 0.6 s with state only.
+  // The 50 Hz joint and 25 Hz twist streams (test_common.h), then 0.6 s with state only.
   std::set<double> stateValues, actionValues;
   const ros::WallTime t0 = ros::WallTime::now();
-  int k = 0, m = 0;
-  for (int tick = 0; tick < 80; ++tick) {  // 1.6 s at 50 Hz
-    sensor_msgs::JointState js;
-    js.header.stamp = ros::Time::now();
-    js.name = {"j1", "j2"};
-    js.position = {double(k), -double(k)};
-    js.velocity = {0.5 * k, -0.5 * k};
-    joints.publish(js);
-    stateValues.insert(k);
-    ++k;
-    if (tick % 2 == 0 && tick < 50) {  // 25 Hz for the first second
-      geometry_msgs::Twist tw;
-      tw.linear.x = m;
-      tw.angular.z = -m;
-      twist.publish(tw);
-      actionValues.insert(m);
-      ++m;
-    }
-    ros::WallDuration(0.02).sleep();
-    ros::spinOnce();
-  }
+  synil_test::publishJointAndTwistStreams(joints, twist, &stateValues, &actionValues);
   const double seconds = (ros::WallTime::now() - t0).toSec();
   synil::StopEpisode end;
   ASSERT_TRUE(stop.call(end));
@@ -84,8 +51,9 @@ TEST(RecorderPaired, JointStateAndTwistArePairedAtTheConfiguredRate) {
       EXPECT_GE(e.states(t, 1), e.states(t - 1, 1)) << "latest-before, in time order";
     }
   }
-  spinUntil([&] { return republished >= e.steps(); }, 2.0);
-  EXPECT_GE(republished, e.steps()) << "the paired stream is republished for the scoring node";
+  const auto republished = [&] { return static_cast<long>(paired.received.size()); };
+  spinUntil([&] { return republished() >= e.steps(); }, 2.0);
+  EXPECT_GE(republished(), e.steps()) << "the paired stream is republished for the scoring node";
 }
 
 int main(int argc, char** argv) {

@@ -6,26 +6,18 @@
 
 #include <boost/filesystem.hpp>
 
-#include "recorder_test_util.h"
-#include "synil/StartEpisode.h"
 #include "synil/data/bag_io.h"
 #include "synil/ros/ros_node_pid.h"
+#include "test_common.h"
 
 using synil_test::sample;
 using synil_test::spinUntil;
 
 TEST(RecorderSigint, ClosesAReadableBagWithin2Seconds) {
   ros::NodeHandle nh;
-  auto start = nh.serviceClient<synil::StartEpisode>("recorder/start_episode");
   ros::Publisher pub = nh.advertise<synil::StateAction>("arm/state_action", 1000);
-  ASSERT_TRUE(start.waitForExistence(ros::Duration(20.0)));
-  ASSERT_TRUE(spinUntil([&] { return pub.getNumSubscribers() > 0; }, 10.0));
-  synil::StartEpisode srv;
-  srv.request.operator_id = "better_operator_1";
-  srv.request.seed = 2;
-  ASSERT_TRUE(start.call(srv));
-  ASSERT_TRUE(srv.response.success) << srv.response.message;
-  const std::string active = srv.response.bag_path;
+  std::string active;
+  ASSERT_TRUE(synil_test::startRecorderEpisode(nh, pub, "better_operator_1", 2, &active));
   const std::string final = active.substr(0, active.size() - std::string(".active").size());
   const int n = 120;
   for (int t = 0; t < n; ++t) pub.publish(sample(3, t));

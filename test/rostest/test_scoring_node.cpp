@@ -10,10 +10,10 @@
 #include <cmath>
 
 #include "../unit/test_util.h"
-#include "recorder_test_util.h"  // spinUntil
 #include "synil/StateAction.h"
 #include "synil/SynergyScore.h"
 #include "synil/io/csv_io.h"
+#include "test_common.h"  // spinUntil
 
 using synil_test::spinUntil;
 

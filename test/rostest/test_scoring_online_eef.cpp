@@ -7,10 +7,10 @@
 
 #include <functional>
 
-#include "recorder_test_util.h"  // spinUntil
 #include "synil/StateAction.h"
 #include "synil/SynergyScore.h"
 #include "synil/ros/ros_node_pid.h"
+#include "test_common.h"  // spinUntil
 
 using synil_test::spinUntil;
 

@@ -11,7 +11,7 @@
 #include <set>
 #include <vector>
 
-#include "recorder_test_util.h"
+#include "test_common.h"
 
 using synil_test::spinUntil;
 
@@ -19,40 +19,13 @@ TEST(StateActionPairing, JointStateAndTwistBecomePairedStateActions) {
   ros::NodeHandle nh;
   ros::Publisher joints = nh.advertise<sensor_msgs::JointState>("/robot/joint_states", 100);
   ros::Publisher twist = nh.advertise<geometry_msgs::Twist>("/robot/cmd_vel", 100);
-  std::vector<synil::StateAction> received;
-  auto sub = nh.subscribe<synil::StateAction>(
-      "state_action", 1000, [&](const synil::StateAction::ConstPtr& m) { received.push_back(*m); });
-  ASSERT_TRUE(spinUntil(
-      [&] {
-        return joints.getNumSubscribers() > 0 && twist.getNumSubscribers() > 0 &&
-               sub.getNumPublishers() > 0;
-      },
-      20.0));
+  synil_test::StateActionLog log(nh, "state_action");
+  const std::vector<synil::StateAction>& received = log.received;
+  ASSERT_TRUE(synil_test::waitForConnections({joints, twist}, {log.subscriber}, 20.0));
 
-  // State k: positions j1 = k, j2 = -k, velocities 0.5k, -0.5k. Action m: linear.x = m,
-  // angular.z = -m, for the first second only.
+  // The 50 Hz joint and 25 Hz twist streams (test_common.h): actions for the first second only.
   std::set<double> stateValues, actionValues;
-  int k = 0, m = 0;
-  for (int tick = 0; tick < 80; ++tick) {  // 1.6 s at 50 Hz
-    sensor_msgs::JointState js;
-    js.header.stamp = ros::Time::now();
-    js.name = {"j1", "j2"};
-    js.position = {double(k), -double(k)};
-    js.velocity = {0.5 * k, -0.5 * k};
-    joints.publish(js);
-    stateValues.insert(k);
-    ++k;
-    if (tick % 2 == 0 && tick < 50) {
-      geometry_msgs::Twist tw;
-      tw.linear.x = m;
-      tw.angular.z = -m;
-      twist.publish(tw);
-      actionValues.insert(m);
-      ++m;
-    }
-    ros::WallDuration(0.02).sleep();
-    ros::spinOnce();
-  }
+  synil_test::publishJointAndTwistStreams(joints, twist, &stateValues, &actionValues);
   spinUntil([] { return false; }, 0.3);  // the last pairs in flight
   // About 20 Hz while both streams run (~1 s); the 0.6 s without actions add nothing.
   ASSERT_GE(received.size(), 14u);

@@ -13,7 +13,7 @@
 #include <set>
 #include <vector>
 
-#include "recorder_test_util.h"
+#include "test_common.h"
 
 using synil_test::spinUntil;
 
@@ -36,22 +36,16 @@ TEST(StateTopicsLive, ThreeStateTopicsAreConcatenatedAndCountedApart) {
   auto gripper = nh.advertise<sensor_msgs::JointState>("/robot/gripper/joint_states", 100);
   auto wrench = nh.advertise<geometry_msgs::WrenchStamped>("/robot/wrench", 100);
   auto twist = nh.advertise<geometry_msgs::Twist>("/robot/cmd_vel", 100);
-  std::vector<synil::StateAction> received;
-  auto sub = nh.subscribe<synil::StateAction>(
-      "state_action", 1000, [&](const synil::StateAction::ConstPtr& m) { received.push_back(*m); });
+  synil_test::StateActionLog log(nh, "state_action");
+  const std::vector<synil::StateAction>& received = log.received;
   std::map<std::string, std::string> diagnostics;
   auto diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
       "/diagnostics", 10, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
         auto values = pairingValues(*m);
         if (!values.empty()) diagnostics = values;
       });
-  ASSERT_TRUE(spinUntil(
-      [&] {
-        return joints.getNumSubscribers() > 0 && gripper.getNumSubscribers() > 0 &&
-               wrench.getNumSubscribers() > 0 && twist.getNumSubscribers() > 0 &&
-               sub.getNumPublishers() > 0;
-      },
-      20.0));
+  ASSERT_TRUE(
+      synil_test::waitForConnections({joints, gripper, wrench, twist}, {log.subscriber}, 20.0));
 
   // Sample k: joints (j2 = -k, j1 = k, published in the other order), finger 1000 + k,
   // force.x 2000 + k, torque.z -(2000 + k), cmd linear.x 3000 + k.

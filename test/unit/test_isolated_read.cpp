@@ -3,7 +3,9 @@
 // libhdf5 inside H5Aread before synil read variable-length strings that way.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -44,6 +46,24 @@ TEST(IsolatedRead, AnExceptionInTheChildIsAFailure) {
   EXPECT_FALSE(readStringsIsolated(
       []() -> std::vector<std::string> { throw std::runtime_error("no"); }, &got, &why));
   EXPECT_FALSE(why.empty());
+}
+
+TEST(IsolatedRead, AChildThatNeverAnswersIsStoppedAtTheTimeLimit) {
+  // The child writes part of an answer, then hangs (as a library looping on a damaged file
+  // would): the parent kills it at the limit and hands back nothing.
+  std::vector<std::string> got{"untouched"};
+  std::string why;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(readStringsIsolated(
+      []() -> std::vector<std::string> {
+        for (;;) ::pause();
+      },
+      &got, &why, 0.2));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_NE(why.find("did not finish within 0.2 s"), std::string::npos) << why;
+  EXPECT_EQ(got, std::vector<std::string>{"untouched"});
+  EXPECT_GE(seconds, 0.2);  // it waited for the limit; not a speed assertion
 }
 
 TEST(IsolatedRead, TheDamagedGlobalHeapFileIsANamedInputError) {

@@ -87,5 +87,43 @@ TEST(SquarePipeline, ProfileTaskFieldIsChecked) {
   }
 }
 
+// pipeline.methods: the rows listed are trained and evaluated for every seed, in the table's
+// order whatever the list's; every other row is not planned at all.
+TEST(SquarePipeline, ProfileMethodsChooseTheRowsPlanned) {
+  const synil_test::TempDir dir("methods_profile");
+  const std::string text = synil_test::readAll(kSrc + "/config/quick.yaml");
+  const size_t at = text.find("pipeline:\n");
+  ASSERT_NE(at, std::string::npos);
+  auto withMethods = [&](const std::string& name, const std::string& line) {
+    const std::string path = dir.file(name);
+    synil_test::writeFile(path, text.substr(0, at + 10) + line + text.substr(at + 10));
+    return path;
+  };
+  const PipelineProfile three =
+      loadPipelineProfile(withMethods("three.yaml", "  methods: [bc, synil, iql_sparse]\n"));
+  std::vector<std::string> ids;
+  for (const PipelineMethod& m : selectedMethods(three)) ids.push_back(m.id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"synil", "iql_sparse", "bc"}));
+  std::vector<std::string> trained;
+  for (const PipelineTask& t : planPipeline(three, layout()))
+    if (t.id.rfind("train_", 0) == 0) trained.push_back(t.id);
+  std::vector<std::string> expected;
+  for (const char* m : {"synil", "iql_sparse", "bc"})
+    for (uint64_t seed : three.seeds) expected.push_back(trainTaskId(m, seed));
+  EXPECT_EQ(trained, expected);
+  EXPECT_EQ(selectedMethods(loadPipelineProfile(kSrc + "/config/quick.yaml")).size(),
+            pipelineMethods().size());
+  for (const char* bad :
+       {"  methods: [bc, gail]\n", "  methods: []\n", "  methods: [bc, bc]\n", "  methods: bc\n"}) {
+    try {
+      loadPipelineProfile(withMethods("bad.yaml", bad));
+      FAIL() << "no error for " << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("pipeline.methods"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace synil

@@ -27,6 +27,8 @@ struct PipelineMethod {
   std::string paperSquareMh = "";  // the paper's Square-MH success (mean over 3 seeds; "": none)
 };
 const std::vector<PipelineMethod>& pipelineMethods();
+// The rows a profile runs (its pipeline.methods, else every row), in pipelineMethods()'s order.
+std::vector<PipelineMethod> selectedMethods(const PipelineProfile& profile);
 
 struct PipelineLayout {
   std::string runDir;     // results/<run-id>

@@ -27,6 +27,9 @@ struct PipelineProfile {
   int curveEpisodes = 10;                // rollouts per learning-curve point
   int jobs = 2;                          // stages run side by side (one core each)
   std::string task = "can";              // the built-in task: can (default) or square
+  // The rows to train and evaluate, by method id (pipeline_plan.h's pipelineMethods(), e.g.
+  // [synil, iql_sparse, bc]); empty: every row.
+  std::vector<std::string> methods;
   // Canonical YAML text of each section: what a stage's config hash is computed from, so that
   // editing `policy:` re-runs training but not collection or reward learning.
   std::string synergyText, rewardText, policyText;
@@ -36,5 +39,9 @@ struct PipelineProfile {
 PipelineProfile loadPipelineProfile(const std::string& path);
 
 const char* collectModeName(CollectMode mode);
+
+// Throws InputError starting with `where` (e.g. "FILE: field 'pipeline.methods'") unless `ids`
+// is a non-empty list of distinct method ids of pipeline_plan.h's pipelineMethods().
+void checkPipelineMethods(const std::vector<std::string>& ids, const std::string& where);
 
 }  // namespace synil

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <topic_tools/shape_shifter.h>
 
@@ -64,9 +65,15 @@ class EpisodeRecorder {
   ros::Publisher pairedPub_;  // real-robot input: the paired stream, for the scoring node
   ros::Subscriber stateActionSub_, finalStateSub_;
   std::vector<ros::Subscriber> extraSubs_;
-  ros::ServiceServer startService_, stopService_;
   diagnostic_updater::Updater updater_;
   ros::SteadyTimer diagnosticsTimer_;
+  // The services run on a queue and a thread of their own: StopEpisode waits for the last steps
+  // to arrive, and a wait on a thread that also delivers messages would hold up the very steps
+  // it waits for (a nodelet manager hands each worker thread its own share of the callbacks).
+  // Declared in this order so that the thread stops first, then the services, then the queue.
+  ros::CallbackQueue serviceQueue_;
+  ros::ServiceServer startService_, stopService_;
+  std::unique_ptr<ros::AsyncSpinner> serviceSpinner_;
 
   // The episode being recorded.
   bool recording_ = false;
