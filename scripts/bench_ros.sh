@@ -26,9 +26,9 @@ launch() {
 
 echo "scoring node latency, 100 Hz x 30 dims, stride 1, ${seconds} s per configuration:"
 launch "$tmp/remote.log" bench_scoring_latency.launch seconds:="$seconds"
-grep -E "latency|p50|p99" "$tmp/remote.log" | sed 's/^\[[^]]*\] *//' || true
+grep -ao "scoring latency (.*" "$tmp/remote.log" || true
 launch "$tmp/nodelet.log" bench_scoring_latency_nodelet.launch seconds:="$seconds"
-grep -E "latency|p50|p99" "$tmp/nodelet.log" | sed 's/^\[[^]]*\] *//' || true
+grep -ao "scoring latency (.*" "$tmp/nodelet.log" || true
 echo
 
 sed -e 's/^\(  epochs:\).*/\1 3/' "$root/config/quick.yaml" > "$tmp/reward.yaml"
@@ -37,4 +37,4 @@ sed -e 's/^\(  epochs:\).*/\1 3/' "$root/config/quick.yaml" > "$tmp/reward.yaml"
 "$bin/synil_train_reward" --input "$tmp/demos" --config "$tmp/reward.yaml" --seed 0 --quiet \
   --out "$tmp/reward.pt" > "$tmp/train.log" 2>&1
 launch "$tmp/reward.log" bench_reward_service.launch reward_model:="$tmp/reward.pt"
-sed -n '/^reward service/,/largest relative/p' "$tmp/reward.log"
+sed -n '/^reward service/,/largest relative/p' "$tmp/reward.log" | grep -av $'\e\\]2;' || true

@@ -88,6 +88,8 @@ const NormalizationStats& RewardModel::stats() const { return impl_->stats; }
 const RewardModelInfo& RewardModel::info() const { return impl_->info; }
 RewardModelInfo& RewardModel::mutableInfo() { return impl_->info; }
 
+void setRewardInferenceThreads(int threads) { detail::setThreads(threads); }
+
 Eigen::VectorXd RewardModel::predict(const RowMatrix& states, const RowMatrix& actions) const {
   if (states.cols() != stateDim() || actions.cols() != actionDim())
     throw InputError("reward model: expects state dim " + std::to_string(stateDim()) +

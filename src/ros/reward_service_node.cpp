@@ -11,14 +11,18 @@ RewardServiceParams readRewardServiceParams(const ros::NodeHandle& pnh) {
   RewardServiceParams p;
   std::string problem;
   readParam(pnh, "reward_model", p.rewardModelPath, &problem);
+  readParam(pnh, "threads", p.threads, &problem);
   if (!problem.empty()) throw InputError(problem);
   if (p.rewardModelPath.empty())
     throw InputError("~reward_model is required (a file from synil_train_reward)");
+  if (p.threads < 1 || p.threads > 64)
+    throw InputError("~threads must be in [1, 64], got " + std::to_string(p.threads));
   return p;
 }
 
 RewardServiceNode::RewardServiceNode(ros::NodeHandle& nh, const RewardServiceParams& params)
     : model_(RewardModel::load(params.rewardModelPath)), path_(params.rewardModelPath) {
+  setRewardInferenceThreads(params.threads);
   stateDim_ = model_.stats().stateDim;
   actionDim_ = model_.stats().actionDim;
   service_ = nh.advertiseService("annotate_transitions", &RewardServiceNode::onAnnotate, this);

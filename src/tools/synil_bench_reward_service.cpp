@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
   int n = 10000, repeats = 11;
   pnh.param("transitions", n, n);
   pnh.param("repeats", repeats, repeats);
+  int threads = 1;  // as the service's default ~threads
+  pnh.param("threads", threads, threads);
+  synil::setRewardInferenceThreads(std::max(threads, 1));
   if (!pnh.getParam("reward_model", path) || n < 1 || repeats < 1) {
     ROS_FATAL("synil_bench_reward_service: ~reward_model is required; ~transitions, ~repeats >= 1");
     return 1;
@@ -78,6 +81,16 @@ int main(int argc, char** argv) {
     for (int k = 0; k < s; ++k) batch.request.states.push_back(static_cast<float>(states(i, k)));
     for (int k = 0; k < a; ++k) batch.request.actions.push_back(static_cast<float>(actions(i, k)));
   }
+  // Timed once the service is up: a node still loading LibTorch and its model beside the
+  // in-process prediction would take a core from it.
+  auto client = nh.serviceClient<synil::AnnotateTransitions>("annotate_transitions", true);
+  auto batchClient =
+      nh.serviceClient<synil::AnnotateTransitionsBatch>("annotate_transitions_batch", true);
+  if (!client.waitForExistence(ros::Duration(20.0)) ||
+      !batchClient.waitForExistence(ros::Duration(20.0))) {
+    ROS_FATAL("synil_bench_reward_service: no reward_service");
+    return 1;
+  }
   Eigen::VectorXd expected;
   const double predictMs = medianMs(repeats, [&] { expected = model.predict(states, actions); });
   perTransition.response.rewards.assign(expected.data(), expected.data() + n);
@@ -91,14 +104,6 @@ int main(int argc, char** argv) {
     roundTrip(batch.response);
   });
 
-  auto client = nh.serviceClient<synil::AnnotateTransitions>("annotate_transitions", true);
-  auto batchClient =
-      nh.serviceClient<synil::AnnotateTransitionsBatch>("annotate_transitions_batch", true);
-  if (!client.waitForExistence(ros::Duration(20.0)) ||
-      !batchClient.waitForExistence(ros::Duration(20.0))) {
-    ROS_FATAL("synil_bench_reward_service: no reward_service");
-    return 1;
-  }
   bool ok = true;
   const double callMs = medianMs(repeats, [&] { ok = client.call(perTransition) && ok; });
   const double batchMs = medianMs(repeats, [&] { ok = batchClient.call(batch) && ok; });
@@ -115,12 +120,13 @@ int main(int argc, char** argv) {
     worstBatch = std::max(worstBatch, std::abs(batch.response.rewards[i] - expected[i]) / scale);
   }
   std::printf(
-      "reward service, %d transitions (%d + %d dims), median of %d:\n"
+      "reward service, %d transitions (%d + %d dims), median of %d, %d torch thread(s):\n"
       "  in-process predict                     %8.2f ms\n"
       "  (de)serialise request + response:  per-transition %8.2f ms, batch %8.2f ms\n"
       "  round trip annotate_transitions        %8.2f ms\n"
       "  round trip annotate_transitions_batch  %8.2f ms\n"
       "  largest relative reward difference to in-process: %.2g (per-transition), %.2g (batch)\n",
-      n, s, a, repeats, predictMs, serPerTransition, serBatch, callMs, batchMs, worst, worstBatch);
+      n, s, a, repeats, threads, predictMs, serPerTransition, serBatch, callMs, batchMs, worst,
+      worstBatch);
   return worst < 1e-5 && worstBatch < 1e-4 ? 0 : 1;
 }

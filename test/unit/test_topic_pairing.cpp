@@ -155,6 +155,16 @@ TopicsConfig loadText(const std::string& text) {
   return loadTopicsConfig(dir.file("topics.yaml"));
 }
 
+// The error a config given as text is refused with, or "(no error)".
+std::string error(const std::string& text) {
+  try {
+    loadText(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
 TEST(TopicsConfig, TheRepositoryFileLoads) {
   const TopicsConfig c = loadTopicsConfig(kSource + "/config/topics.yaml");
   EXPECT_EQ(c.state.topic, "/joint_states");
@@ -166,14 +176,6 @@ TEST(TopicsConfig, TheRepositoryFileLoads) {
 }
 
 TEST(TopicsConfig, BadConfigsNameFileAndKey) {
-  auto error = [](const std::string& text) {
-    try {
-      loadText(text);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
   const std::string ok_action = "action: {topic: /a, type: sensor_msgs/Joy, buttons: true}\n";
   EXPECT_NE(error("state: {topic: /s, type: std_msgs/String}\n" + ok_action + "rate_hz: 10")
                 .find("state.type 'std_msgs/String' is not supported"),
@@ -258,14 +260,6 @@ TEST(TopicsConfig, DerivedActionsAndPerMessageMode) {
                      "action: {derive: velocity, from: state}\nrate_hz: 20\n")
                 .action.derive,
             DerivedAction::kVelocity);
-  auto error = [](const std::string& text) {
-    try {
-      loadText(text);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
   const std::string js = "state: {topic: /js, type: sensor_msgs/JointState}\n";
   EXPECT_NE(error(js + "action: {derive: jerk, from: state}\nrate_hz: 0")
                 .find("action.derive must be 'delta' or 'velocity', got 'jerk'"),

@@ -26,6 +26,10 @@ struct RewardModelInfo {
   std::string synilVersion;  // version + git hash of the synil that trained it
 };
 
+// torch's intra-op threads and the BLAS's pool, process-wide, for predict(): one is the default
+// of the reward service, whose process shares the cores with the nodes around it.
+void setRewardInferenceThreads(int threads);
+
 class RewardModel {
  public:
   // A freshly initialised network (torch::manual_seed(seed) first, so init is reproducible).

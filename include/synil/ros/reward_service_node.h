@@ -20,6 +20,7 @@ namespace synil {
 
 struct RewardServiceParams {
   std::string rewardModelPath;  // ~reward_model, required
+  int threads = 1;              // ~threads: torch intra-op threads for the model, >= 1
 };
 
 // Reads ~reward_model once; throws InputError when it is missing or empty.
