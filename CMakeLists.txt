@@ -79,7 +79,7 @@ add_library(synil_cli src/cli/command_line.cpp src/cli/run_tool.cpp)
 # io: CSV, statistics YAML, robomimic and D4RL HDF5. No ROS.
 add_library(synil_io
   src/io/csv_io.cpp src/io/stats_io.cpp src/io/hdf5_file.cpp src/io/hdf5_io.cpp src/io/d4rl_io.cpp
-  src/io/isolated_read.cpp)
+  src/io/isolated_read.cpp src/io/hdf5_isolated.cpp src/io/dataset_bytes.cpp)
 target_include_directories(synil_io SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(synil_io PUBLIC synil_core PRIVATE yaml-cpp ${HDF5_C_LIBRARIES})
 add_dependencies(synil_io synil_version)
@@ -277,6 +277,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_bag_io synil_score)
   synil_add_unit_test(test_hdf5_io synil_data yaml-cpp)
   synil_add_unit_test(test_isolated_read synil_io)
+  synil_add_unit_test(test_dataset_bytes synil_io)
   add_dependencies(test_hdf5_io synil_convert synil_score)
   synil_add_unit_test(test_synil_convert_cli synil_data)
   add_dependencies(test_synil_convert_cli synil_convert)

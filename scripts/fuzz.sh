@@ -25,7 +25,11 @@ mkdir -p "$out/artifacts" "$out/logs"
 # Leaks count as findings; those inside a library synil calls, each shown by a kept input, are
 # listed in test/fuzz/lsan.supp. An impossible allocation returns null, as glibc's malloc does
 # outside the sanitizer (libhdf5 asks for petabytes on a damaged header, then handles the null).
-export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# Allocation stacks are unwound the slow way: libhdf5 has no frame pointers, and with the fast
+# unwinder a leak inside it shows two frames, too few for a suppression to name the function.
+# libhdf5's own reads past its buffers on a damaged file: test/fuzz/asan.supp.
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:allocator_may_return_null=1:fast_unwind_on_malloc=0:suppressions=$root/test/fuzz/asan.supp
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS=suppressions=$root/test/fuzz/lsan.supp
 run_one() {
   local t=$1

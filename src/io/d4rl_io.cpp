@@ -1,6 +1,7 @@
 // D4RL HDF5 (hdf5_io.h): one flat table of transitions, split into episodes at terminals|timeouts.
 #include <string>
 
+#include "hdf5_direct.h"
 #include "hdf5_file.h"
 #include "synil/core/errors.h"
 #include "synil/io/hdf5_io.h"
@@ -14,7 +15,7 @@ std::string rows(const std::vector<hsize_t>& dims) {
 
 }  // namespace
 
-Dataset readD4rlHdf5(const std::string& path) {
+Dataset detail::readD4rlHdf5Direct(const std::string& path) {
   h5::File f = h5::openRead(path);
   for (const char* key : {"observations", "actions", "rewards", "terminals", "timeouts"})
     if (!h5::exists(f.id.get(), key))

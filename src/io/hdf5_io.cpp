@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "hdf5_direct.h"
 #include "hdf5_file.h"
 #include "synil/core/errors.h"
 #include "synil/core/operator_tier.h"
@@ -169,7 +170,9 @@ void writeRobomimicHdf5(const std::string& path, const Dataset& dataset,
   partial.commit();
 }
 
-std::vector<std::string> robomimicObsKeys(const std::string& path) {
+namespace detail {
+
+std::vector<std::string> robomimicObsKeysDirect(const std::string& path) {
   h5::File f = h5::openRead(path);
   h5::Id data = h5::openGroup(f, "data");
   std::vector<std::string> demos = h5::children(data.get());
@@ -185,7 +188,7 @@ std::vector<std::string> robomimicObsKeys(const std::string& path) {
   return out;
 }
 
-Dataset readRobomimicHdf5(const std::string& path, const RobomimicReadOptions& options) {
+Dataset readRobomimicHdf5Direct(const std::string& path, const RobomimicReadOptions& options) {
   h5::File f = h5::openRead(path);
   h5::Id data = h5::openGroup(f, "data");
   std::vector<std::string> demos;
@@ -363,6 +366,8 @@ Dataset readRobomimicHdf5(const std::string& path, const RobomimicReadOptions& o
   return dataset;
 }
 
+}  // namespace detail
+
 bool hasHdf5Signature(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
@@ -377,8 +382,7 @@ bool hasHdf5Signature(const std::string& path) {
   return false;
 }
 
-Hdf5Layout detectHdf5Layout(const std::string& path) {
-  if (!hasHdf5Signature(path)) return Hdf5Layout::kNotHdf5;
+Hdf5Layout detail::detectHdf5LayoutDirect(const std::string& path) {
   h5::File f = h5::openRead(path);
   if (h5::isGroup(f.id.get(), "data")) return Hdf5Layout::kRobomimic;
   if (h5::exists(f.id.get(), "observations")) return Hdf5Layout::kD4rl;

@@ -14,9 +14,14 @@
 #include <cstdio>
 #include <cstring>
 
+#include "synil/core/errors.h"
+
 namespace synil {
 namespace detail {
 namespace {
+
+// The child's answer on the pipe: one status byte, then the bytes of the result or the message.
+constexpr char kStatusOk = 'O', kStatusInputError = 'E';
 
 bool writeAll(int fd, const void* data, size_t size) {
   const char* p = static_cast<const char*>(data);
@@ -33,7 +38,7 @@ bool writeAll(int fd, const void* data, size_t size) {
 // The child: no report of its own crash reaches the terminal (the parent reports it, naming the
 // file), and no handler inherited from the parent (a sanitizer's or a fuzzer's) takes the crash
 // for the parent's.
-[[noreturn]] void runChild(const std::function<std::vector<std::string>()>& read, int fd) {
+[[noreturn]] void runChild(const std::function<std::string()>& work, int fd) {
   const int devnull = ::open("/dev/null", O_WRONLY);
   if (devnull >= 0) ::dup2(devnull, STDERR_FILENO);
   for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
@@ -41,14 +46,11 @@ bool writeAll(int fd, const void* data, size_t size) {
   ::setrlimit(RLIMIT_CORE, &noCore);
   int status = 1;
   try {
-    const std::vector<std::string> strings = read();
-    const uint64_t count = strings.size();
-    bool ok = writeAll(fd, &count, sizeof count);
-    for (const std::string& s : strings) {
-      const uint64_t size = s.size();
-      ok = ok && writeAll(fd, &size, sizeof size) && writeAll(fd, s.data(), s.size());
-    }
-    status = ok ? 0 : 1;
+    const std::string bytes = work();
+    status = writeAll(fd, &kStatusOk, 1) && writeAll(fd, bytes.data(), bytes.size()) ? 0 : 1;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    status = writeAll(fd, &kStatusInputError, 1) && writeAll(fd, what.data(), what.size()) ? 0 : 1;
   } catch (...) {
     status = 1;
   }
@@ -57,23 +59,23 @@ bool writeAll(int fd, const void* data, size_t size) {
 
 }  // namespace
 
-bool readStringsIsolated(const std::function<std::vector<std::string>()>& read,
-                         std::vector<std::string>* out, std::string* why, double timeLimitSeconds) {
+IsolatedResult runIsolated(const std::function<std::string()>& work, double timeLimitSeconds) {
+  IsolatedResult result;
   int fds[2];
   if (::pipe(fds) != 0) {
-    *why = std::string("cannot create a pipe: ") + std::strerror(errno);
-    return false;
+    result.why = std::string("cannot create a pipe: ") + std::strerror(errno);
+    return result;
   }
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
     ::close(fds[1]);
-    *why = std::string("cannot fork: ") + std::strerror(errno);
-    return false;
+    result.why = std::string("cannot fork: ") + std::strerror(errno);
+    return result;
   }
   if (pid == 0) {
     ::close(fds[0]);
-    runChild(read, fds[1]);
+    runChild(work, fds[1]);
   }
   ::close(fds[1]);
   using Clock = std::chrono::steady_clock;
@@ -81,7 +83,7 @@ bool readStringsIsolated(const std::function<std::vector<std::string>()>& read,
       Clock::now() + std::chrono::duration_cast<Clock::duration>(
                          std::chrono::duration<double>(std::max(timeLimitSeconds, 0.0)));
   std::string bytes;
-  char buffer[4096];
+  char buffer[65536];
   bool timedOut = false;
   for (;;) {
     const auto left =
@@ -108,22 +110,45 @@ bool readStringsIsolated(const std::function<std::vector<std::string>()>& read,
     char text[96];
     std::snprintf(text, sizeof text, "the read did not finish within %.3g s and was stopped",
                   timeLimitSeconds);
-    *why = text;
+    result.why = text;
+  } else if (WIFSIGNALED(status)) {
+    result.why = std::string("the read crashed (") + ::strsignal(WTERMSIG(status)) + ")";
+  } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    result.why = "the read failed";
+  } else if (bytes.empty() || (bytes[0] != kStatusOk && bytes[0] != kStatusInputError)) {
+    result.why = "the read returned nothing";
+  } else {
+    result.outcome = bytes[0] == kStatusOk ? IsolatedResult::kOk : IsolatedResult::kInputError;
+    result.bytes = bytes.substr(1);
+  }
+  return result;
+}
+
+bool readStringsIsolated(const std::function<std::vector<std::string>()>& read,
+                         std::vector<std::string>* out, std::string* why, double timeLimitSeconds) {
+  const IsolatedResult r = runIsolated(
+      [&] {
+        // A count, then (size, bytes) per string.
+        const std::vector<std::string> strings = read();
+        std::string bytes;
+        const uint64_t count = strings.size();
+        bytes.append(reinterpret_cast<const char*>(&count), sizeof count);
+        for (const std::string& s : strings) {
+          const uint64_t size = s.size();
+          bytes.append(reinterpret_cast<const char*>(&size), sizeof size);
+          bytes.append(s);
+        }
+        return bytes;
+      },
+      timeLimitSeconds);
+  if (r.outcome != IsolatedResult::kOk) {
+    *why = r.outcome == IsolatedResult::kInputError ? "the read failed" : r.why;
     return false;
   }
-  if (WIFSIGNALED(status)) {
-    *why = std::string("the read crashed (") + ::strsignal(WTERMSIG(status)) + ")";
-    return false;
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    *why = "the read failed";
-    return false;
-  }
-  // Decode what the child wrote: a count, then (size, bytes) per string.
   size_t at = 0;
   auto take = [&](void* dst, size_t size) {
-    if (bytes.size() - at < size) return false;
-    std::memcpy(dst, bytes.data() + at, size);
+    if (r.bytes.size() - at < size) return false;
+    std::memcpy(dst, r.bytes.data() + at, size);
     at += size;
     return true;
   };
@@ -132,16 +157,17 @@ bool readStringsIsolated(const std::function<std::vector<std::string>()>& read,
     *why = "the read returned nothing";
     return false;
   }
-  out->clear();
+  std::vector<std::string> strings;
   for (uint64_t i = 0; i < count; ++i) {
     uint64_t size = 0;
-    if (!take(&size, sizeof size) || bytes.size() - at < size) {
+    if (!take(&size, sizeof size) || r.bytes.size() - at < size) {
       *why = "the read returned a truncated answer";
       return false;
     }
-    out->emplace_back(bytes.data() + at, size);
+    strings.emplace_back(r.bytes.data() + at, size);
     at += size;
   }
+  *out = std::move(strings);
   return true;
 }
 

@@ -1,8 +1,9 @@
 // Runs a read that a damaged file can turn into a crash inside the library doing it in a forked
-// child process, so the caller gets an error instead. Used for HDF5 variable-length data: Debian's
-// libhdf5 1.10 follows a global-heap reference without checking its index against the heap
-// (H5HG_read), and a damaged file segfaults there; the public API offers no way to check the
-// reference first.
+// child process, so the caller gets an error instead. Used for every HDF5 read of a file synil
+// did not just write: Debian's libhdf5 1.10 trusts a damaged file's object headers and heap
+// references (it follows a global-heap reference without checking its index, H5HG_read; it
+// copies an attribute message past its buffer, H5O__msg_iterate_real), and its public API offers
+// no way to check them first.
 #pragma once
 
 #include <functional>
@@ -15,6 +16,19 @@ namespace detail {
 // How long a child may take before it is killed: a damaged file can also send the library into a
 // loop, and a reader that never returns loses the user's whole run just as a crash would.
 constexpr double kIsolatedReadTimeLimitSeconds = 30.0;
+
+// How a child's work ended.
+struct IsolatedResult {
+  enum Outcome { kOk, kInputError, kFailed } outcome = kFailed;
+  std::string bytes;  // kOk: what the work returned; kInputError: the error's message
+  std::string why;    // kFailed: how the child ended (a signal, an exception, the time limit)
+};
+
+// `work` computed in a child process and its result passed back through a pipe. An InputError
+// thrown by `work` comes back as kInputError with its message; a crash, any other exception or
+// no answer within `timeLimitSeconds` (the child is then killed) as kFailed. Calls nest: a child
+// may isolate a part of its work again, so that its error names that part.
+IsolatedResult runIsolated(const std::function<std::string()>& work, double timeLimitSeconds);
 
 // The strings `read` returns, computed in a child process. Returns false when the child did not
 // finish normally (a crash, an exception inside `read`, or no answer within `timeLimitSeconds`,

@@ -64,22 +64,16 @@ void ScriptedOperator::Impl::advanceCanStage(const Observation& o, const Vec3& e
       break;
     }
     case Stage::kDescend:
-      dwellBeforeGrasp();
-      break;
     case Stage::kGrasp:
-    case Stage::kLift:
-      if (closeGripOrAbort(holding)) break;
-      if (stage == Stage::kGrasp) {
-        stage = Stage::kLift;
-        move(Vec3(ref.x(), ref.y(), carry_z), false, false);
-      } else {
-        stage = Stage::kCarry;
-        const double dx = strategy.place_side * kPlaceSideOffset;
-        const Vec3 goal(kGoalBinX + dx + p.aim_error * normal(rng),
-                        kGoalBinY + p.aim_error * normal(rng), carry_z);
-        move(goal, true, false, p.curvature);
-      }
+    case Stage::kLift: {
+      if (advancePickStage(holding, carry_z)) break;
+      stage = Stage::kCarry;
+      const double dx = strategy.place_side * kPlaceSideOffset;
+      const Vec3 goal(kGoalBinX + dx + p.aim_error * normal(rng),
+                      kGoalBinY + p.aim_error * normal(rng), carry_z);
+      move(goal, true, false, p.curvature);
       break;
+    }
     case Stage::kCarry: {
       stage = Stage::kPlace;
       const double lower = can.z() - (kCanHalfHeight + kPlaceClearance);

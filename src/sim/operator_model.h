@@ -178,8 +178,7 @@ struct ScriptedOperator::Impl {
   // Steps both plans share (plan_steps.cpp): pick up an object, lower it, let go.
   void beginAttempt();  // a new attempt's aiming error and whether it is a deliberate miss
   void approach(const Vec3& eef, const Vec3& aim, double above, double low);
-  void dwellBeforeGrasp();
-  bool closeGripOrAbort(bool holding);
+  bool advancePickStage(bool holding, double liftZ);
   void abortAttempt();
   void dwellThenRelease();
   bool advanceEndStage(const Observation& o, const Vec3& eef);

@@ -29,15 +29,17 @@ void ScriptedOperator::Impl::approach(const Vec3& eef, const Vec3& aim, double a
   }
 }
 
-void ScriptedOperator::Impl::dwellBeforeGrasp() {
-  stage = Stage::kGrasp;
-  pause(uniformInt(rng, p.dwell_min, p.dwell_max));  // verification before closing
-  grip_pending = true;
-}
-
-// In the grasp and lift stages: closes a pending grip, or, when nothing is held (closed on
-// nothing, or the object slipped out), opens and gives up the attempt. True when it did either.
-bool ScriptedOperator::Impl::closeGripOrAbort(bool holding) {
+// The descend, grasp and lift stages: over the grasp point a verification dwell, then the
+// fingers close, then the lift straight up to `liftZ`; holding nothing after closing (closed on
+// nothing, or the object slipped out) opens the fingers and gives the attempt up. False once the
+// object is lifted: the task's carry comes next.
+bool ScriptedOperator::Impl::advancePickStage(bool holding, double liftZ) {
+  if (stage == Stage::kDescend) {
+    stage = Stage::kGrasp;
+    pause(uniformInt(rng, p.dwell_min, p.dwell_max));  // verification before closing
+    grip_pending = true;
+    return true;
+  }
   if (grip_pending) {
     grip_pending = false;
     grip = 1.0;
@@ -46,6 +48,11 @@ bool ScriptedOperator::Impl::closeGripOrAbort(bool holding) {
   }
   if (!holding) {
     abortAttempt();
+    return true;
+  }
+  if (stage == Stage::kGrasp) {
+    stage = Stage::kLift;
+    move(Vec3(ref.x(), ref.y(), liftZ), false, false);
     return true;
   }
   return false;

@@ -83,25 +83,19 @@ void ScriptedOperator::Impl::advanceSquareStage(const Observation& o, const Vec3
       break;
     }
     case Stage::kDescend:
-      dwellBeforeGrasp();
-      break;
     case Stage::kGrasp:
-    case Stage::kLift:
-      if (closeGripOrAbort(holding)) break;
-      if (stage == Stage::kGrasp) {
-        stage = Stage::kLift;
-        move(Vec3(ref.x(), ref.y(), eefZFor(clearance)), false, false);
-      } else {
-        // Carry over the peg, turning the nut square to it on the way (the smaller turn).
-        stage = Stage::kCarry;
-        const double turn = -std::remainder(nutYaw(o), M_PI / 2);
-        yaw = wrapPi(yaw + turn);
-        const Vec3 r = Eigen::AngleAxisd(turn, Vec3::UnitZ()) * Vec3(nut - eef);
-        const Vec3 goal(kPegX + p.aim_error * normal(rng) - r.x(),
-                        kPegY + p.aim_error * normal(rng) - r.y(), ref.z());
-        move(goal, true, false, p.curvature);
-      }
+    case Stage::kLift: {
+      if (advancePickStage(holding, eefZFor(clearance))) break;
+      // Carry over the peg, turning the nut square to it on the way (the smaller turn).
+      stage = Stage::kCarry;
+      const double turn = -std::remainder(nutYaw(o), M_PI / 2);
+      yaw = wrapPi(yaw + turn);
+      const Vec3 r = Eigen::AngleAxisd(turn, Vec3::UnitZ()) * Vec3(nut - eef);
+      const Vec3 goal(kPegX + p.aim_error * normal(rng) - r.x(),
+                      kPegY + p.aim_error * normal(rng) - r.y(), ref.z());
+      move(goal, true, false, p.curvature);
       break;
+    }
     case Stage::kCarry: {
       // Over the peg: look, correct the nut's offset from the peg axis, come down to just above
       // the peg (from above: a descent first), then lower it down the peg.

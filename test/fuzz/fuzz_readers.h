@@ -12,8 +12,37 @@
 #include "synil/data/ros_conversions.h"
 #include "synil/io/csv_io.h"
 #include "synil/pipeline/pipeline_profile.h"
+#ifdef SYNIL_FUZZ_TARGET
+#include "../../src/io/hdf5_direct.h"
+#endif
 
 namespace synil_fuzz {
+
+// The public HDF5 readers run libhdf5 in a child process whose coverage the fuzzer cannot see;
+// the fuzz target also runs them in its own process so that it sees them (libhdf5's own reads
+// of a damaged file are suppressed in test/fuzz/asan.supp: they are what the child is for). The
+// regression test replays only the public path, as users run it.
+inline void readHdf5InProcess(const std::string& path) {
+#ifdef SYNIL_FUZZ_TARGET
+  try {
+    if (!synil::hasHdf5Signature(path)) return;
+    switch (synil::detail::detectHdf5LayoutDirect(path)) {
+      case synil::Hdf5Layout::kRobomimic:
+        synil::detail::robomimicObsKeysDirect(path);
+        synil::detail::readRobomimicHdf5Direct(path, {});
+        break;
+      case synil::Hdf5Layout::kD4rl:
+        synil::detail::readD4rlHdf5Direct(path);
+        break;
+      default:
+        break;
+    }
+  } catch (const synil::InputError&) {
+  }
+#else
+  (void)path;
+#endif
+}
 
 struct FuzzedReader {
   std::string target;     // fuzz_<target>, and the folder name of its seeds and regressions
@@ -34,7 +63,11 @@ inline const std::vector<FuzzedReader>& fuzzedReaders() {
        }},
       {"bag", ".bag", [](const std::string& path) { synil::readSynilBag(path); }},
       // By content, as every tool loads data: HDF5 (robomimic, D4RL) and whatever else it is.
-      {"hdf5", ".hdf5", [](const std::string& path) { synil::loadDataset(path); }},
+      {"hdf5", ".hdf5",
+       [](const std::string& path) {
+         readHdf5InProcess(path);
+         synil::loadDataset(path);
+       }},
       {"profile", ".yaml", [](const std::string& path) { synil::loadPipelineProfile(path); }},
       {"topics", ".yaml", [](const std::string& path) { synil::loadTopicsConfig(path); }},
   };

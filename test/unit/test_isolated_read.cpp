@@ -66,6 +66,28 @@ TEST(IsolatedRead, AChildThatNeverAnswersIsStoppedAtTheTimeLimit) {
   EXPECT_GE(seconds, 0.2);  // it waited for the limit; not a speed assertion
 }
 
+TEST(IsolatedRead, AnInputErrorInTheChildComesBackWithItsMessage) {
+  const synil::detail::IsolatedResult r = synil::detail::runIsolated(
+      []() -> std::string { throw synil::InputError("file.h5: dataset 'x' is missing"); }, 5.0);
+  EXPECT_EQ(r.outcome, synil::detail::IsolatedResult::kInputError);
+  EXPECT_EQ(r.bytes, "file.h5: dataset 'x' is missing");
+  const synil::detail::IsolatedResult ok =
+      synil::detail::runIsolated([] { return std::string("a\0b", 3); }, 5.0);
+  EXPECT_EQ(ok.outcome, synil::detail::IsolatedResult::kOk);
+  EXPECT_EQ(ok.bytes, std::string("a\0b", 3));
+}
+
+TEST(IsolatedRead, AChildThatCrashesIsAFailedOutcome) {
+  const synil::detail::IsolatedResult crashed = synil::detail::runIsolated(
+      []() -> std::string {
+        ::raise(SIGSEGV);
+        return "never";
+      },
+      5.0);
+  EXPECT_EQ(crashed.outcome, synil::detail::IsolatedResult::kFailed);
+  EXPECT_NE(crashed.why.find("crashed"), std::string::npos) << crashed.why;
+}
+
 TEST(IsolatedRead, TheDamagedGlobalHeapFileIsANamedInputError) {
   const std::string path =
       std::string(SYNIL_SOURCE_DIR) + "/test/fuzz/regressions/hdf5/vlen_attribute_global_heap.hdf5";
