@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,6 +20,8 @@
 namespace synil {
 namespace detail {
 namespace {
+
+double timeCap = -1.0;  // capIsolatedReadTime; negative: none
 
 // The child's answer on the pipe: one status byte, then the bytes of the result or the message.
 constexpr char kStatusOk = 'O', kStatusInputError = 'E';
@@ -38,7 +41,11 @@ bool writeAll(int fd, const void* data, size_t size) {
 // The child: no report of its own crash reaches the terminal (the parent reports it, naming the
 // file), and no handler inherited from the parent (a sanitizer's or a fuzzer's) takes the crash
 // for the parent's.
-[[noreturn]] void runChild(const std::function<std::string()>& work, int fd) {
+[[noreturn]] void runChild(const std::function<std::string()>& work, int fd, pid_t parent) {
+  // Killed with its parent: a child stopped at its time limit must not leave a grandchild (a
+  // nested isolated read) running on, orphaned.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(1);  // the parent ended before the line above
   const int devnull = ::open("/dev/null", O_WRONLY);
   if (devnull >= 0) ::dup2(devnull, STDERR_FILENO);
   for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
@@ -59,13 +66,17 @@ bool writeAll(int fd, const void* data, size_t size) {
 
 }  // namespace
 
+void capIsolatedReadTime(double seconds) { timeCap = seconds; }
+
 IsolatedResult runIsolated(const std::function<std::string()>& work, double timeLimitSeconds) {
+  if (timeCap >= 0.0) timeLimitSeconds = std::min(timeLimitSeconds, timeCap);
   IsolatedResult result;
   int fds[2];
   if (::pipe(fds) != 0) {
     result.why = std::string("cannot create a pipe: ") + std::strerror(errno);
     return result;
   }
+  const pid_t self = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
@@ -75,7 +86,7 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, double time
   }
   if (pid == 0) {
     ::close(fds[0]);
-    runChild(work, fds[1]);
+    runChild(work, fds[1], self);
   }
   ::close(fds[1]);
   using Clock = std::chrono::steady_clock;

@@ -17,6 +17,10 @@ namespace detail {
 // loop, and a reader that never returns loses the user's whole run just as a crash would.
 constexpr double kIsolatedReadTimeLimitSeconds = 30.0;
 
+// Caps every isolated read's time limit at `seconds` from now on (process-wide). For the fuzz
+// target, whose own per-input timeout is shorter than a real read's limit.
+void capIsolatedReadTime(double seconds);
+
 // How a child's work ended.
 struct IsolatedResult {
   enum Outcome { kOk, kInputError, kFailed } outcome = kFailed;

@@ -14,6 +14,7 @@
 #include "synil/pipeline/pipeline_profile.h"
 #ifdef SYNIL_FUZZ_TARGET
 #include "../../src/io/hdf5_direct.h"
+#include "../../src/io/isolated_read.h"
 #endif
 
 namespace synil_fuzz {
@@ -24,6 +25,11 @@ namespace synil_fuzz {
 // regression test replays only the public path, as users run it.
 inline void readHdf5InProcess(const std::string& path) {
 #ifdef SYNIL_FUZZ_TARGET
+  // A damaged heap can keep libhdf5 busy past any limit (regressions/hdf5/vlen_read_loops.hdf5):
+  // users get the reader's limit (an error after 30 s), the fuzzer, whose per-input timeout is
+  // 10 s, a shorter one.
+  static const bool capped = (synil::detail::capIsolatedReadTime(2.0), true);
+  (void)capped;
   try {
     if (!synil::hasHdf5Signature(path)) return;
     switch (synil::detail::detectHdf5LayoutDirect(path)) {

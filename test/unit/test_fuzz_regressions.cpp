@@ -8,6 +8,7 @@
 #include <iterator>
 #include <vector>
 
+#include "../../src/io/isolated_read.h"
 #include "../fuzz/fuzz_common.h"
 #include "../fuzz/fuzz_readers.h"
 
@@ -49,6 +50,9 @@ TEST(FuzzRegressions, EverySeedIsAccepted) {
 }
 
 TEST(FuzzRegressions, KeptCrashInputsGetANamedAnswer) {
+  // regressions/hdf5/vlen_read_loops.hdf5 keeps libhdf5 busy past any limit: the reader's
+  // 30 s limit is what ends it for users; here a shorter one ends it sooner, the same way.
+  synil::detail::capIsolatedReadTime(5.0);
   for (const synil_fuzz::FuzzedReader& reader : synil_fuzz::fuzzedReaders())
     for (const fs::path& input : filesIn(kFuzzDir / "regressions" / reader.target))
       EXPECT_NO_THROW(readBytes(reader, bytesOf(input))) << reader.target << ": " << input;

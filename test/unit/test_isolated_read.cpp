@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "../../src/io/isolated_read.h"
 #include "synil/core/errors.h"
 #include "synil/io/hdf5_io.h"
+#include "test_util.h"
 
 namespace {
 
@@ -86,6 +88,36 @@ TEST(IsolatedRead, AChildThatCrashesIsAFailedOutcome) {
       5.0);
   EXPECT_EQ(crashed.outcome, synil::detail::IsolatedResult::kFailed);
   EXPECT_NE(crashed.why.find("crashed"), std::string::npos) << crashed.why;
+}
+
+// A child stopped at its limit takes its own isolated read (a grandchild) with it: nothing is left
+// running, orphaned, after the call returns.
+TEST(IsolatedRead, AStoppedChildLeavesNoGrandchildRunning) {
+  const synil_test::TempDir dir("isolated_nested");
+  const std::string pidFile = dir.file("grandchild.pid");
+  const synil::detail::IsolatedResult r = synil::detail::runIsolated(
+      [&] {
+        return synil::detail::runIsolated(
+                   [&]() -> std::string {
+                     synil_test::writeFile(pidFile, std::to_string(::getpid()));
+                     for (;;) ::pause();
+                   },
+                   100.0)
+            .bytes;
+      },
+      1.0);
+  EXPECT_EQ(r.outcome, synil::detail::IsolatedResult::kFailed);
+  const std::string text = synil_test::readAll(pidFile);
+  ASSERT_FALSE(text.empty()) << "the grandchild never ran";
+  const pid_t grandchild = std::stoi(text);
+  // Gone, or a zombie waiting for whoever adopted it: either way no longer running.
+  auto running = [&] {
+    std::ifstream stat("/proc/" + std::to_string(grandchild) + "/stat");
+    std::string pid, name, state;
+    return stat >> pid >> name >> state && state != "Z" && state != "X";
+  };
+  for (int i = 0; i < 200 && running(); ++i) ::usleep(10000);
+  EXPECT_FALSE(running()) << "grandchild " << grandchild << " still runs";
 }
 
 TEST(IsolatedRead, TheDamagedGlobalHeapFileIsANamedInputError) {
