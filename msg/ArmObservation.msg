@@ -8,3 +8,6 @@ float64[] observation
 bool success
 # 1 on the step that first reached success, else 0 (the IQL-sparse baseline's reward)
 float64 sparse_reward
+# MuJoCo warnings since the last reset (penetration, instability, ...): an attempt with any is
+# not kept as a demonstration, on the ROS path as in-process
+uint32 sim_warnings

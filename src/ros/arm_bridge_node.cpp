@@ -11,6 +11,7 @@
 #include "synil/core/errors.h"
 #include "synil/core/package_paths.h"
 #include "synil/ros/ros_params.h"
+#include "synil/sim/square_task.h"
 
 namespace synil {
 
@@ -170,6 +171,7 @@ void ArmBridgeNode::publishObservation() {
   obs->observation.assign(current_.begin(), current_.end());
   obs->success = task_.success();
   obs->sparse_reward = task_.sparseReward();
+  obs->sim_warnings = static_cast<uint32_t>(task_.simulationWarnings());
   observationPub_.publish(obs);
   sensor_msgs::JointState joints;
   joints.header.stamp = obs->header.stamp;
@@ -179,13 +181,15 @@ void ArmBridgeNode::publishObservation() {
   if (canMarkerPub_.getNumSubscribers() > 0) publishCanMarker(obs->header.stamp);
 }
 
-// The can is a free body, not part of robot_description: rviz gets it as a marker.
+// The object (can or nut) is a free body, not part of robot_description: rviz gets it as a
+// marker, a cylinder for the can, the nut's outline as a flat box.
 void ArmBridgeNode::publishCanMarker(const ros::Time& stamp) {
+  const bool nut = params_.task == "square";
   visualization_msgs::Marker m;
   m.header.frame_id = "world";
   m.header.stamp = stamp;
-  m.ns = "can";
-  m.type = visualization_msgs::Marker::CYLINDER;
+  m.ns = nut ? "nut" : "can";
+  m.type = nut ? visualization_msgs::Marker::CUBE : visualization_msgs::Marker::CYLINDER;
   m.pose.position.x = current_[obs::kCanPos + 0];
   m.pose.position.y = current_[obs::kCanPos + 1];
   m.pose.position.z = current_[obs::kCanPos + 2];
@@ -193,8 +197,8 @@ void ArmBridgeNode::publishCanMarker(const ros::Time& stamp) {
   m.pose.orientation.x = current_[obs::kCanQuat + 1];
   m.pose.orientation.y = current_[obs::kCanQuat + 2];
   m.pose.orientation.z = current_[obs::kCanQuat + 3];
-  m.scale.x = m.scale.y = 2.0 * kCanRadius;
-  m.scale.z = 2.0 * kCanHalfHeight;
+  m.scale.x = m.scale.y = nut ? 2.0 * kNutOuterHalfWidth : 2.0 * kCanRadius;
+  m.scale.z = nut ? 2.0 * kNutHalfThickness : 2.0 * kCanHalfHeight;
   m.color.r = 0.8f;
   m.color.g = 0.1f;
   m.color.b = 0.1f;

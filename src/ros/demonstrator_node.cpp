@@ -264,6 +264,13 @@ int DemonstratorNode::attempt(ScriptedOperator& op, uint32_t seed, int* steps) {
     }
   }
   *steps = static_cast<int>(step);
+  // A success the simulator warned about (contacts blown apart, instability) is not a
+  // demonstration: not kept, as synil_collect does in-process.
+  if (success && latest_ && latest_->sim_warnings > 0) {
+    ROS_WARN("demonstrator: %s seed %u: %u MuJoCo warning(s) in the attempt: not kept",
+             op.name().c_str(), seed, latest_->sim_warnings);
+    success = false;
+  }
   if (recorder_) {
     StopEpisode stop;
     stop.request.task_success = success;

@@ -150,6 +150,7 @@ TEST(ArmBridge, ScriptedSequenceMatchesInProcessSimExactly) {
     ASSERT_NE(obs, nullptr) << "no observation for step " << t + 1;
     expected = sim.step(action);
     expectObservationEq(obs->observation, expected, "step " + std::to_string(t + 1));
+    EXPECT_EQ(obs->sim_warnings, static_cast<uint32_t>(sim.simulationWarnings())) << t + 1;
   }
   // arm/state_action pairs each command with the observation it was applied to.
   ASSERT_TRUE(client.spinUntil([&] { return client.stateActions_.size() >= steps; }, 5.0));

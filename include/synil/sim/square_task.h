@@ -21,6 +21,7 @@ constexpr double kNutRegionMinY = -0.175, kNutRegionMaxY = -0.17;
 // robosuite square-nut.xml: walls 0.021 m thick around a hole of half-width 0.03325 - 0.0105,
 // a handle box centred 0.054 m out along the nut's local x, 0.0318 m wide, all 0.02 m thick.
 constexpr double kNutHalfThickness = 0.01;
+constexpr double kNutOuterHalfWidth = 0.04375;  // the walls' outer faces (arm_square.xml)
 constexpr double kNutHoleHalfWidth = 0.02275;
 constexpr double kNutHandleOffset = 0.054;
 constexpr double kNutHandleHalfWidth = 0.015875;
