@@ -25,7 +25,7 @@ namespace synil_fuzz {
 // regression test replays only the public path, as users run it.
 inline void readHdf5InProcess(const std::string& path) {
 #ifdef SYNIL_FUZZ_TARGET
-  // A damaged heap can keep libhdf5 busy past any limit (regressions/hdf5/vlen_read_loops.hdf5):
+  // A damaged heap can keep libhdf5 busy for minutes (regressions/hdf5/vlen_read_loops.hdf5):
   // users get the reader's limit (an error after 30 s), the fuzzer, whose per-input timeout is
   // 10 s, a shorter one.
   static const bool capped = (synil::detail::capIsolatedReadTime(2.0), true);

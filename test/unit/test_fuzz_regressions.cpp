@@ -50,7 +50,7 @@ TEST(FuzzRegressions, EverySeedIsAccepted) {
 }
 
 TEST(FuzzRegressions, KeptCrashInputsGetANamedAnswer) {
-  // regressions/hdf5/vlen_read_loops.hdf5 keeps libhdf5 busy past any limit: the reader's
+  // regressions/hdf5/vlen_read_loops.hdf5 keeps libhdf5 busy for minutes: the reader's
   // 30 s limit is what ends it for users; here a shorter one ends it sooner, the same way.
   synil::detail::capIsolatedReadTime(5.0);
   for (const synil_fuzz::FuzzedReader& reader : synil_fuzz::fuzzedReaders())
