@@ -2,10 +2,7 @@
 // damaged file that makes libhdf5 crash, read freed memory or loop is a named InputError and not
 // the end of the tool. The child's own InputErrors (a missing key, mismatched lengths) come back
 // as they are; the dataset comes back through a pipe, bit for bit (dataset_bytes.h).
-#include <cstdint>
-#include <cstring>
 #include <functional>
-#include <stdexcept>
 
 #include "dataset_bytes.h"
 #include "hdf5_direct.h"
@@ -28,30 +25,6 @@ std::string isolatedRead(const std::string& path, const std::function<std::strin
   return r.bytes;
 }
 
-std::string stringsToBytes(const std::vector<std::string>& strings) {
-  std::string bytes;
-  for (const std::string& s : strings) {
-    const uint64_t size = s.size();
-    bytes.append(reinterpret_cast<const char*>(&size), sizeof size);
-    bytes.append(s);
-  }
-  return bytes;
-}
-
-std::vector<std::string> stringsFromBytes(const std::string& bytes) {
-  std::vector<std::string> strings;
-  for (size_t at = 0; at < bytes.size();) {
-    uint64_t size = 0;
-    if (bytes.size() - at < sizeof size) throw std::runtime_error("strings: truncated");
-    std::memcpy(&size, bytes.data() + at, sizeof size);
-    at += sizeof size;
-    if (bytes.size() - at < size) throw std::runtime_error("strings: truncated");
-    strings.emplace_back(bytes.data() + at, size);
-    at += size;
-  }
-  return strings;
-}
-
 }  // namespace
 
 Dataset readRobomimicHdf5(const std::string& path, const RobomimicReadOptions& options) {
@@ -61,8 +34,13 @@ Dataset readRobomimicHdf5(const std::string& path, const RobomimicReadOptions& o
 }
 
 std::vector<std::string> robomimicObsKeys(const std::string& path) {
-  return stringsFromBytes(
-      isolatedRead(path, [&] { return stringsToBytes(detail::robomimicObsKeysDirect(path)); }));
+  std::vector<std::string> keys;
+  if (!detail::stringsFromBytes(
+          isolatedRead(
+              path, [&] { return detail::stringsToBytes(detail::robomimicObsKeysDirect(path)); }),
+          &keys))
+    throw InputError(path + ": the obs-key listing came back truncated");
+  return keys;
 }
 
 Dataset readD4rlHdf5(const std::string& path) {

@@ -135,50 +135,52 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, double time
   return result;
 }
 
-bool readStringsIsolated(const std::function<std::vector<std::string>()>& read,
-                         std::vector<std::string>* out, std::string* why, double timeLimitSeconds) {
-  const IsolatedResult r = runIsolated(
-      [&] {
-        // A count, then (size, bytes) per string.
-        const std::vector<std::string> strings = read();
-        std::string bytes;
-        const uint64_t count = strings.size();
-        bytes.append(reinterpret_cast<const char*>(&count), sizeof count);
-        for (const std::string& s : strings) {
-          const uint64_t size = s.size();
-          bytes.append(reinterpret_cast<const char*>(&size), sizeof size);
-          bytes.append(s);
-        }
-        return bytes;
-      },
-      timeLimitSeconds);
-  if (r.outcome != IsolatedResult::kOk) {
-    *why = r.outcome == IsolatedResult::kInputError ? "the read failed" : r.why;
-    return false;
+std::string stringsToBytes(const std::vector<std::string>& strings) {
+  // A count, then (size, bytes) per string.
+  std::string bytes;
+  const uint64_t count = strings.size();
+  bytes.append(reinterpret_cast<const char*>(&count), sizeof count);
+  for (const std::string& s : strings) {
+    const uint64_t size = s.size();
+    bytes.append(reinterpret_cast<const char*>(&size), sizeof size);
+    bytes.append(s);
   }
+  return bytes;
+}
+
+bool stringsFromBytes(const std::string& bytes, std::vector<std::string>* out) {
   size_t at = 0;
   auto take = [&](void* dst, size_t size) {
-    if (r.bytes.size() - at < size) return false;
-    std::memcpy(dst, r.bytes.data() + at, size);
+    if (bytes.size() - at < size) return false;
+    std::memcpy(dst, bytes.data() + at, size);
     at += size;
     return true;
   };
   uint64_t count = 0;
-  if (!take(&count, sizeof count)) {
-    *why = "the read returned nothing";
-    return false;
-  }
+  if (!take(&count, sizeof count)) return false;
   std::vector<std::string> strings;
   for (uint64_t i = 0; i < count; ++i) {
     uint64_t size = 0;
-    if (!take(&size, sizeof size) || r.bytes.size() - at < size) {
-      *why = "the read returned a truncated answer";
-      return false;
-    }
-    strings.emplace_back(r.bytes.data() + at, size);
+    if (!take(&size, sizeof size) || bytes.size() - at < size) return false;
+    strings.emplace_back(bytes.data() + at, size);
     at += size;
   }
+  if (at != bytes.size()) return false;
   *out = std::move(strings);
+  return true;
+}
+
+bool readStringsIsolated(const std::function<std::vector<std::string>()>& read,
+                         std::vector<std::string>* out, std::string* why, double timeLimitSeconds) {
+  const IsolatedResult r = runIsolated([&] { return stringsToBytes(read()); }, timeLimitSeconds);
+  if (r.outcome != IsolatedResult::kOk) {
+    *why = r.outcome == IsolatedResult::kInputError ? "the read failed" : r.why;
+    return false;
+  }
+  if (!stringsFromBytes(r.bytes, out)) {
+    *why = "the read returned a truncated answer";
+    return false;
+  }
   return true;
 }
 

@@ -34,6 +34,10 @@ struct IsolatedResult {
 // may isolate a part of its work again, so that its error names that part.
 IsolatedResult runIsolated(const std::function<std::string()>& work, double timeLimitSeconds);
 
+// A list of strings as bytes and back (false: not a whole answer, *out untouched).
+std::string stringsToBytes(const std::vector<std::string>& strings);
+bool stringsFromBytes(const std::string& bytes, std::vector<std::string>* out);
+
 // The strings `read` returns, computed in a child process. Returns false when the child did not
 // finish normally (a crash, an exception inside `read`, or no answer within `timeLimitSeconds`,
 // after which it is killed); `*why` then says how it ended.
