@@ -1,6 +1,6 @@
 # The D4RL quick profile (`make demo ARGS="--profile d4rl-quick"`): both D4RL tables of the
 # paper -- nine datasets, BC / SynIL / IQL-with-the-true-reward x 3 seeds, 10 evaluation
-# episodes each -- in about an hour on a 2-core machine (docs/d4rl.md). What it scales down
+# episodes each -- in about 35 minutes on a 2-core machine (docs/d4rl.md). What it scales down
 # from config/d4rl_paper.yaml, and nothing else:
 #   d4rl.transitions    1M -> 100k per medium / expert dataset (medium-expert 200k)
 #   d4rl.replay_transitions 400k -> 100k (medium-replay thinned evenly over the learner's run)

@@ -1,6 +1,7 @@
-# The quick profile (`make demo`): the whole pipeline -- 300 demos, 3 methods x 3 seeds, 50
-# rollouts each -- in about 12 minutes on a 2-core machine. What it scales down from
-# config/paper_robomimic.yaml, and nothing else:
+# The quick profile (`make demo`): the whole pipeline -- 300 demos, 7 table rows x 3 seeds,
+# 50 rollouts each -- in 15 minutes to an hour on a 2-core machine, by CPU (README: where the
+# time goes; the paper's three rows alone, --methods synil,iql_sparse,bc, take about half).
+# What it scales down from config/paper_robomimic.yaml, and nothing else:
 #   reward.hidden  1024 -> 256      (16x fewer multiply-adds per transition)
 #   reward.epochs 10000 -> 300      (33x fewer passes)
 #   policy.steps    1e6 -> 10000    (100x fewer; IQL converges far less, see README)

@@ -65,9 +65,9 @@ reads, the hashes of its inputs) matches its stamp in stages/; change `policy:` 
 training and what follows re-run. Ctrl-C stops the running stages cleanly (the recorder closes
 its bag); completed stages are kept.
 
-  --profile P   quick (config/quick.yaml, default: <= 20 min on 2 cores), paper
+  --profile P   quick (config/quick.yaml, default: 15-60 min on 2 cores, by CPU), paper
                 (config/paper_robomimic.yaml: the paper's hyperparameters, days on 2 cores),
-                d4rl-quick (config/d4rl_quick.yaml: the nine D4RL datasets, about an hour on
+                d4rl-quick (config/d4rl_quick.yaml: the nine D4RL datasets, about 35 min on
                 2 cores), d4rl-paper (config/d4rl_paper.yaml: D4RL's sizes and the paper's
                 hyperparameters, days), or a YAML file with sections synergy:, reward:,
                 policy:, pipeline: (and d4rl: when pipeline.benchmark is d4rl)
