@@ -111,7 +111,7 @@ TEST(Recorder, AGapInStepIsCountedAsDropped) {
   ASSERT_TRUE(rec.ready());
   ASSERT_TRUE(rec.begin("worse_operator_1", 3).success);
   for (uint32_t step : {0u, 1u, 2u, 5u, 6u, 9u}) rec.pub.publish(sample(8, step));
-  const auto stopped = rec.end(false, false);
+  const auto stopped = rec.end(false, false, 10);  // waits for step 9 (0 would close at once)
   ASSERT_TRUE(stopped.success) << stopped.message;
   EXPECT_EQ(stopped.steps, 6u);
   EXPECT_EQ(stopped.dropped, 4u);  // steps 3, 4, 7, 8
@@ -204,7 +204,9 @@ TEST(Recorder, JoiningARunningStreamStartsWhereItIs) {
   ASSERT_TRUE(rec.ready());
   ASSERT_TRUE(rec.begin("keyboard", 40, -1).success);
   rec.publish(40, 50, 59);
-  const auto stopped = rec.end(true, false);
+  // end_step says where the stream ends, so the stop waits for the last step (with 0 it closes
+  // at once, before a busy recorder has taken the burst in).
+  const auto stopped = rec.end(true, false, 60);
   ASSERT_TRUE(stopped.success) << stopped.message;
   EXPECT_EQ(stopped.steps, 10u);
   EXPECT_EQ(stopped.dropped, 0u);
