@@ -1,5 +1,6 @@
 #include "synil/eval/policy_rollout.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "synil/core/errors.h"
@@ -15,6 +16,7 @@ RolloutResult rolloutPolicy(ArmTask& task, Policy& policy, uint32_t taskSeed, in
   RolloutResult result;
   result.taskSeed = taskSeed;
   Observation obs = task.reset(taskSeed);
+  result.furthestStage = task.stageIndex();
   Action action{};
   for (int t = 0; t < horizon; ++t) {
     policy.act(obs.data(), action.data());
@@ -22,8 +24,10 @@ RolloutResult rolloutPolicy(ArmTask& task, Policy& policy, uint32_t taskSeed, in
     result.length = t + 1;
     if (task.success()) {
       result.success = true;
+      result.furthestStage = task.numStages();
       break;
     }
+    result.furthestStage = std::max(result.furthestStage, task.stageIndex());
   }
   return result;
 }
@@ -35,10 +39,12 @@ EvaluationGroup evaluatePolicy(ArmTask& task, Policy& policy, uint32_t group, in
   const auto start = std::chrono::steady_clock::now();
   long lengths = 0;
   int successes = 0;
+  g.furthestStageCounts.assign(task.numStages() + 1, 0);
   for (int k = 0; k < episodes; ++k) {
     g.rollouts.push_back(rolloutPolicy(task, policy, evaluationTaskSeed(group, k), horizon));
     successes += g.rollouts.back().success;
     lengths += g.rollouts.back().length;
+    ++g.furthestStageCounts.at(g.rollouts.back().furthestStage);
   }
   g.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   g.successRate = episodes > 0 ? static_cast<double>(successes) / episodes : 0.0;

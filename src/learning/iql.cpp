@@ -294,9 +294,9 @@ IqlLearner::IqlLearner(const Transitions& data, const NormalizationStats& stats,
     m.qWorker = std::make_unique<detail::WorkerThread>([] { at::init_num_threads(); });
   torch::manual_seed(seed);
 
-  // The Policy standardises with the same float32 mean and scale (policyInputScale).
-  const Eigen::VectorXf meanF = stats.mean.head(ds).cast<float>();
-  const Eigen::VectorXf scaleF = policyInputScale(stats).cast<float>();
+  // The Policy prepares its input with the same float32 mean and scale (policyInputScale).
+  const Eigen::VectorXf meanF = policyInputMean(stats, config.inputNormalization).cast<float>();
+  const Eigen::VectorXf scaleF = policyInputScale(stats, config.inputNormalization).cast<float>();
   m.stateMean = torch::from_blob(const_cast<float*>(meanF.data()), {ds}, torch::kFloat32).clone();
   m.stateScale = torch::from_blob(const_cast<float*>(scaleF.data()), {ds}, torch::kFloat32).clone();
   m.states = (detail::toFloatTensor(data.states) - m.stateMean) / m.stateScale;

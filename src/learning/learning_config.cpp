@@ -152,7 +152,23 @@ LearningConfig loadLearningConfig(const std::string& path) {
     p.rewardNormalization = parseRewardNormalization(
         n.as<std::string>(), path + ": field 'policy.reward_normalization'");
   }
+  if (const YAML::Node n = root["policy"]["input_normalization"]) {
+    if (!n.IsScalar())
+      throw InputError(path + ": field 'policy.input_normalization' must be standardize or none");
+    p.inputNormalization = parseInputNormalization(
+        n.as<std::string>(), path + ": field 'policy.input_normalization'");
+  }
   return c;
+}
+
+InputNormalization parseInputNormalization(const std::string& text, const std::string& where) {
+  if (text == "standardize") return InputNormalization::kStandardize;
+  if (text == "none") return InputNormalization::kNone;
+  throw InputError(where + ": '" + text + "' is not standardize or none");
+}
+
+const char* inputNormalizationName(InputNormalization mode) {
+  return mode == InputNormalization::kNone ? "none" : "standardize";
 }
 
 }  // namespace synil

@@ -16,8 +16,10 @@ namespace {
 
 constexpr const char* kKind = "synil_policy";
 // 2: input scale std + kPolicyInputStdEpsilon (format 1 divided by the raw std), reward
-// normalisation and weight diagnostics in the metadata. Older files are refused, not misread.
-constexpr int kFormatVersion = 2;
+// normalisation and weight diagnostics in the metadata. 3: policy.input_normalization (a
+// format-2 reader would standardise a raw-input policy's observations). Older files are
+// refused, not misread.
+constexpr int kFormatVersion = 3;
 
 std::string metaYaml(const PolicyInfo& info) {
   YAML::Node n;
@@ -45,6 +47,7 @@ std::string metaYaml(const PolicyInfo& info) {
   p["threads"] = c.threads;
   p["parallel_updates"] = c.parallelUpdates;
   p["reward_normalization"] = rewardNormalizationName(c.rewardNormalization);
+  p["input_normalization"] = inputNormalizationName(c.inputNormalization);
   n["input_std_epsilon"] = kPolicyInputStdEpsilon;
   YAML::Node r = n["reward_scaling"];
   r["method"] = rewardNormalizationName(info.rewardScaling.method);
@@ -74,7 +77,8 @@ PolicyInfo parseMeta(const std::string& text, const std::string& path) {
   const detail::ModelMetadata meta(text, path, "policy");
   const YAML::Node& n = meta.root();
   meta.requireKindAndFormat(kKind, kFormatVersion,
-                            " (format 1 standardised inputs without the std epsilon): retrain it");
+                            " (format 1 standardised inputs without the std epsilon, format 2 "
+                            "did not record the input normalisation): retrain it");
   if (meta.field<double>(n["input_std_epsilon"], "input_std_epsilon") != kPolicyInputStdEpsilon)
     throw InputError(path + ": policy trained with input std epsilon " +
                      n["input_std_epsilon"].as<std::string>() + ", this synil applies " +
@@ -104,6 +108,9 @@ PolicyInfo parseMeta(const std::string& text, const std::string& path) {
   c.rewardNormalization = parseRewardNormalization(
       meta.field<std::string>(p["reward_normalization"], "policy.reward_normalization"),
       path + ": policy.reward_normalization");
+  c.inputNormalization = parseInputNormalization(
+      meta.field<std::string>(p["input_normalization"], "policy.input_normalization"),
+      path + ": policy.input_normalization");
   const YAML::Node r = meta.section("reward_scaling");
   info.rewardScaling.method =
       parseRewardNormalization(meta.field<std::string>(r["method"], "reward_scaling.method"),

@@ -10,11 +10,17 @@
 
 namespace synil {
 
-Eigen::VectorXd policyInputScale(const NormalizationStats& stats) {
-  Eigen::VectorXd scale(stats.stateDim);
+Eigen::VectorXd policyInputScale(const NormalizationStats& stats, InputNormalization mode) {
+  Eigen::VectorXd scale = Eigen::VectorXd::Ones(stats.stateDim);
+  if (mode == InputNormalization::kNone) return scale;
   for (int d = 0; d < stats.stateDim; ++d)
     scale[d] = stats.std[d] < kConstantDimensionStd ? 1.0 : stats.std[d] + kPolicyInputStdEpsilon;
   return scale;
+}
+
+Eigen::VectorXd policyInputMean(const NormalizationStats& stats, InputNormalization mode) {
+  if (mode == InputNormalization::kNone) return Eigen::VectorXd::Zero(stats.stateDim);
+  return stats.mean.head(stats.stateDim);
 }
 
 Policy::Policy(const NormalizationStats& stats, const PolicyInfo& info, const ActorWeights& actor)
@@ -27,8 +33,8 @@ Policy::Policy(const NormalizationStats& stats, const PolicyInfo& info, const Ac
       actor_.weights.back().rows() != info_.actionDim || stats_.stateDim != info_.stateDim ||
       stats_.actionDim != info_.actionDim || stats_.std.size() != stats_.dims())
     throw std::invalid_argument("Policy: actor, statistics and dims disagree");
-  stateMean_ = stats_.mean.head(info_.stateDim).cast<float>();
-  stateScale_ = policyInputScale(stats_).cast<float>();
+  stateMean_ = policyInputMean(stats_, info_.config.inputNormalization).cast<float>();
+  stateScale_ = policyInputScale(stats_, info_.config.inputNormalization).cast<float>();
   input_.resize(info_.stateDim);
   for (const FloatMatrix& w : actor_.weights) activation_.emplace_back(w.rows());
 }

@@ -61,6 +61,12 @@ TaskStage CanTask::stage() const {
   return TaskStage::kReach;
 }
 
+const char* CanTask::stageName(int index) const {
+  static const char* const kNames[kNumStages + 1] = {"reach", "grasp",   "lift",   "carry",
+                                                     "place", "release", "success"};
+  return index >= 0 && index <= kNumStages ? kNames[index] : "?";
+}
+
 double CanTask::denseProgress() const {
   const TaskStage s = stage();
   if (s == TaskStage::kSuccess) return 1.0;

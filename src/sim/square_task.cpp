@@ -64,6 +64,12 @@ SquareStage SquareTask::stage() const {
   return SquareStage::kReach;
 }
 
+const char* SquareTask::stageName(int index) const {
+  static const char* const kNames[kNumSquareStages + 1] = {"reach",  "grasp",  "lift",
+                                                           "align", "insert", "success"};
+  return index >= 0 && index <= kNumSquareStages ? kNames[index] : "?";
+}
+
 double SquareTask::denseProgress() const {
   const SquareStage s = stage();
   if (s == SquareStage::kSuccess) return 1.0;

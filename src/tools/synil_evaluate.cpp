@@ -24,8 +24,9 @@ const char* kUsage = R"(usage: synil_evaluate --policy policy.pt [--episodes 50]
 
 Runs the policy's mean action on the arm task from fresh scenes: for each seed group g,
 `episodes` rollouts with task seeds 1000000 + 10000 g + k (never the demonstration seeds),
-each ending at success or after `horizon` steps. Prints a table; --json / --markdown also
-write it to files. --task picks the built-in arm task (can, the default, or square; "arm" is
+each ending at success or after `horizon` steps. Prints a table, and the rollouts counted by
+the furthest task stage they reached (where the failures stop); --json / --markdown also
+write both to files. --task picks the built-in arm task (can, the default, or square; "arm" is
 can); --model its MJCF (default config/mujoco/arm_<task>.xml).
 
 --task ROBOT evaluates on a D4RL locomotion robot instead (docs/d4rl.md): each rollout runs to
@@ -209,6 +210,21 @@ int main(int argc, char** argv) {
     std::snprintf(row, sizeof(row), "| all | %zu | %.1f ± %.1f | %.1f | %.1f |\n",
                   episodes * groups.size(), 100 * mean, 100 * stdev, length, wall);
     md << row;
+    // Where the failures stop: rollouts by the furthest stage they reached, all seed groups.
+    std::vector<int> furthest(task.numStages() + 1, 0);
+    for (const auto& g : groups)
+      for (size_t s = 0; s < furthest.size(); ++s) furthest[s] += g.furthestStageCounts.at(s);
+    nlohmann::json furthestJson = nlohmann::json::object();
+    md << "\n| furthest stage |";
+    for (int s = 0; s <= task.numStages(); ++s) md << ' ' << task.stageName(s) << " |";
+    md << "\n|---|";
+    for (int s = 0; s <= task.numStages(); ++s) md << "---|";
+    md << "\n| rollouts |";
+    for (int s = 0; s <= task.numStages(); ++s) {
+      md << ' ' << furthest[s] << " |";
+      furthestJson[task.stageName(s)] = furthest[s];
+    }
+    md << "\n";
     nlohmann::json json = {{"policy", policyPath},
                            {"algo", policy.info().algo},
                            {"reward", policy.info().rewardSource},
@@ -218,6 +234,7 @@ int main(int argc, char** argv) {
                            {"success_std", stdev},
                            {"mean_length", length},
                            {"wall_seconds", wall},
+                           {"furthest_stage", furthestJson},
                            {"seeds", nlohmann::json::array()}};
     for (const auto& g : groups)
       json["seeds"].push_back({{"seed", g.group},

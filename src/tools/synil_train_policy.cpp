@@ -53,7 +53,8 @@ or BC (the same actor with beta = 0, every weight 1).
                           (not needed for bc)
   --config FILE           section policy: (steps, batch, hidden, lr, gamma, expectile, beta,
                           weight_clip, polyak, log_std_min/max, eval_every, checkpoint_every,
-                          threads, reward_normalization); see config/*.yaml
+                          threads, reward_normalization, input_normalization); see
+                          config/*.yaml
   --reward-normalization M  overrides policy.reward_normalization: none, return_range
                           (x 1000 / (max - min episode return), the IQL reference; the
                           default) or standardize (zero mean, unit std per step); see

@@ -1,7 +1,7 @@
 // Reward scale and what IQL's weights do with it (docs/reward_scale.md): normalisation factors
 // and AWR weight diagnostics against hand-computed values, the toy MDP where a negative per-step
 // reward prefers the short path (terminal at success) or the early fall (terminal at failure),
-// the dropped timeout transition, the policy input std epsilon and the refused format-1 file.
+// and the dropped timeout transition (the policy's input normalisation: test_input_normalization).
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -340,77 +340,6 @@ TEST(Diagnostics, LearnerReportsTheAwrFiguresOfItsCritics) {
   IqlLearner bc(t, computeStats(d), config, info, 3);
   EXPECT_THROW(bc.diagnostics(), std::logic_error);
   EXPECT_FALSE(bc.policy().info().hasDiagnostics);
-}
-
-// A one-layer identity actor: act() returns tanh of the standardised observation itself.
-Policy identityPolicy(const NormalizationStats& stats) {
-  PolicyInfo info;
-  info.stateDim = stats.stateDim;
-  info.actionDim = stats.stateDim;
-  info.algo = "bc";
-  ActorWeights actor;
-  actor.weights.push_back(FloatMatrix::Identity(stats.stateDim, stats.stateDim));
-  actor.biases.push_back(FloatVector::Zero(stats.stateDim));
-  actor.logStd = FloatVector::Zero(stats.stateDim);
-  return Policy(stats, info, actor);
-}
-
-TEST(InputStandardisation, PolicyAddsTheEpsilonToTheStd) {
-  NormalizationStats stats;
-  stats.stateDim = stats.actionDim = 3;
-  stats.mean = vec({1.0, -2.0, 0.5, 0.0, 0.0, 0.0});
-  stats.std = vec({0.002, 4.0, 0.0, 1.0, 1.0, 1.0});  // states: nearly constant, ordinary, constant
-  stats.scale = vec({0.002, 4.0, 1.0, 1.0, 1.0, 1.0});
-  // By hand: scales 0.002 + 0.001, 4.001 and 1 (a constant dimension is only centred).
-  const Eigen::VectorXd scale = policyInputScale(stats);
-  EXPECT_DOUBLE_EQ(scale[0], 0.003);
-  EXPECT_DOUBLE_EQ(scale[1], 4.001);
-  EXPECT_DOUBLE_EQ(scale[2], 1.0);
-  Policy policy = identityPolicy(stats);
-  const double obs[3] = {1.0 + 0.003, -2.0 - 4.001 * 0.5, 0.5 + 0.25};
-  double action[3];
-  policy.act(obs, action);
-  EXPECT_NEAR(action[0], std::tanh(1.0), 1e-5);  // without the epsilon: tanh(1.5)
-  EXPECT_NEAR(action[1], std::tanh(-0.5), 1e-5);
-  EXPECT_NEAR(action[2], std::tanh(0.25), 1e-5);
-}
-
-TEST(InputStandardisation, FormatOnePolicyIsRefused) {
-  TempDir dir;
-  NormalizationStats stats;
-  stats.stateDim = stats.actionDim = 1;
-  stats.count = 1;
-  stats.mean = vec({0.0, 0.0});
-  stats.std = stats.scale = vec({1.0, 1.0});
-  stats.names = {"s_0", "a_0"};
-  identityPolicy(stats).save(dir.file("new.pt"));
-  EXPECT_NO_THROW(Policy::load(dir.file("new.pt")));
-  // The same file with its metadata claiming format 1 (inputs divided by the raw std).
-  torch::serialize::InputArchive in;
-  in.load_from(dir.file("new.pt"));
-  torch::serialize::OutputArchive out;
-  for (const std::string& key : in.keys()) {
-    c10::IValue value;
-    ASSERT_TRUE(in.try_read(key, value)) << key;
-    if (key == "meta") {
-      std::string meta = value.toStringRef();
-      const size_t at = meta.find("format: 2");
-      ASSERT_NE(at, std::string::npos) << meta;
-      meta.replace(at, 9, "format: 1");
-      value = c10::IValue(meta);
-    }
-    if (value.isTensor())
-      out.write(key, value.toTensor());
-    else
-      out.write(key, value);
-  }
-  out.save_to(dir.file("old.pt"));
-  try {
-    Policy::load(dir.file("old.pt"));
-    FAIL() << "a format-1 policy loaded";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("format 1"), std::string::npos) << e.what();
-  }
 }
 
 }  // namespace

@@ -22,6 +22,9 @@ struct RolloutResult {
   uint32_t taskSeed = 0;
   bool success = false;
   int length = 0;  // actions taken (success ends the rollout)
+  // The highest ArmTask::stageIndex() seen, numStages() on success: where a failed rollout
+  // got stuck (a dropped object can fall back to an earlier stage; this keeps the furthest).
+  int furthestStage = 0;
 };
 
 // Throws InputError if the policy's dims are not the arm task's.
@@ -33,6 +36,9 @@ struct EvaluationGroup {
   double successRate = 0.0;
   double meanLength = 0.0;
   double wallSeconds = 0.0;
+  // furthestStageCounts[s]: rollouts whose furthest stage was s; numStages() + 1 entries, the
+  // last one the successes.
+  std::vector<int> furthestStageCounts;
 };
 
 EvaluationGroup evaluatePolicy(ArmTask& task, Policy& policy, uint32_t group, int episodes,

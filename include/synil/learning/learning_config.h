@@ -19,6 +19,15 @@ struct SsrrConfig {
   int threads = 1;           // torch intra-op threads (measured: 1 is fastest here, see README)
 };
 
+// How the actor's and critics' state input is prepared (docs/method.md §6).
+enum class InputNormalization {
+  kStandardize,  // (s - mean) / (std + 1e-3): the CORL IQL reference, D4RL locomotion
+  kNone,         // raw observations: robomimic's default (hdf5_normalize_obs = False)
+};
+// "standardize" | "none"; throws InputError naming `where` otherwise.
+InputNormalization parseInputNormalization(const std::string& text, const std::string& where);
+const char* inputNormalizationName(InputNormalization mode);
+
 // IQL (docs/method.md §6); BC is the same actor with beta = 0. Defaults: the paper / reference IQL.
 struct IqlConfig {
   long steps = 1000000;       // gradient steps
@@ -44,6 +53,10 @@ struct IqlConfig {
   // Rescaling of the reward IQL trains on (docs/reward_scale.md). Optional in the YAML
   // (policy.reward_normalization); the default is the IQL reference's return_range.
   RewardNormalization rewardNormalization = RewardNormalization::kReturnRange;
+  // Optional in the YAML (policy.input_normalization); the default is the IQL reference's. The
+  // arm-task profiles use none, as robomimic: standardising the nearly constant gripper
+  // orientation (std ~1e-3 in teleoperation) makes a small drift of it a huge input.
+  InputNormalization inputNormalization = InputNormalization::kStandardize;
 };
 
 struct LearningConfig {

@@ -30,8 +30,13 @@ struct ActorWeights {
 // amplified 10^3-10^6x. Constant dimensions (std < kConstantDimensionStd) stay only centred.
 // The synergy scores keep their own statistics (normalizer.h) without it.
 constexpr double kPolicyInputStdEpsilon = 1e-3;
-// Per state dimension: std + kPolicyInputStdEpsilon, or 1 for a constant dimension.
-Eigen::VectorXd policyInputScale(const NormalizationStats& stats);
+// Per state dimension: std + kPolicyInputStdEpsilon, or 1 for a constant dimension; all 1 for
+// InputNormalization::kNone.
+Eigen::VectorXd policyInputScale(const NormalizationStats& stats,
+                                 InputNormalization mode = InputNormalization::kStandardize);
+// The mean subtracted first: the state mean, or 0 for InputNormalization::kNone.
+Eigen::VectorXd policyInputMean(const NormalizationStats& stats,
+                                InputNormalization mode = InputNormalization::kStandardize);
 
 struct PolicyInfo {
   int stateDim = 0;

@@ -85,6 +85,8 @@ class ArmTask {
   virtual double denseProgress() const = 0;
   virtual int stageIndex() const = 0;  // the stage denseProgress() is in, 0 first
   virtual int numStages() const = 0;   // stages before success
+  // "reach", "grasp", ...; index numStages() is "success". For reports of where rollouts stop.
+  virtual const char* stageName(int index) const = 0;
 
   // 7 arm joints then the 2 finger slides, for sensor_msgs/JointState.
   std::vector<double> jointPositions() const;

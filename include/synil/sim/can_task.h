@@ -27,6 +27,7 @@ class CanTask : public ArmTask {
   TaskStage stage() const;
   int stageIndex() const override { return static_cast<int>(stage()); }
   int numStages() const override { return kNumStages; }
+  const char* stageName(int index) const override;
   bool canGripped() const { return objectGripped(); }  // both finger pads touch the can
 
  protected:

@@ -46,6 +46,7 @@ class SquareTask : public ArmTask {
   SquareStage stage() const;
   int stageIndex() const override { return static_cast<int>(stage()); }
   int numStages() const override { return kNumSquareStages; }
+  const char* stageName(int index) const override;
   // World position of the handle's centre (where the operators grasp).
   std::array<double, 3> handlePos() const;
 
