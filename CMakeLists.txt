@@ -620,6 +620,7 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_d4rl_behaviour synil_d4rl synil_io yaml-cpp)
   add_dependencies(test_d4rl_behaviour synil_convert synil_make_d4rl)
   synil_add_unit_test(test_locomotion_rollout synil_rollout yaml-cpp)
+  synil_add_unit_test(test_arm_rollout synil_rollout)
   add_dependencies(test_locomotion_rollout synil_evaluate)
   target_compile_definitions(test_locomotion_rollout PRIVATE
     SYNIL_EVALUATE_BIN="$<TARGET_FILE:synil_evaluate>")
