@@ -155,8 +155,8 @@ LearningConfig loadLearningConfig(const std::string& path) {
   if (const YAML::Node n = root["policy"]["input_normalization"]) {
     if (!n.IsScalar())
       throw InputError(path + ": field 'policy.input_normalization' must be standardize or none");
-    p.inputNormalization = parseInputNormalization(
-        n.as<std::string>(), path + ": field 'policy.input_normalization'");
+    p.inputNormalization =
+        parseInputNormalization(n.as<std::string>(), path + ": field 'policy.input_normalization'");
   }
   return c;
 }

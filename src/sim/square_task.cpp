@@ -65,7 +65,7 @@ SquareStage SquareTask::stage() const {
 }
 
 const char* SquareTask::stageName(int index) const {
-  static const char* const kNames[kNumSquareStages + 1] = {"reach",  "grasp",  "lift",
+  static const char* const kNames[kNumSquareStages + 1] = {"reach", "grasp",  "lift",
                                                            "align", "insert", "success"};
   return index >= 0 && index <= kNumSquareStages ? kNames[index] : "?";
 }

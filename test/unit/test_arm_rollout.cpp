@@ -5,10 +5,10 @@
 #include <numeric>
 #include <string>
 
+#include "policy_fixtures.h"
 #include "synil/eval/policy_rollout.h"
 #include "synil/sim/can_task.h"
 #include "synil/sim/square_task.h"
-#include "policy_fixtures.h"
 
 namespace synil {
 namespace {

@@ -6,9 +6,7 @@
 #include <torch/torch.h>
 
 #include <cmath>
-#include <fstream>
 #include <random>
-#include <sstream>
 
 #include "synil/core/errors.h"
 #include "synil/learning/iql.h"
@@ -108,28 +106,16 @@ TEST(InputNormalization, ModeSurvivesThePolicyFile) {
 TEST(InputNormalization, ProfileFieldIsOptionalWithTheStandardiseDefault) {
   TempDir dir;
   const std::string quick = std::string(SYNIL_SOURCE_DIR) + "/config/quick.yaml";
-  std::ifstream in(quick);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
   // The arm-task profile trains on raw observations, as robomimic.
   EXPECT_EQ(loadLearningConfig(quick).policy.inputNormalization, InputNormalization::kNone);
-  const std::string key = "  input_normalization: none";
-  const size_t at = yaml.find(key);
-  ASSERT_NE(at, std::string::npos);
-  const auto withLine = [&](const std::string& line) {
-    std::string changed = yaml;
-    changed.replace(at, key.size(), line);
-    std::ofstream(dir.file("p.yaml")) << changed;
-    return dir.file("p.yaml");
-  };
-  EXPECT_EQ(loadLearningConfig(withLine("")).policy.inputNormalization,
+  const synil_test::ProfileWithLine profile(dir, quick, "  input_normalization: none");
+  EXPECT_EQ(loadLearningConfig(profile.with("")).policy.inputNormalization,
             InputNormalization::kStandardize);
-  EXPECT_EQ(loadLearningConfig(withLine("  input_normalization: standardize"))
+  EXPECT_EQ(loadLearningConfig(profile.with("  input_normalization: standardize"))
                 .policy.inputNormalization,
             InputNormalization::kStandardize);
   try {
-    loadLearningConfig(withLine("  input_normalization: minmax"));
+    loadLearningConfig(profile.with("  input_normalization: minmax"));
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("policy.input_normalization"), std::string::npos)

@@ -6,10 +6,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "policy_fixtures.h"
 #include "synil/core/errors.h"
 #include "synil/eval/locomotion_rollout.h"
 #include "synil/eval/policy_rollout.h"
-#include "policy_fixtures.h"
 #include "test_util.h"
 
 namespace synil {

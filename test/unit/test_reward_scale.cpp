@@ -96,29 +96,17 @@ TEST(RewardNormalization, NamesParseAndBadNamesAreNamed) {
 
 TEST(RewardNormalization, ProfileFieldIsOptionalWithTheReturnRangeDefault) {
   TempDir dir;
-  std::ifstream in(std::string(SYNIL_SOURCE_DIR) + "/config/quick.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  EXPECT_EQ(loadLearningConfig(std::string(SYNIL_SOURCE_DIR) + "/config/quick.yaml")
-                .policy.rewardNormalization,
+  const std::string quick = std::string(SYNIL_SOURCE_DIR) + "/config/quick.yaml";
+  EXPECT_EQ(loadLearningConfig(quick).policy.rewardNormalization,
             RewardNormalization::kReturnRange);
-  const std::string key = "  reward_normalization: return_range";
-  const size_t at = yaml.find(key);
-  ASSERT_NE(at, std::string::npos);
-  const auto withLine = [&](const std::string& line) {
-    std::string changed = yaml;
-    changed.replace(at, key.size(), line);
-    std::ofstream(dir.file("p.yaml")) << changed;
-    return dir.file("p.yaml");
-  };
-  EXPECT_EQ(loadLearningConfig(withLine("")).policy.rewardNormalization,
+  const synil_test::ProfileWithLine profile(dir, quick, "  reward_normalization: return_range");
+  EXPECT_EQ(loadLearningConfig(profile.with("")).policy.rewardNormalization,
             RewardNormalization::kReturnRange);
-  EXPECT_EQ(loadLearningConfig(withLine("  reward_normalization: standardize"))
+  EXPECT_EQ(loadLearningConfig(profile.with("  reward_normalization: standardize"))
                 .policy.rewardNormalization,
             RewardNormalization::kStandardize);
   try {
-    loadLearningConfig(withLine("  reward_normalization: scaled"));
+    loadLearningConfig(profile.with("  reward_normalization: scaled"));
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("policy.reward_normalization"), std::string::npos)

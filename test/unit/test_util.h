@@ -77,6 +77,29 @@ inline bool exists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
+// A profile with one of its lines replaced, written into `dir` as p.yaml: for tests of an
+// optional profile field (left out, set to each value, set to garbage). Throws if the line is
+// not in the profile, so a renamed field fails the test instead of testing nothing.
+class ProfileWithLine {
+ public:
+  ProfileWithLine(const TempDir& dir, const std::string& profilePath, const std::string& line)
+      : dir_(dir), text_(readAll(profilePath)), line_(line), at_(text_.find(line)) {
+    if (at_ == std::string::npos)
+      throw std::runtime_error(profilePath + " has no line '" + line + "'");
+  }
+  std::string with(const std::string& replacement) const {
+    std::string changed = text_;
+    changed.replace(at_, line_.size(), replacement);
+    writeFile(dir_.file("p.yaml"), changed);
+    return dir_.file("p.yaml");
+  }
+
+ private:
+  const TempDir& dir_;
+  std::string text_, line_;
+  size_t at_;
+};
+
 struct RunResult {
   int exitCode = -1;  // -1 when the command did not exit normally
   std::string out, err;
