@@ -114,14 +114,11 @@ TEST(InputNormalization, ProfileFieldIsOptionalWithTheStandardiseDefault) {
   EXPECT_EQ(loadLearningConfig(profile.with("  input_normalization: standardize"))
                 .policy.inputNormalization,
             InputNormalization::kStandardize);
-  try {
-    loadLearningConfig(profile.with("  input_normalization: minmax"));
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("policy.input_normalization"), std::string::npos)
-        << e.what();
-    EXPECT_NE(std::string(e.what()).find("minmax"), std::string::npos) << e.what();
-  }
+  const std::string error = synil_test::inputErrorOf(
+      [&] { loadLearningConfig(profile.with("  input_normalization: minmax")); });
+  EXPECT_NE(error.find("'policy.input_normalization': 'minmax' is not standardize or none"),
+            std::string::npos)
+      << error;
 }
 
 // A small BC problem: action = 0.3 s_0 - 0.2 s_1 with s_1 nearly constant.

@@ -105,13 +105,9 @@ TEST(RewardNormalization, ProfileFieldIsOptionalWithTheReturnRangeDefault) {
   EXPECT_EQ(loadLearningConfig(profile.with("  reward_normalization: standardize"))
                 .policy.rewardNormalization,
             RewardNormalization::kStandardize);
-  try {
-    loadLearningConfig(profile.with("  reward_normalization: scaled"));
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("policy.reward_normalization"), std::string::npos)
-        << e.what();
-  }
+  const std::string error = synil_test::inputErrorOf(
+      [&] { loadLearningConfig(profile.with("  reward_normalization: scaled")); });
+  EXPECT_NE(error.find("policy.reward_normalization"), std::string::npos) << error;
 }
 
 TEST(AwrDiagnostics, HandSetValues) {
