@@ -116,7 +116,7 @@ add_library(synil_learning
   src/learning/awr_diagnostics.cpp)
 target_include_directories(synil_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_learning PUBLIC synil_learning_config synil_core
-  PRIVATE yaml-cpp ${TORCH_LIBRARIES})
+  PRIVATE synil_eval yaml-cpp ${TORCH_LIBRARIES})
 add_dependencies(synil_learning synil_version)
 
 # eval: statistics and correlations of demonstrations (core only), and rollouts of a trained
@@ -299,7 +299,7 @@ if(CATKIN_ENABLE_TESTING)
   # Every tool the pipeline runs must be built before its test runs.
   add_dependencies(test_synil_pipeline synil_pipeline synil_collect synil_score
     synil_train_reward synil_train_policy synil_evaluate synil_report synil_dataset_stats)
-  foreach(t test_reward_model test_iql test_reward_scale test_input_normalization)
+  foreach(t test_reward_model test_ssrr_fit test_iql test_reward_scale test_input_normalization)
     synil_add_unit_test(${t} synil_data synil_learning ${TORCH_LIBRARIES})
     target_include_directories(${t} SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
   endforeach()
@@ -378,7 +378,7 @@ if(CATKIN_ENABLE_TESTING)
   add_custom_command(OUTPUT ${SYNIL_TEST_REWARD}
     COMMAND $<TARGET_FILE:synil_train_reward> --input ${CMAKE_CURRENT_BINARY_DIR}/test_policy_demos
             --config ${CMAKE_CURRENT_SOURCE_DIR}/test/data/tiny_learning.yaml --seed 0
-            --out ${SYNIL_TEST_REWARD} 2> /dev/null
+            --out ${SYNIL_TEST_REWARD} > /dev/null 2>&1
     DEPENDS ${SYNIL_TEST_POLICY} synil_train_reward
     COMMENT "synil: a tiny test reward model")
   add_custom_target(synil_test_reward ALL DEPENDS ${SYNIL_TEST_REWARD})

@@ -13,6 +13,12 @@ reward:
   lr: 1.0e-4
   weight_decay: 1.0e-2  # Adam L2
   threads: 1         # torch intra-op threads (1 measured fastest for these sizes on 2 cores)
+  # Not in the paper (docs/method.md §5): targets standardised and the scaling undone in the
+  # saved model; 10 % of the episodes held out for the fit diagnostics; no early stopping, so
+  # the paper's fixed epoch budget stands.
+  target_scaling: standardize
+  validation_fraction: 0.1
+  patience: 0
 
 policy:
   steps: 1000000

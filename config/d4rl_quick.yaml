@@ -5,8 +5,9 @@
 #   d4rl.transitions    1M -> 100k per medium / expert dataset (medium-expert 200k)
 #   d4rl.replay_transitions 400k -> 100k (medium-replay thinned evenly over the learner's run)
 #   d4rl.ars_iterations: minutes of ARS per robot instead of hours (weaker experts, README)
-#   reward.hidden 512 -> 256, reward.epochs 500 -> 100, reward.lr 1e-4 -> 1e-3 (fewer passes,
-#                                                    the arm quick profile's rate)
+#   reward.hidden 512 -> 256, reward.lr 1e-4 -> 1e-3 (the arm quick profile's rate),
+#   reward.epochs 500 -> at most 300 with early stopping after 10 epochs without a better
+#                 held-out loss (docs/method.md §5; chosen 2026-12-21 before the run that judges it)
 #   policy.steps  1e6 -> 5000   (200x fewer; IQL converges far less)
 # The synergy windows (H 200, S 100, eta 0.05), seeds, evaluation episodes and every IQL
 # hyperparameter are the paper's.
@@ -17,11 +18,14 @@ synergy:
 
 reward:
   hidden: 256
-  epochs: 100
+  epochs: 300           # the cap; early stopping ends it sooner
   batch_windows: 64
   lr: 1.0e-3
   weight_decay: 1.0e-2
   threads: 1
+  target_scaling: standardize
+  validation_fraction: 0.1
+  patience: 10
 
 policy:
   steps: 5000

@@ -3,7 +3,8 @@
 # time goes; the paper's three rows alone, --methods synil,iql_sparse,bc, take about half).
 # What it scales down from config/paper_robomimic.yaml, and nothing else:
 #   reward.hidden  1024 -> 256      (16x fewer multiply-adds per transition)
-#   reward.epochs 10000 -> 300      (33x fewer passes)
+#   reward.epochs 10000 -> at most 1000, early stopping after 20 epochs without a better
+#                 held-out loss (docs/method.md §5; chosen 2026-12-21 before the run that judges it)
 #   policy.steps    1e6 -> 10000    (100x fewer; IQL converges far less, see README)
 #   policy.eval_every 5000 -> 2000, learning-curve points of 10 rollouts (the paper: 50)
 # The synergy windows, the dataset size and every IQL hyperparameter are the paper's.
@@ -14,11 +15,14 @@ synergy:
 
 reward:
   hidden: 256
-  epochs: 300
+  epochs: 1000          # the cap; early stopping ends it sooner
   batch_windows: 64
   lr: 1.0e-3
   weight_decay: 0.0
   threads: 1
+  target_scaling: standardize
+  validation_fraction: 0.1
+  patience: 20
 
 policy:
   steps: 10000

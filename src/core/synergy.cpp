@@ -146,6 +146,41 @@ WindowScore SynergyScorer::finish(double totalVariance, double meanStd) {
   return result;
 }
 
+MeanStdReading parseMeanStdReading(const std::string& text, const std::string& where) {
+  if (text == "per_variable") return MeanStdReading::kPerVariable;
+  if (text == "per_step") return MeanStdReading::kPerStep;
+  throw std::invalid_argument(where + ": '" + text + "' is not per_variable or per_step");
+}
+
+const char* meanStdReadingName(MeanStdReading reading) {
+  return reading == MeanStdReading::kPerStep ? "per_step" : "per_variable";
+}
+
+double meanStdPerStep(const Eigen::Ref<const RowMatrix>& window) {
+  if (window.rows() == 0 || window.cols() == 0) return 0.0;
+  double sum = 0.0;
+  for (Eigen::Index t = 0; t < window.rows(); ++t) {
+    const double mean = window.row(t).mean();
+    sum += std::sqrt((window.row(t).array() - mean).square().mean());
+  }
+  return sum / window.rows();
+}
+
+WindowScoreParts scoreParts(SynergyScorer& scorer, const Eigen::Ref<const RowMatrix>& window) {
+  WindowScoreParts parts;
+  const WindowScore w = scorer.scoreWindow(window);
+  if (!w.valid) return parts;
+  const double perStep = meanStdPerStep(window);
+  parts.valid = true;
+  parts.xi = w.score;
+  parts.lnZeta = std::log(w.synergyLevel);
+  parts.lnMeanStd = std::log(w.meanStd);
+  parts.lnMeanStdPerStep = perStep > 0.0 ? std::log(perStep) : std::nan("");
+  parts.xiPerStep =
+      perStep > 0.0 ? synergyScore(w.synergyLevel, perStep, scorer.eta()) : std::nan("");
+  return parts;
+}
+
 double synergyScore(double synergyLevel, double meanStd, double eta) {
   return std::log(synergyLevel) + eta * std::log(meanStd);
 }

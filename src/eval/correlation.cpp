@@ -41,4 +41,25 @@ double spearman(const std::vector<double>& x, const std::vector<double>& y) {
   return pearson(averageRanks(x), averageRanks(y));
 }
 
+namespace {
+void finitePairs(const std::vector<double>& x, const std::vector<double>& y,
+                 std::vector<double>& fx, std::vector<double>& fy) {
+  for (size_t i = 0; i < std::min(x.size(), y.size()); ++i)
+    if (std::isfinite(x[i]) && std::isfinite(y[i])) fx.push_back(x[i]), fy.push_back(y[i]);
+}
+}  // namespace
+
+double pearsonFinite(const std::vector<double>& x, const std::vector<double>& y, size_t* pairs) {
+  std::vector<double> fx, fy;
+  finitePairs(x, y, fx, fy);
+  if (pairs) *pairs = fx.size();
+  return pearson(fx, fy);
+}
+
+double spearmanFinite(const std::vector<double>& x, const std::vector<double>& y) {
+  std::vector<double> fx, fy;
+  finitePairs(x, y, fx, fy);
+  return spearman(fx, fy);
+}
+
 }  // namespace synil

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 
 #include "synil/core/errors.h"
 
@@ -114,6 +115,30 @@ LearningConfig loadLearningConfig(const std::string& path) {
   c.reward.lr = reward.positive("lr");
   c.reward.weightDecay = reward.nonNegative("weight_decay");
   c.reward.threads = reward.positiveInt("threads");
+  // Optional (docs/method.md §5); absent = the defaults of SsrrConfig.
+  const YAML::Node rewardNode = root["reward"];
+  if (const YAML::Node n = rewardNode["target_scaling"]) {
+    if (!n.IsScalar())
+      throw InputError(path + ": field 'reward.target_scaling' must be standardize or none");
+    c.reward.targetScaling =
+        parseTargetScaling(n.as<std::string>(), path + ": field 'reward.target_scaling'");
+  }
+  if (rewardNode["validation_fraction"])
+    c.reward.validationFraction = reward.get<double>(
+        "validation_fraction", [](double v) { return v >= 0 && v <= 0.5; }, "in [0, 0.5]");
+  if (rewardNode["patience"])
+    c.reward.patience = reward.get<int>(
+        "patience", [](int v) { return v >= 0; }, "an integer >= 0 (0: no early stopping)");
+  if (const YAML::Node n = synergyNode["mean_std"]) {
+    if (!n.IsScalar())
+      throw InputError(path + ": field 'synergy.mean_std' must be per_variable or per_step");
+    try {
+      c.synergy.meanStd =
+          parseMeanStdReading(n.as<std::string>(), path + ": field 'synergy.mean_std'");
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+  }
 
   SectionReader policy(root, "policy", path);
   IqlConfig& p = c.policy;
@@ -159,6 +184,16 @@ LearningConfig loadLearningConfig(const std::string& path) {
         parseInputNormalization(n.as<std::string>(), path + ": field 'policy.input_normalization'");
   }
   return c;
+}
+
+SsrrConfig::TargetScaling parseTargetScaling(const std::string& text, const std::string& where) {
+  if (text == "standardize") return SsrrConfig::TargetScaling::kStandardize;
+  if (text == "none") return SsrrConfig::TargetScaling::kNone;
+  throw InputError(where + ": '" + text + "' is not standardize or none");
+}
+
+const char* targetScalingName(SsrrConfig::TargetScaling scaling) {
+  return scaling == SsrrConfig::TargetScaling::kNone ? "none" : "standardize";
 }
 
 InputNormalization parseInputNormalization(const std::string& text, const std::string& where) {

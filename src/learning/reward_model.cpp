@@ -1,6 +1,9 @@
 #include "synil/learning/reward_model.h"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
 
 #include <yaml-cpp/yaml.h>
 
@@ -12,7 +15,8 @@ namespace synil {
 namespace {
 
 constexpr const char* kKind = "synil_reward_model";
-constexpr int kFormatVersion = 1;
+// 2: target scaling, output affine, fit record, early stopping, synergy.mean_std (2026-12-21).
+constexpr int kFormatVersion = 2;
 
 std::string metaYaml(const RewardModelInfo& info) {
   YAML::Node n;
@@ -28,6 +32,38 @@ std::string metaYaml(const RewardModelInfo& info) {
   n["reward"]["batch_windows"] = info.training.batchWindows;
   n["reward"]["lr"] = info.training.lr;
   n["reward"]["weight_decay"] = info.training.weightDecay;
+  n["synergy"]["mean_std"] = meanStdReadingName(info.synergy.meanStd);
+  n["reward"]["target_scaling"] = targetScalingName(info.training.targetScaling);
+  n["reward"]["validation_fraction"] = info.training.validationFraction;
+  n["reward"]["patience"] = info.training.patience;
+  n["output"]["scale"] = info.outputScale;
+  n["output"]["offset"] = info.outputOffset;
+  YAML::Node fit = n["fit"];
+  fit["held_out_episodes"] = info.fit.heldOutEpisodes;
+  fit["epochs_run"] = info.fit.epochsRun;
+  fit["best_epoch"] = info.fit.bestEpoch;
+  fit["steps"] = info.fit.steps;
+  fit["stop"] = info.fit.stop;
+  for (const auto& [name, stats] :
+       {std::pair<const char*, const SsrrFitStats*>{"train", &info.fit.train},
+        {"held_out", &info.fit.heldOut}}) {
+    YAML::Node f = fit[name];
+    f["windows"] = stats->windows;
+    // NaN (no window, or a side without spread) is stored as null.
+    const auto put = [&](const char* key, double v) {
+      if (std::isfinite(v))
+        f[key] = v;
+      else
+        f[key] = YAML::Node(YAML::NodeType::Null);
+    };
+    put("pearson", stats->pearson);
+    put("spearman", stats->spearman);
+    put("r2", stats->r2);
+    put("target_mean", stats->targetMean);
+    put("target_std", stats->targetStd);
+    put("predicted_mean", stats->predictedMean);
+    put("predicted_std", stats->predictedStd);
+  }
   n["seed"] = info.seed;
   n["trained_on"] = info.trainedOn;
   n["synil_version"] = info.synilVersion;
@@ -52,6 +88,48 @@ RewardModelInfo parseMeta(const std::string& text, const std::string& path) {
   info.training.batchWindows = meta.field<int>(reward["batch_windows"], "reward.batch_windows");
   info.training.lr = meta.field<double>(reward["lr"], "reward.lr");
   info.training.weightDecay = meta.field<double>(reward["weight_decay"], "reward.weight_decay");
+  try {
+    info.synergy.meanStd =
+        parseMeanStdReading(meta.field<std::string>(synergy["mean_std"], "synergy.mean_std"),
+                            path + ": synergy.mean_std");
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  info.training.targetScaling =
+      parseTargetScaling(meta.field<std::string>(reward["target_scaling"], "reward.target_scaling"),
+                         path + ": reward.target_scaling");
+  info.training.validationFraction =
+      meta.field<double>(reward["validation_fraction"], "reward.validation_fraction");
+  info.training.patience = meta.field<int>(reward["patience"], "reward.patience");
+  const YAML::Node output = meta.section("output"), fit = meta.section("fit");
+  info.outputScale = meta.field<double>(output["scale"], "output.scale");
+  info.outputOffset = meta.field<double>(output["offset"], "output.offset");
+  if (!std::isfinite(info.outputScale) || !(info.outputScale > 0) ||
+      !std::isfinite(info.outputOffset))
+    throw InputError(path + ": reward model output.scale must be finite and > 0, offset finite");
+  info.fit.heldOutEpisodes = meta.field<long>(fit["held_out_episodes"], "fit.held_out_episodes");
+  info.fit.epochsRun = meta.field<int>(fit["epochs_run"], "fit.epochs_run");
+  info.fit.bestEpoch = meta.field<int>(fit["best_epoch"], "fit.best_epoch");
+  info.fit.steps = meta.field<long>(fit["steps"], "fit.steps");
+  info.fit.stop = meta.field<std::string>(fit["stop"], "fit.stop");
+  for (const auto& [name, stats] : {std::pair<const char*, SsrrFitStats*>{"train", &info.fit.train},
+                                    {"held_out", &info.fit.heldOut}}) {
+    const YAML::Node f = fit[name];
+    const std::string prefix = std::string("fit.") + name + ".";
+    if (!f || !f.IsMap()) throw InputError(path + ": reward model metadata lacks '" + prefix + "'");
+    stats->windows = meta.field<long>(f["windows"], prefix + "windows");
+    const auto get = [&](const char* key) {
+      const YAML::Node v = f[key];
+      return !v || v.IsNull() ? std::nan("") : meta.field<double>(v, prefix + key);
+    };
+    stats->pearson = get("pearson");
+    stats->spearman = get("spearman");
+    stats->r2 = get("r2");
+    stats->targetMean = get("target_mean");
+    stats->targetStd = get("target_std");
+    stats->predictedMean = get("predicted_mean");
+    stats->predictedStd = get("predicted_std");
+  }
   info.seed = meta.field<uint64_t>(n["seed"], "seed");
   info.trainedOn = meta.field<std::string>(n["trained_on"], "trained_on");
   info.synilVersion = meta.field<std::string>(n["synil_version"], "synil_version");
@@ -112,7 +190,10 @@ Eigen::VectorXd RewardModel::predict(const RowMatrix& states, const RowMatrix& a
                           .reshape({-1})
                           .to(torch::kFloat64)
                           .contiguous();
-    out.segment(first, count) = Eigen::Map<const Eigen::VectorXd>(r.data_ptr<double>(), count);
+    out.segment(first, count) =
+        impl_->info.outputScale *
+            Eigen::Map<const Eigen::VectorXd>(r.data_ptr<double>(), count).array() +
+        impl_->info.outputOffset;
   }
   return out;
 }

@@ -2,10 +2,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
+#include "synil/learning/reward_model.h"
 #include "synil/pipeline/d4rl_plan.h"
 #include "table_text.h"
 
@@ -26,6 +28,16 @@ double number(const nlohmann::json& json, const char* field, const std::string& 
   if (!json.contains(field) || !json[field].is_number())
     throw std::runtime_error(path + ": field '" + field + "' missing or not a number");
   return json[field].get<double>();
+}
+
+// The number at `keys` (nested), NaN when it is absent or null (an older result, no variance).
+double optional(const nlohmann::json& json, std::initializer_list<const char*> keys) {
+  const nlohmann::json* node = &json;
+  for (const char* key : keys) {
+    if (!node->is_object() || !node->contains(key)) return NAN;
+    node = &(*node)[key];
+  }
+  return node->is_number() ? node->get<double>() : NAN;
 }
 
 std::string cell(const char* pattern, double v) {
@@ -76,8 +88,16 @@ void writeD4rlTable(const PipelineProfile& profile, const PipelineLayout& layout
      << "-step windows (stride " << syn.stride << ")\n\n"
      << "Pearson correlation over every window of the dataset (the paper's table and figure); "
         "scatter plots: `report/correlation_scatter.png`, `report/<dataset>/scatter.png`.\n\n"
-     << "| dataset | windows | Pearson | Spearman | paper (D4RL v2 dataset) |\n"
-     << "|---|---|---|---|---|\n";
+     << "Beside the SSRR reward, the raw synergy score itself (no model; the upper bound of what "
+        "the regression can keep) and its parts: ln σ̄ per variable (synil's reading) and per "
+        "step (the paper's literal one, docs/method.md §4). Fit R²: the SSRR window sums "
+        "against ξ on the held-out episodes (below "
+     << cell("%.1f", kSsrrFitWarningR2)
+     << ": the reward does not reproduce its own targets, and its column measures the "
+        "regression).\n\n"
+     << "| dataset | windows | SSRR Pearson | SSRR Spearman | ξ | ln ζ | ln σ̄ | ln σ̄ per step | "
+        "SSRR fit R² (held-out) | paper (D4RL v2 dataset) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<std::string> noWindow;  // datasets whose every episode is shorter than H
   for (const std::string& robot : d.robots)
     for (const std::string& kind : d.datasets) {
@@ -86,16 +106,19 @@ void writeD4rlTable(const PipelineProfile& profile, const PipelineLayout& layout
       const std::string paperCell =
           paper ? cell("%.4f", paper->correlation) + " (" + paper->d4rlName + ")" : "—";
       if (validScoredWindows(paths.scores(name)) == 0) {
-        md << "| " << name << " | 0 | n/a | n/a | " << paperCell << " |\n";
+        md << "| " << name << " | 0 | n/a | n/a | n/a | n/a | n/a | n/a | n/a | " << paperCell
+           << " |\n";
         noWindow.push_back(name);
         continue;
       }
       const std::string path = paths.reportDir(name) + "/correlation.json";
       const nlohmann::json c = readJson(path, "synil_reward_correlation result");
       md << "| " << name << " | " << cell("%.0f", number(c, "windows", path)) << " | "
-         << cell("%.4f", c.at("pearson").is_number() ? c["pearson"].get<double>() : NAN) << " | "
-         << cell("%.4f", c.at("spearman").is_number() ? c["spearman"].get<double>() : NAN) << " | "
-         << paperCell << " |\n";
+         << cell("%.4f", optional(c, {"pearson"})) << " | "
+         << cell("%.4f", optional(c, {"spearman"})) << " | ";
+      for (const char* part : {"xi", "ln_zeta", "ln_mean_std", "ln_mean_std_per_step"})
+        md << cell("%.3f", optional(c, {"raw_score", part, "pearson"})) << " | ";
+      md << cell("%.3f", optional(c, {"fit", "held_out_r2"})) << " | " << paperCell << " |\n";
     }
 
   // The paper's column order (BC, SynIL, IQL), whatever order the stages ran in.

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
@@ -38,6 +39,8 @@ struct WindowRow {
   long start = 0;
   int length = 0;
   double predicted = 0.0, truth = 0.0, score = std::nan("");
+  bool synergyPass = false;       // a window of the model's H and S (not the long windows)
+  synil::WindowScoreParts parts;  // of those only
   double progressMade = 0.0;  // dense progress after the window's last step minus before its first
 };
 
@@ -110,18 +113,20 @@ int main(int argc, char** argv) {
         const int h = pass == 0 ? params.horizon : longWindow;
         const int s = pass == 0 ? params.stride : std::max(1, longWindow / 2);
         for (long start : synil::windowStarts(e.steps(), h, s)) {
-          WindowRow r{e.name,
-                      e.info.tier,
-                      start,
-                      h,
-                      predicted.segment(start, h).sum(),
-                      truth.segment(start, h).sum()};
+          WindowRow r;
+          r.episode = e.name;
+          r.tier = e.info.tier;
+          r.start = start;
+          r.length = h;
+          r.predicted = predicted.segment(start, h).sum();
+          r.truth = truth.segment(start, h).sum();
           r.progressMade = truth[start + h - 1] - (start > 0 ? truth[start - 1] : initial);
           if (pass == 0) {
-            const synil::WindowScore w = scorer.scoreWindow(normalized.middleRows(start, h));
-            if (w.valid) {
-              r.score = w.score;
-              tierScores[e.info.tier.empty() ? "unknown" : e.info.tier].push_back(w.score);
+            r.synergyPass = true;
+            r.parts = synil::scoreParts(scorer, normalized.middleRows(start, h));
+            if (r.parts.valid) {
+              r.score = r.parts.xi;
+              tierScores[e.info.tier.empty() ? "unknown" : e.info.tier].push_back(r.score);
             }
           }
           rows.push_back(r);
@@ -173,6 +178,55 @@ int main(int argc, char** argv) {
       md << correlationLine(("progress made in " + std::to_string(h) + "-step windows").c_str(), p,
                             d);
       if (h == longWindow && h == params.horizon) break;
+    }
+    // The raw score beside the model: whether the signal is missing in the data or lost in
+    // the regression (docs/method.md §5).
+    {
+      std::vector<double> ssrr, level, made, parts[5];
+      for (const WindowRow& r : rows) {
+        if (!r.synergyPass) continue;
+        ssrr.push_back(r.predicted);
+        level.push_back(r.truth);
+        made.push_back(r.progressMade);
+        const double v[5] = {r.parts.xi, r.parts.lnZeta, r.parts.lnMeanStd,
+                             r.parts.lnMeanStdPerStep, r.parts.xiPerStep};
+        for (int k = 0; k < 5; ++k) parts[k].push_back(v[k]);
+      }
+      const char* names[5] = {"xi (the raw score, no model)", "ln zeta", "ln sigma (per variable)",
+                              "ln sigma (per step, the paper's literal reading)",
+                              "xi with sigma per step"};
+      md << "\n"
+         << params.horizon
+         << "-step windows, the SSRR window sum beside the raw score's parts (Pearson; invalid "
+            "windows left out):\n\n| per window | windows | vs progress made | vs summed "
+            "progress |\n|---|---|---|---|\n";
+      char line[256];
+      std::snprintf(line, sizeof line, "| SSRR window sum | %zu | %.3f | %.3f |\n", ssrr.size(),
+                    synil::pearson(ssrr, made), synil::pearson(ssrr, level));
+      md << line;
+      for (int k = 0; k < 5; ++k) {
+        size_t pairs = 0;
+        const double vsMade = synil::pearsonFinite(parts[k], made, &pairs);
+        std::snprintf(line, sizeof line, "| %s | %zu | %.3f | %.3f |\n", names[k], pairs, vsMade,
+                      synil::pearsonFinite(parts[k], level));
+        md << line;
+      }
+      const synil::SsrrFit& fit = reward.info().fit;
+      md << "\nSSRR fit of the window sums to xi (in xi's units; " << fit.epochsRun << " epochs, "
+         << fit.steps << " steps, " << fit.stop << ", kept epoch " << fit.bestEpoch << ", "
+         << fit.heldOutEpisodes
+         << " episodes held out):\n\n| windows | count | Pearson "
+            "| Spearman | R² | xi mean | xi std | sum mean | sum std |\n"
+            "|---|---|---|---|---|---|---|---|---|\n";
+      for (const auto& [what, f] :
+           {std::pair<const char*, const synil::SsrrFitStats*>{"train", &fit.train},
+            {"held-out", &fit.heldOut}}) {
+        std::snprintf(line, sizeof line,
+                      "| %s | %ld | %.3f | %.3f | %.3f | %.4g | %.3g | %.4g | %.3g |\n", what,
+                      f->windows, f->pearson, f->spearman, f->r2, f->targetMean, f->targetStd,
+                      f->predictedMean, f->predictedStd);
+        md << line;
+      }
     }
     {
       std::vector<double> p, t, pAll, idle;

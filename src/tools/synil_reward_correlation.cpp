@@ -2,6 +2,7 @@
 // rewards (the paper's D4RL correlation table and scatter figure): both summed over every window
 // of the model's horizon H (stride S), then Pearson and Spearman over the windows. Evaluation
 // only: the dataset's rewards never train the reward model.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include "dataset_load_args.h"
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
+#include "synil/core/dataset.h"
 #include "synil/core/errors.h"
 #include "synil/core/synergy.h"
 #include "synil/core/version.h"
@@ -28,9 +30,15 @@ const char* kUsage =
 Sums the reward model's per-step reward and the dataset's own per-step reward (a D4RL file's
 'rewards') over every window of H steps (stride S; default the model's own H and S, the paper's
 200 and 100 on D4RL) and reports their Pearson and Spearman correlation over all windows.
-Writes DIR/windows.csv (episode, window_start, predicted_sum, true_sum) and DIR/correlation.json
-(windows, pearson, spearman, horizon, stride, input, reward model, synil version); DIR is created
-if missing. An episode shorter than H has no window.
+Beside the model, the raw synergy score of each window (normalised with the model's statistics,
+the model's eta) and its parts are correlated with the true reward too: xi, ln zeta, ln sigma
+(per variable, the default reading) and ln sigma per step (the paper's literal reading), and xi
+with the per-step sigma: the upper bound of what the regression can keep.
+Writes DIR/windows.csv (episode, window_start, predicted_sum, true_sum, xi, ln_zeta, ln_mean_std,
+ln_mean_std_per_step, xi_per_step; empty for an invalid window) and DIR/correlation.json
+(windows, pearson, spearman, raw_score.<part>.{pearson,spearman}, ssrr_vs_xi, the model's fit
+record, horizon, stride, input, reward model, synil version); DIR is created if missing. An
+episode shorter than H has no window.
 
 exit status: 0 ok, 2 bad input (e.g. a dataset without per-step rewards), 1 internal error
 )";
@@ -71,12 +79,20 @@ int main(int argc, char** argv) {
       stride = reward.info().synergy.stride;
     }
     std::vector<double> predicted, truth;
+    // The raw score's parts per window: what synergy itself says, with no model in between.
+    enum Part { kXi, kLnZeta, kLnMeanStd, kLnMeanStdPerStep, kXiPerStep, kParts };
+    const char* partNames[kParts] = {"xi", "ln_zeta", "ln_mean_std", "ln_mean_std_per_step",
+                                     "xi_per_step"};
+    std::vector<double> parts[kParts];
+    synil::SynergyScorer scorer(data.dims(), horizon, reward.info().synergy.eta);
     std::filesystem::create_directories(outDir);
     const std::string csvPath = outDir + "/windows.csv";
     std::ofstream csv(csvPath);
     if (!csv) throw std::runtime_error(csvPath + ": cannot write");
     csv.precision(17);
-    csv << "episode,window_start,predicted_sum,true_sum\n";
+    csv << "episode,window_start,predicted_sum,true_sum";
+    for (const char* name : partNames) csv << ',' << name;
+    csv << '\n';
     for (const synil::Episode& e : data.episodes) {
       if (e.rewards.size() != e.steps())
         throw synil::InputError(input + ": episode '" + e.name + "' has " +
@@ -85,10 +101,22 @@ int main(int argc, char** argv) {
                                 " steps (the true reward this tool compares with; D4RL files "
                                 "carry it in 'rewards')");
       const Eigen::VectorXd perStep = reward.predictEpisode(e);
+      synil::RowMatrix normalized = synil::stateActionRows(e);
+      reward.stats().normalizeRows(normalized);
       for (long start : synil::windowStarts(e.steps(), horizon, stride)) {
         predicted.push_back(perStep.segment(start, horizon).sum());
         truth.push_back(e.rewards.segment(start, horizon).sum());
-        csv << e.name << ',' << start << ',' << predicted.back() << ',' << truth.back() << '\n';
+        const synil::WindowScoreParts p =
+            synil::scoreParts(scorer, normalized.middleRows(start, horizon));
+        const double values[kParts] = {p.xi, p.lnZeta, p.lnMeanStd, p.lnMeanStdPerStep,
+                                       p.xiPerStep};
+        csv << e.name << ',' << start << ',' << predicted.back() << ',' << truth.back();
+        for (int k = 0; k < kParts; ++k) {
+          parts[k].push_back(values[k]);
+          csv << ',';
+          if (std::isfinite(values[k])) csv << values[k];  // an invalid window: empty
+        }
+        csv << '\n';
       }
     }
     csv.close();
@@ -96,19 +124,47 @@ int main(int argc, char** argv) {
       throw synil::InputError(input + ": no episode has " + std::to_string(horizon) +
                               " steps, so there is no window to correlate");
     const double r = synil::pearson(predicted, truth), rho = synil::spearman(predicted, truth);
+    // NaN (a side without variance) is written as null.
+    const auto number = [](double v) {
+      return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+    };
     nlohmann::json out;
     out["input"] = input;
     out["reward_model"] = rewardPath;
     out["horizon"] = horizon;
     out["stride"] = stride;
     out["windows"] = predicted.size();
-    // NaN (a side without variance) is written as null.
-    out["pearson"] = std::isnan(r) ? nlohmann::json() : nlohmann::json(r);
-    out["spearman"] = std::isnan(rho) ? nlohmann::json() : nlohmann::json(rho);
+    out["pearson"] = number(r);
+    out["spearman"] = number(rho);
+    size_t valid = 0;
+    for (int k = 0; k < kParts; ++k) {
+      size_t pairs = 0;
+      out["raw_score"][partNames[k]] = {
+          {"pearson", number(synil::pearsonFinite(parts[k], truth, &pairs))},
+          {"spearman", number(synil::spearmanFinite(parts[k], truth))}};
+      if (k == kXi) valid = pairs;
+    }
+    out["valid_windows"] = valid;
+    // How well the model reproduces xi on these windows, and its own record of the fit.
+    out["ssrr_vs_xi"] = {{"pearson", number(synil::pearsonFinite(predicted, parts[kXi]))}};
+    const synil::SsrrFit& fit = reward.info().fit;
+    out["fit"] = {{"held_out_r2", number(fit.heldOut.r2)},
+                  {"held_out_pearson", number(fit.heldOut.pearson)},
+                  {"held_out_windows", fit.heldOut.windows},
+                  {"train_r2", number(fit.train.r2)},
+                  {"epochs_run", fit.epochsRun},
+                  {"steps", fit.steps},
+                  {"stop", fit.stop}};
     out["synil_version"] = synil::kSynilVersion;
     synil::writeJsonAtomically(outDir + "/correlation.json", out);
     std::printf("%s: %zu windows of %d steps (stride %d): Pearson %.4f, Spearman %.4f\n",
                 input.c_str(), predicted.size(), horizon, stride, r, rho);
+    std::printf(
+        "the raw score vs the true reward (%zu valid windows): xi %.4f, ln zeta %.4f, "
+        "ln sigma %.4f, ln sigma per step %.4f (Pearson); held-out fit R2 %.4f\n",
+        valid, synil::pearsonFinite(parts[kXi], truth), synil::pearsonFinite(parts[kLnZeta], truth),
+        synil::pearsonFinite(parts[kLnMeanStd], truth),
+        synil::pearsonFinite(parts[kLnMeanStdPerStep], truth), fit.heldOut.r2);
     return synil::kExitOk;
   });
 }

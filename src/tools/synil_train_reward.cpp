@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "synil/cli/command_line.h"
@@ -37,8 +38,15 @@ of H steps (stride S) is regressed onto the window's synergy score xi.
 
   --input PATH       the demonstrations (any format synil_score reads)
   --format F         force the input format (default: by content)
-  --config FILE      sections synergy: (horizon, stride, eta) and reward: (hidden, epochs,
-                     batch_windows, lr, weight_decay, threads); see config/*.yaml
+  --config FILE      sections synergy: (horizon, stride, eta[, mean_std]) and reward: (hidden,
+                     epochs, batch_windows, lr, weight_decay, threads[, target_scaling,
+                     validation_fraction, patience]); see config/*.yaml
+
+A seeded share of the episodes (reward.validation_fraction, default 0.1) is held out: the fit of
+the window sums to xi (Pearson, Spearman, R2, means and stds) is printed for the training and
+the held-out windows and stored in the model; with reward.patience > 0 training stops after that
+many epochs without a better held-out loss and keeps the best epoch. A held-out R2 below 0.8
+prints "warning: poor SSRR fit".
   --params FILE      H, S and eta from a synil_tune output instead of the config's synergy:
                      section (needed when it says auto)
   --out FILE         the reward model: weights, normalisation statistics, dims,
@@ -153,15 +161,52 @@ int run(const Options& o) {
   }
   model.save(o.out);
 
-  const std::vector<double>& curve = result.lossHistory;
-  std::printf("trained %ld steps (%d epochs x batches of %d windows) in %.1f s\n", result.steps,
-              config.reward.epochs, config.reward.batchWindows, result.seconds);
-  std::printf("loss by epoch:");
-  for (int k = 0; k <= kCurvePoints; ++k) {
-    const size_t e = std::min(curve.size() - 1, k * (curve.size() - 1) / kCurvePoints);
-    std::printf(" %zu:%.5g", e + 1, curve[e]);
+  const synil::SsrrFit& fit = result.fit;
+  std::printf(
+      "trained %ld steps (%d of at most %d epochs x batches of %d windows, %s; kept epoch "
+      "%d) in %.1f s\n",
+      result.steps, fit.epochsRun, config.reward.epochs, config.reward.batchWindows,
+      fit.stop.c_str(), fit.bestEpoch, result.seconds);
+  std::printf("targets %s (output scale %.6g, offset %.6g per step)\n",
+              synil::targetScalingName(config.reward.targetScaling), model.info().outputScale,
+              model.info().outputOffset);
+  const auto printCurve = [](const char* what, const std::vector<double>& curve) {
+    if (curve.empty()) return;
+    std::printf("%s:", what);
+    for (int k = 0; k <= kCurvePoints; ++k) {
+      const size_t e = std::min(curve.size() - 1, k * (curve.size() - 1) / kCurvePoints);
+      std::printf(" %zu:%.5g", e + 1, curve[e]);
+    }
+    std::printf("\n");
+  };
+  printCurve("loss by epoch", result.lossHistory);
+  printCurve("held-out loss by epoch", result.heldOutLossHistory);
+  std::printf("fit of the window sums to xi (in xi's units):\n");
+  for (const auto& [what, f] :
+       {std::pair<const char*, const synil::SsrrFitStats*>{"train", &fit.train},
+        {"held-out", &fit.heldOut}}) {
+    if (f->windows == 0) {
+      std::printf("  %-8s  no window (nothing held out)\n", what);
+      continue;
+    }
+    std::printf(
+        "  %-8s  %ld windows: Pearson %.4f  Spearman %.4f  R2 %.4f  xi mean %.5g std %.5g"
+        "  sums mean %.5g std %.5g\n",
+        what, f->windows, f->pearson, f->spearman, f->r2, f->targetMean, f->targetStd,
+        f->predictedMean, f->predictedStd);
   }
-  std::printf("\nreward model written to %s\n", o.out.c_str());
+  if (fit.heldOut.windows == 0)
+    std::printf(
+        "warning: poor SSRR fit: nothing held out (validation_fraction %g, %zu episodes "
+        "with windows), the fit is unchecked\n",
+        config.reward.validationFraction, data.episodes.size());
+  else if (!(fit.heldOut.r2 >= synil::kSsrrFitWarningR2))
+    std::printf(
+        "warning: poor SSRR fit: held-out R2 %.3f < %.1f: the reward does not reproduce "
+        "the synergy scores, so what it is compared with measures the regression "
+        "(docs/method.md §5)\n",
+        fit.heldOut.r2, synil::kSsrrFitWarningR2);
+  std::printf("reward model written to %s\n", o.out.c_str());
   return input.rejected > 0 ? kExitBadInput : kExitOk;
 }
 

@@ -86,6 +86,16 @@ TEST_F(D4rlPipelineTest, CorrelationMatchesH5pyAndNumpy) {
     ASSERT_TRUE(ours["pearson"].is_number()) << d;
     EXPECT_NEAR(ours["pearson"].get<double>(), numpy["pearson"].get<double>(), 1e-9) << d;
     EXPECT_NEAR(ours["spearman"].get<double>(), numpy["spearman"].get<double>(), 1e-9) << d;
+    // The raw score beside the model, scored again in NumPy from the HDF5 file.
+    EXPECT_LT(numpy["max_xi_diff"].get<double>(), 1e-9) << d;
+    EXPECT_LT(numpy["max_ln_sigma_step_diff"].get<double>(), 1e-9) << d;
+    ASSERT_TRUE(ours["raw_score"]["xi"]["pearson"].is_number()) << d;
+    EXPECT_NEAR(ours["raw_score"]["xi"]["pearson"].get<double>(), numpy["xi_pearson"].get<double>(),
+                1e-9)
+        << d;
+    // The model's own fit record travels with the correlation.
+    EXPECT_GT(ours["fit"]["held_out_windows"].get<long>(), 0) << d;
+    EXPECT_TRUE(ours["fit"]["held_out_r2"].is_number()) << d;
   }
 }
 
@@ -122,6 +132,10 @@ TEST_F(D4rlPipelineTest, TableHasEveryCellAndThePapersNumbers) {
   EXPECT_NE(table.find("0.9959 (halfcheetah-medium-expert-v2)"), std::string::npos) << table;
   EXPECT_NE(table.find("90.9 ± 1.3"), std::string::npos) << table;  // the paper's SynIL cell
   EXPECT_NE(table.find("0.8039 (halfcheetah-medium-replay-v2)"), std::string::npos) << table;
+  // The raw score's columns and the fit beside the SSRR reward's.
+  EXPECT_NE(table.find("| ξ | ln ζ | ln σ̄ | ln σ̄ per step | SSRR fit R² (held-out) |"),
+            std::string::npos)
+      << table;
 }
 
 TEST_F(D4rlPipelineTest, RerunSkipsEveryStage) {

@@ -117,13 +117,22 @@ double actionDifference(const std::string& a, const std::string& b) {
   return worst;
 }
 
+// The largest per-step difference of two reward models, relative to the first one's spread of
+// per-step rewards (with standardised targets the rewards are xi / H-sized, docs/method.md §5).
 double rewardDifference(const std::string& a, const std::string& b) {
   const synil::RewardModel ma = synil::RewardModel::load(a), mb = synil::RewardModel::load(b);
   const synil::Dataset data = synil::loadDataset(SYNIL_TEST_DEMOS);
-  double worst = 0.0;
-  for (const synil::Episode& e : data.episodes)
-    worst = std::max(worst, (ma.predictEpisode(e) - mb.predictEpisode(e)).cwiseAbs().maxCoeff());
-  return worst;
+  double worst = 0.0, sum = 0.0, squares = 0.0;
+  long n = 0;
+  for (const synil::Episode& e : data.episodes) {
+    const Eigen::VectorXd ra = ma.predictEpisode(e);
+    worst = std::max(worst, (ra - mb.predictEpisode(e)).cwiseAbs().maxCoeff());
+    sum += ra.sum();
+    squares += ra.squaredNorm();
+    n += ra.size();
+  }
+  const double spread = std::sqrt(std::max(squares / n - (sum / n) * (sum / n), 0.0));
+  return worst / spread;
 }
 
 TEST_F(DataParallelTest, TwoRanksTakeTheOneProcessStepOnTheGlobalBatch) {
@@ -163,8 +172,8 @@ TEST_F(DataParallelTest, RewardRanksFromTorchrunEnvironmentMatchOneProcess) {
   EXPECT_FALSE(exists(dir.file("rank1.pt")));
   const double dataParallel = rewardDifference(dir.file("one.pt"), dir.file("rank0.pt"));
   const double otherSeed = rewardDifference(dir.file("one.pt"), dir.file("seed4.pt"));
-  std::printf("largest reward difference: world size 2 vs 1 %.3g, seed 4 vs 3 %.3g\n", dataParallel,
-              otherSeed);
+  std::printf("largest reward difference / reward std: world size 2 vs 1 %.3g, seed 4 vs 3 %.3g\n",
+              dataParallel, otherSeed);
   EXPECT_LT(dataParallel, 1e-4);
   EXPECT_GT(otherSeed, 1e-2);
   EXPECT_LT(dataParallel * 100, otherSeed);

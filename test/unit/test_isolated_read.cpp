@@ -65,7 +65,9 @@ TEST(IsolatedRead, AChildThatNeverAnswersIsStoppedAtTheTimeLimit) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_NE(why.find("did not finish within 0.2 s"), std::string::npos) << why;
   EXPECT_EQ(got, std::vector<std::string>{"untouched"});
-  EXPECT_GE(seconds, 0.2);  // it waited for the limit; not a speed assertion
+  // It waited for the limit (not a speed assertion); the limit's own timer may round it to the
+  // millisecond below.
+  EXPECT_GE(seconds, 0.2 - 2e-3);
 }
 
 TEST(IsolatedRead, AnInputErrorInTheChildComesBackWithItsMessage) {

@@ -81,7 +81,10 @@ TEST_F(RewardModelTest, SsrrLossGoesDownOnTheExampleDataset) {
       synil::trainSsrr(model, data, windows.windows, params.horizon, config, {3, false});
   const double after = synil::ssrrLoss(model, data, windows.windows, params.horizon);
   ASSERT_EQ(result.lossHistory.size(), 60u);
-  EXPECT_LT(result.lossHistory.back(), 0.2 * result.lossHistory.front());
+  // Standardised targets and a zero output layer: the first epoch starts at their variance,
+  // about 1; 120 steps must take off at least half of it.
+  EXPECT_NEAR(result.lossHistory.front(), 1.0, 0.1);
+  EXPECT_LT(result.lossHistory.back(), 0.5 * result.lossHistory.front());
   EXPECT_LT(after, 0.1 * before) << "before " << before << " after " << after;
 }
 
@@ -133,6 +136,22 @@ TEST_F(RewardModelTest, SaveLoadGivesIdenticalOutputsAndMetadata) {
   info.synergy = {12, 6, 0.07};
   info.seed = 42;
   info.trainedOn = "demo.csv";
+  info.synergy.meanStd = synil::MeanStdReading::kPerStep;
+  info.training.targetScaling = synil::SsrrConfig::TargetScaling::kNone;
+  info.training.validationFraction = 0.2;
+  info.training.patience = 9;
+  info.outputScale = 0.25;
+  info.outputOffset = -0.0125;
+  info.fit.epochsRun = 31;
+  info.fit.bestEpoch = 21;
+  info.fit.steps = 1234;
+  info.fit.stop = "plateau";
+  info.fit.heldOutEpisodes = 2;
+  info.fit.heldOut.windows = 17;
+  info.fit.heldOut.r2 = 0.875;
+  info.fit.heldOut.pearson = 0.9375;
+  info.fit.train.windows = 100;
+  info.fit.train.targetStd = 0.0123;
   synil::RewardModel model(synil::computeStats(data), info);
   const std::string path = tempPath("model.pt");
   model.save(path);
@@ -151,6 +170,24 @@ TEST_F(RewardModelTest, SaveLoadGivesIdenticalOutputsAndMetadata) {
   EXPECT_EQ(loaded.info().training.epochs, 7);
   EXPECT_EQ(loaded.info().seed, 42u);
   EXPECT_EQ(loaded.info().trainedOn, "demo.csv");
+  EXPECT_EQ(loaded.info().synergy.meanStd, synil::MeanStdReading::kPerStep);
+  EXPECT_EQ(loaded.info().training.targetScaling, synil::SsrrConfig::TargetScaling::kNone);
+  EXPECT_EQ(loaded.info().training.validationFraction, 0.2);
+  EXPECT_EQ(loaded.info().training.patience, 9);
+  EXPECT_EQ(loaded.info().outputScale, 0.25);
+  EXPECT_EQ(loaded.info().outputOffset, -0.0125);
+  const synil::SsrrFit& fit = loaded.info().fit;
+  EXPECT_EQ(fit.epochsRun, 31);
+  EXPECT_EQ(fit.bestEpoch, 21);
+  EXPECT_EQ(fit.steps, 1234);
+  EXPECT_EQ(fit.stop, "plateau");
+  EXPECT_EQ(fit.heldOutEpisodes, 2);
+  EXPECT_EQ(fit.heldOut.windows, 17);
+  EXPECT_EQ(fit.heldOut.r2, 0.875);
+  EXPECT_EQ(fit.heldOut.pearson, 0.9375);
+  EXPECT_TRUE(std::isnan(fit.heldOut.spearman));  // unset: stored as null, read back as NaN
+  EXPECT_EQ(fit.train.windows, 100);
+  EXPECT_EQ(fit.train.targetStd, 0.0123);
   EXPECT_EQ(loaded.info().synilVersion, synil::synilVersionString());
   for (int d = 0; d < 3; ++d) {
     EXPECT_EQ(loaded.stats().mean[d], model.stats().mean[d]);
@@ -227,7 +264,11 @@ TEST(LearningConfig, BadValuesNameFileAndField) {
   };
   expectError("lr: 1.0e-3", "lr: 0", "reward.lr");
   expectError("lr: 3.0e-4", "lr: -1", "policy.lr");
-  expectError("epochs: 300", "epochs: many", "reward.epochs");
+  expectError("epochs: 1000", "epochs: many", "reward.epochs");
+  expectError("patience: 20", "patience: -1", "reward.patience");
+  expectError("validation_fraction: 0.1", "validation_fraction: 0.7", "reward.validation_fraction");
+  expectError("target_scaling: standardize", "target_scaling: minmax", "reward.target_scaling");
+  expectError("  eta: 0.05\n", "  eta: 0.05\n  mean_std: per_column\n", "synergy.mean_std");
   expectError("gamma: 0.99", "gamma: 1.5", "policy.gamma");
   expectError("  horizon: 20\n", "", "synergy.horizon");
   EXPECT_THROW(synil::loadLearningConfig(tempPath("missing.yaml")), synil::InputError);

@@ -164,6 +164,11 @@ TEST_F(PipelineTest, EveryArtefactExistsLoadsAndIsSane) {
     EXPECT_TRUE(std::isfinite(std::stod((*it)[3]))) << it->str();
   }
   EXPECT_EQ(rows, 2) << correlation;
+  // The raw score beside the SSRR reward, and the reward model's fit record.
+  for (const char* line : {"| SSRR window sum | ", "| xi (the raw score, no model) | ",
+                           "| ln sigma (per step, the paper's literal reading) | ",
+                           "SSRR fit of the window sums to xi", "| train | ", "| held-out | "})
+    EXPECT_NE(correlation.find(line), std::string::npos) << line << "\n" << correlation;
   const std::string table = readAll(run() + "/table.md");
   for (const char* label : {"| SynIL (IQL + SSRR reward) | ", "| IQL (sparse reward) | ", "| BC | ",
                             "| SynIL, reward normalisation none | ",

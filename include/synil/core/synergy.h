@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#include <cmath>
+#include <string>
 #include <vector>
 
 #include "synil/core/dataset.h"
@@ -21,10 +23,20 @@ constexpr double kPaperEta = 0.05;
 // which is rounding noise, not motion, so ζ and ln σ̄ would be noise too.
 constexpr double kDegenerateMeanVariance = 1e-12;
 
+// Which reading of the paper's σ̄, "the mean value of the standard deviation of columns of X_t"
+// (docs/method.md §4). kPerVariable (the default): each variable's std over the window's H
+// steps, averaged over the N variables. kPerStep (the literal reading of the paper's
+// variables-as-rows X_t): at each step the std across the N variables, averaged over the H steps.
+enum class MeanStdReading { kPerVariable, kPerStep };
+// "per_variable" | "per_step"; throws std::invalid_argument naming `where` otherwise.
+MeanStdReading parseMeanStdReading(const std::string& text, const std::string& where);
+const char* meanStdReadingName(MeanStdReading reading);
+
 struct SynergyParams {
   int horizon = 20;
   int stride = 20;
   double eta = kPaperEta;
+  MeanStdReading meanStd = MeanStdReading::kPerVariable;
 };
 
 // What is wrong with H, S and eta, as "horizon must be an integer >= 2, got 1" (the first
@@ -91,6 +103,20 @@ class SynergyScorer {
 // ξ = ln ζ + η ln σ̄ (docs/method.md §4) of a valid window's ζ and σ̄: lets a caller that has ζ and
 // σ̄ of a window re-weigh it for another η without decomposing it again (synil_tune).
 double synergyScore(double synergyLevel, double meanStd, double eta);
+
+// σ̄ in the literal per-step reading (MeanStdReading::kPerStep) of a normalised H x N window:
+// the population std across the N entries of each row, averaged over the H rows. The window is
+// not centred first (the paper's X_t, not X_t − X̄_t).
+double meanStdPerStep(const Eigen::Ref<const RowMatrix>& window);
+
+// ξ and its parts under both readings of σ̄, for the tables that set what the raw score carries
+// beside what the reward model keeps of it. NaN in every field of an invalid window.
+struct WindowScoreParts {
+  bool valid = false;
+  double xi = std::nan(""), lnZeta = std::nan(""), lnMeanStd = std::nan("");
+  double lnMeanStdPerStep = std::nan(""), xiPerStep = std::nan("");
+};
+WindowScoreParts scoreParts(SynergyScorer& scorer, const Eigen::Ref<const RowMatrix>& window);
 
 // Scores every window of one normalised episode (T x N rows) into `out` (appended).
 void scoreEpisodeWindows(SynergyScorer& scorer, const Eigen::Ref<const RowMatrix>& normalized,

@@ -17,7 +17,21 @@ struct SsrrConfig {
   double lr = 1e-3;          // Adam learning rate
   double weightDecay = 0.0;  // Adam's L2 term (torch::optim::AdamOptions::weight_decay)
   int threads = 1;           // torch intra-op threads (measured: 1 is fastest here, see README)
+  // How the window targets xi are conditioned for the regression (docs/method.md §5): the paper
+  // leaves it open. kStandardize fits (xi - mean) / std of the training windows and undoes it
+  // exactly in the saved model; kNone regresses xi as it is (synil before 2026-12-21).
+  enum class TargetScaling { kStandardize, kNone };
+  TargetScaling targetScaling = TargetScaling::kStandardize;
+  // Share of the episodes (not windows) held out, seeded, for the fit diagnostics and early
+  // stopping; 0 trains on every episode and reports the fit on the training windows only.
+  double validationFraction = 0.1;
+  // Early stopping: stop after this many epochs without a better held-out loss and keep the best
+  // epoch's weights; `epochs` is then the cap. 0 = train every epoch (the paper's fixed budget).
+  int patience = 0;
 };
+// "standardize" | "none"; throws InputError naming `where` otherwise.
+SsrrConfig::TargetScaling parseTargetScaling(const std::string& text, const std::string& where);
+const char* targetScalingName(SsrrConfig::TargetScaling scaling);
 
 // How the actor's and critics' state input is prepared (docs/method.md §6).
 enum class InputNormalization {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -15,12 +16,41 @@
 
 namespace synil {
 
+// How well the window sums of a model's rewards reproduce their targets xi (one set of windows).
+struct SsrrFitStats {
+  long windows = 0;
+  double pearson = std::nan("");
+  double spearman = std::nan("");
+  double r2 = std::nan("");  // 1 - SSE / SST, in xi's own units
+  double targetMean = std::nan(""), targetStd = std::nan("");
+  double predictedMean = std::nan(""), predictedStd = std::nan("");
+};
+
+// The regression's record (docs/method.md §5): the fit on the training and the held-out windows
+// and how the convergence rule ended.
+struct SsrrFit {
+  SsrrFitStats train, heldOut;  // heldOut.windows == 0: nothing was held out
+  long heldOutEpisodes = 0;
+  int epochsRun = 0;                  // epochs trained
+  int bestEpoch = 0;                  // 1-based epoch whose weights were kept
+  long steps = 0;                     // gradient steps taken
+  std::string stop = "fixed epochs";  // "fixed epochs" | "plateau" | "epoch cap"
+};
+
+// Held-out R² below this: synil_train_reward warns by name (docs/method.md §5).
+constexpr double kSsrrFitWarningR2 = 0.8;
+
 // Everything about a reward model except its weights: what it was trained on and how.
 struct RewardModelInfo {
   int stateDim = 0;
   int actionDim = 0;
   SynergyParams synergy;  // H, S, eta of the targets it regressed
-  SsrrConfig training;    // hidden size, epochs, batch, lr, weight decay
+  SsrrConfig training;    // hidden size, epochs, batch, lr, weight decay, target scaling, stopping
+  // r(s, a) = outputScale * net(s, a) + outputOffset, in double: the exact undo of the target
+  // scaling, so that window sums are in xi's own units (identity with target_scaling none).
+  double outputScale = 1.0;
+  double outputOffset = 0.0;
+  SsrrFit fit;
   uint64_t seed = 0;
   std::string trainedOn;     // dataset path, for provenance
   std::string synilVersion;  // version + git hash of the synil that trained it

@@ -43,20 +43,60 @@ struct SsrrOptions {
 };
 
 struct SsrrResult {
-  std::vector<double> lossHistory;  // mean batch loss of each epoch
-  long windows = 0;
-  long steps = 0;  // gradient steps taken
+  // Mean batch loss of each epoch, and the held-out loss after it (empty when nothing is held
+  // out); both in the conditioned targets' units (docs/method.md §5).
+  std::vector<double> lossHistory, heldOutLossHistory;
+  long windows = 0;  // training windows
+  long steps = 0;    // gradient steps taken
   double seconds = 0.0;
+  SsrrFit fit;  // also stored in the model's info
 };
 
+// The early-stopping rule (docs/method.md §5): an epoch improves when its held-out loss is below
+// the best so far by more than kMinRelativeImprovement of it; training stops after `patience`
+// epochs in a row without one. patience 0 never stops.
+class EarlyStopping {
+ public:
+  static constexpr double kMinRelativeImprovement = 1e-3;
+  explicit EarlyStopping(int patience) : patience_(patience) {}
+  // Records the next epoch's loss; true when it is the new best (keep its weights).
+  bool record(double loss);
+  bool shouldStop() const { return patience_ > 0 && sinceBest_ >= patience_; }
+  int bestEpoch() const { return bestEpoch_; }  // 1-based; 0 before the first record
+  double bestLoss() const { return best_; }
+
+ private:
+  int patience_;
+  int epochs_ = 0, bestEpoch_ = 0, sinceBest_ = 0;
+  double best_ = 0.0;
+};
+
+// Which episodes are held out: a seeded round(fraction x E) of the E episodes that have windows
+// (at least 1 when fraction > 0 and E >= 2, never all of them). Indexed by episode.
+std::vector<bool> heldOutEpisodes(const std::vector<SsrrWindow>& windows, int episodes,
+                                  double fraction, uint64_t seed);
+
+// Pearson, Spearman, R² and the means and population stds of predicted window sums against
+// their targets (NaN where undefined).
+SsrrFitStats windowFitStats(const std::vector<double>& predicted,
+                            const std::vector<double>& targets);
+
+// The model's reward summed over each window (through predict(), as every user sees it).
+std::vector<double> windowSums(const RewardModel& model, const Dataset& dataset,
+                               const std::vector<SsrrWindow>& windows, int horizon);
+
 // Trains `model` in place (Adam with the configured L2 weight decay, batches of windows, shuffled
-// per epoch by a seeded RNG). `horizon` is the length of every window. Deterministic on CPU for a
-// given seed and thread count.
+// per epoch by a seeded RNG) on the windows of the episodes not held out (config
+// validation_fraction), with the targets conditioned (config target_scaling) and, with a
+// patience, early stopping on the held-out loss. Then sets the model's output affine and fit
+// record. `horizon` is the length of every window. Deterministic on CPU for a given seed and
+// thread count.
 SsrrResult trainSsrr(RewardModel& model, const Dataset& dataset,
                      const std::vector<SsrrWindow>& windows, int horizon, const SsrrConfig& config,
                      const SsrrOptions& options = {});
 
-// Mean SSRR loss of `model` over `windows` (no training).
+// Mean squared error of the window sums against xi (in its units) of `model` over `windows` (no
+// training).
 double ssrrLoss(const RewardModel& model, const Dataset& dataset,
                 const std::vector<SsrrWindow>& windows, int horizon);
 
