@@ -126,15 +126,15 @@ target_link_libraries(synil_eval PUBLIC synil_core)
 add_library(synil_rollout src/eval/policy_rollout.cpp)
 target_link_libraries(synil_rollout PUBLIC synil_sim synil_learning)
 
-# pipeline: the profile, its task plan and the scheduler (no torch), and the results table
-# (reads the trained policies, so LibTorch through synil_learning).
+# pipeline: the profile, its task plan and the scheduler (no torch), and both results tables
+# (they read the trained policies, so LibTorch through synil_learning).
 add_library(synil_pipeline_core src/pipeline/pipeline_profile.cpp src/pipeline/pipeline_plan.cpp
   src/pipeline/task_scheduler.cpp src/pipeline/stage_key.cpp src/pipeline/table_text.cpp
-  src/pipeline/d4rl_plan.cpp src/pipeline/d4rl_table.cpp)
+  src/pipeline/d4rl_plan.cpp)
 target_link_libraries(synil_pipeline_core PUBLIC synil_learning_config synil_core
   PRIVATE synil_data yaml-cpp)
 add_dependencies(synil_pipeline_core synil_version)
-add_library(synil_results src/pipeline/results_table.cpp)
+add_library(synil_results src/pipeline/results_table.cpp src/pipeline/d4rl_table.cpp)
 target_link_libraries(synil_results PUBLIC synil_pipeline_core PRIVATE synil_learning yaml-cpp)
 
 # ros: the real-robot pairing of state and action topics into StateAction (roscpp).

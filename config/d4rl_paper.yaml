@@ -39,6 +39,7 @@ policy:
   # reward IQL trains on: none | return_range (IQL reference: x 1000 / episode-return range)
   # | standardize; docs/reward_scale.md
   reward_normalization: return_range
+  reward_offset: shift_nonnegative   # falls are terminals (docs/reward_scale.md "Offset")
 
 pipeline:
   benchmark: d4rl    # the D4RL tables (d4rl: below), not the arm task's

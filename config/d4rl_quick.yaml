@@ -44,6 +44,9 @@ policy:
   threads: 1           # one core per stage; the pipeline runs two stages side by side
   parallel_updates: false
   reward_normalization: return_range   # the IQL reference's D4RL locomotion setting
+  # Falls end the episodes here: a negative learned reward would teach falling, so the SSRR
+  # reward is shifted to >= 0 (docs/reward_scale.md "Offset"; chosen 2026-12-21 before any run).
+  reward_offset: shift_nonnegative
 
 pipeline:
   benchmark: d4rl

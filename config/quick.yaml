@@ -45,6 +45,7 @@ policy:
   # reward IQL trains on: none | return_range (IQL reference: x 1000 / episode-return range)
   # | standardize; docs/reward_scale.md
   reward_normalization: return_range
+  reward_offset: none   # success ends the episodes: the cost of every step rewards finishing
   # state input of actor and critics: none = raw observations, robomimic's default for these
   # tasks (the teleoperated gripper orientation barely varies; standardised, a small drift of it
   # becomes a huge input) | standardize = CORL's (s - mean) / (std + 1e-3); docs/method.md §6

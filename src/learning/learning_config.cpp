@@ -177,6 +177,12 @@ LearningConfig loadLearningConfig(const std::string& path) {
     p.rewardNormalization = parseRewardNormalization(
         n.as<std::string>(), path + ": field 'policy.reward_normalization'");
   }
+  if (const YAML::Node n = root["policy"]["reward_offset"]) {
+    if (!n.IsScalar())
+      throw InputError(path + ": field 'policy.reward_offset' must be none or shift_nonnegative");
+    p.rewardOffset =
+        parseRewardOffset(n.as<std::string>(), path + ": field 'policy.reward_offset'");
+  }
   if (const YAML::Node n = root["policy"]["input_normalization"]) {
     if (!n.IsScalar())
       throw InputError(path + ": field 'policy.input_normalization' must be standardize or none");

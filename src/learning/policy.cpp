@@ -17,9 +17,9 @@ namespace {
 constexpr const char* kKind = "synil_policy";
 // 2: input scale std + kPolicyInputStdEpsilon (format 1 divided by the raw std), reward
 // normalisation and weight diagnostics in the metadata. 3: policy.input_normalization (a
-// format-2 reader would standardise a raw-input policy's observations). Older files are
-// refused, not misread.
-constexpr int kFormatVersion = 3;
+// format-2 reader would standardise a raw-input policy's observations). 4: the reward offset
+// (policy.reward_offset, reward_scaling.offset_mode). Older files are refused, not misread.
+constexpr int kFormatVersion = 4;
 
 std::string metaYaml(const PolicyInfo& info) {
   YAML::Node n;
@@ -47,12 +47,14 @@ std::string metaYaml(const PolicyInfo& info) {
   p["threads"] = c.threads;
   p["parallel_updates"] = c.parallelUpdates;
   p["reward_normalization"] = rewardNormalizationName(c.rewardNormalization);
+  p["reward_offset"] = rewardOffsetName(c.rewardOffset);
   p["input_normalization"] = inputNormalizationName(c.inputNormalization);
   n["input_std_epsilon"] = kPolicyInputStdEpsilon;
   YAML::Node r = n["reward_scaling"];
   r["method"] = rewardNormalizationName(info.rewardScaling.method);
   r["scale"] = info.rewardScaling.scale;
   r["offset"] = info.rewardScaling.offset;
+  r["offset_mode"] = rewardOffsetName(info.rewardScaling.offsetMode);
   r["degenerate"] = info.rewardScaling.degenerate;
   if (info.hasDiagnostics) {
     const AwrDiagnostics& d = info.diagnostics;
@@ -76,9 +78,10 @@ std::string metaYaml(const PolicyInfo& info) {
 PolicyInfo parseMeta(const std::string& text, const std::string& path) {
   const detail::ModelMetadata meta(text, path, "policy");
   const YAML::Node& n = meta.root();
-  meta.requireKindAndFormat(kKind, kFormatVersion,
-                            " (format 1 standardised inputs without the std epsilon, format 2 "
-                            "did not record the input normalisation): retrain it");
+  meta.requireKindAndFormat(
+      kKind, kFormatVersion,
+      " (format 1 standardised inputs without the std epsilon, format 2 "
+      "did not record the input normalisation, format 3 the reward offset): retrain it");
   if (meta.field<double>(n["input_std_epsilon"], "input_std_epsilon") != kPolicyInputStdEpsilon)
     throw InputError(path + ": policy trained with input std epsilon " +
                      n["input_std_epsilon"].as<std::string>() + ", this synil applies " +
@@ -108,6 +111,9 @@ PolicyInfo parseMeta(const std::string& text, const std::string& path) {
   c.rewardNormalization = parseRewardNormalization(
       meta.field<std::string>(p["reward_normalization"], "policy.reward_normalization"),
       path + ": policy.reward_normalization");
+  c.rewardOffset =
+      parseRewardOffset(meta.field<std::string>(p["reward_offset"], "policy.reward_offset"),
+                        path + ": policy.reward_offset");
   c.inputNormalization = parseInputNormalization(
       meta.field<std::string>(p["input_normalization"], "policy.input_normalization"),
       path + ": policy.input_normalization");
@@ -117,6 +123,9 @@ PolicyInfo parseMeta(const std::string& text, const std::string& path) {
                                path + ": reward_scaling.method");
   info.rewardScaling.scale = meta.field<double>(r["scale"], "reward_scaling.scale");
   info.rewardScaling.offset = meta.field<double>(r["offset"], "reward_scaling.offset");
+  info.rewardScaling.offsetMode =
+      parseRewardOffset(meta.field<std::string>(r["offset_mode"], "reward_scaling.offset_mode"),
+                        path + ": reward_scaling.offset_mode");
   info.rewardScaling.degenerate = meta.field<bool>(r["degenerate"], "reward_scaling.degenerate");
   if (const YAML::Node w = n["weight_diagnostics"]) {
     info.hasDiagnostics = true;

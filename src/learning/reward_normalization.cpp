@@ -29,10 +29,22 @@ const char* rewardNormalizationName(RewardNormalization method) {
   return "none";
 }
 
+RewardOffset parseRewardOffset(const std::string& text, const std::string& where) {
+  if (text == "none") return RewardOffset::kNone;
+  if (text == "shift_nonnegative") return RewardOffset::kShiftNonNegative;
+  throw InputError(where + ": '" + text + "' is not one of none, shift_nonnegative");
+}
+
+const char* rewardOffsetName(RewardOffset offset) {
+  return offset == RewardOffset::kShiftNonNegative ? "shift_nonnegative" : "none";
+}
+
 RewardScaling computeRewardScaling(RewardNormalization method,
-                                   const std::vector<Eigen::VectorXd>& episodeRewards) {
+                                   const std::vector<Eigen::VectorXd>& episodeRewards,
+                                   RewardOffset offset) {
   RewardScaling s;
   s.method = method;
+  s.offsetMode = offset;
   long steps = 0;
   for (const Eigen::VectorXd& r : episodeRewards) steps += r.size();
   if (steps == 0) throw std::invalid_argument("computeRewardScaling: no rewards");
@@ -69,6 +81,13 @@ RewardScaling computeRewardScaling(RewardNormalization method,
                  method == RewardNormalization::kReturnRange ? "episode-return range"
                                                              : "per-step reward std",
                  method == RewardNormalization::kReturnRange ? "kept as they are" : "only centred");
+  if (offset == RewardOffset::kShiftNonNegative) {
+    // scale > 0, so scale * (r - offset) - min_r(scale * (r - offset)) = scale * (r - min r).
+    double lo = std::numeric_limits<double>::infinity();
+    for (const Eigen::VectorXd& r : episodeRewards)
+      if (r.size() > 0) lo = std::min(lo, r.minCoeff());
+    s.offset = lo;
+  }
   return s;
 }
 
@@ -78,11 +97,14 @@ void applyRewardScaling(const RewardScaling& scaling,
 }
 
 std::string describeRewardScaling(const RewardScaling& scaling) {
-  char text[160];
-  std::snprintf(text, sizeof text, "%s: %s(r - %.6g) * %.6g",
-                rewardNormalizationName(scaling.method), scaling.degenerate ? "degenerate, " : "",
-                scaling.offset, scaling.scale);
-  return scaling.method == RewardNormalization::kNone ? std::string("none") : std::string(text);
+  char text[200];
+  std::snprintf(text, sizeof text, "%s%s: %s(r - %.6g) * %.6g",
+                rewardNormalizationName(scaling.method),
+                scaling.offsetMode == RewardOffset::kNone ? "" : ", shift_nonnegative",
+                scaling.degenerate ? "degenerate, " : "", scaling.offset, scaling.scale);
+  return scaling.method == RewardNormalization::kNone && scaling.offsetMode == RewardOffset::kNone
+             ? std::string("none")
+             : std::string(text);
 }
 
 }  // namespace synil

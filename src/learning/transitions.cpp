@@ -1,5 +1,10 @@
 #include "synil/learning/transitions.h"
 
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <stdexcept>
+
 #include "synil/core/errors.h"
 #include "synil/learning/reward_model.h"
 
@@ -13,20 +18,57 @@ std::string RewardSource::describe() const {
       return "sparse";
     case RewardKind::kDataset:
       return "dataset";
+    case RewardKind::kConstant: {
+      char text[48];
+      std::snprintf(text, sizeof text, "constant:%g", constant);
+      return text;
+    }
+    case RewardKind::kShuffled:
+      return "shuffled:" + modelPath + " (seed " + std::to_string(shuffleSeed) + ")";
     case RewardKind::kNone:
       break;
   }
   return "none";
 }
 
+std::vector<Eigen::VectorXd> shuffledAcrossSteps(const std::vector<Eigen::VectorXd>& rewards,
+                                                 uint64_t seed) {
+  std::vector<double> all;
+  for (const Eigen::VectorXd& r : rewards) all.insert(all.end(), r.data(), r.data() + r.size());
+  // Fisher-Yates with our own draw: the same permutation on every platform for a given seed.
+  std::mt19937_64 rng(seed);
+  for (size_t i = all.size(); i > 1; --i) std::swap(all[i - 1], all[rng() % i]);
+  std::vector<Eigen::VectorXd> out;
+  size_t next = 0;
+  for (const Eigen::VectorXd& r : rewards) {
+    out.push_back(Eigen::Map<const Eigen::VectorXd>(all.data() + next, r.size()));
+    next += r.size();
+  }
+  return out;
+}
+
 RewardSource parseRewardSource(const std::string& text) {
-  const std::string synergyPrefix = "synergy:";
+  const std::string synergyPrefix = "synergy:", shuffledPrefix = "shuffled:",
+                    constantPrefix = "constant:";
   RewardSource source;
-  if (text.rfind(synergyPrefix, 0) == 0) {
-    source.kind = RewardKind::kSynergy;
-    source.modelPath = text.substr(synergyPrefix.size());
+  if (text.rfind(synergyPrefix, 0) == 0 || text.rfind(shuffledPrefix, 0) == 0) {
+    const bool shuffled = text.rfind(shuffledPrefix, 0) == 0;
+    source.kind = shuffled ? RewardKind::kShuffled : RewardKind::kSynergy;
+    source.modelPath = text.substr((shuffled ? shuffledPrefix : synergyPrefix).size());
     if (source.modelPath.empty())
-      throw InputError("--reward synergy:PATH needs the reward model's path after 'synergy:'");
+      throw InputError("--reward " + std::string(shuffled ? "shuffled" : "synergy") +
+                       ":PATH needs the reward model's path after the colon");
+  } else if (text.rfind(constantPrefix, 0) == 0) {
+    source.kind = RewardKind::kConstant;
+    const std::string value = text.substr(constantPrefix.size());
+    size_t used = 0;
+    try {
+      source.constant = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (value.empty() || used != value.size() || !std::isfinite(source.constant))
+      throw InputError("--reward constant:V needs a finite number V, got '" + value + "'");
   } else if (text == "sparse") {
     source.kind = RewardKind::kSparse;
   } else if (text == "dataset") {
@@ -34,7 +76,9 @@ RewardSource parseRewardSource(const std::string& text) {
   } else if (text == "none") {
     source.kind = RewardKind::kNone;
   } else {
-    throw InputError("--reward: '" + text + "' is not one of synergy:PATH, sparse, dataset, none");
+    throw InputError("--reward: '" + text +
+                     "' is not one of synergy:PATH, shuffled:PATH, constant:V, sparse, dataset, "
+                     "none");
   }
   return source;
 }
@@ -42,14 +86,16 @@ RewardSource parseRewardSource(const std::string& text) {
 std::vector<Eigen::VectorXd> episodeRewards(const Dataset& dataset, const RewardSource& source,
                                             const std::string& dataPath) {
   std::vector<Eigen::VectorXd> out;
-  if (source.kind == RewardKind::kSynergy) {
+  if (source.learned()) {
     const RewardModel model = RewardModel::load(source.modelPath);
     model.checkCompatible(dataset, dataPath);
     for (const Episode& e : dataset.episodes) out.push_back(model.predictEpisode(e));
-    return out;
+    return source.kind == RewardKind::kShuffled ? shuffledAcrossSteps(out, source.shuffleSeed)
+                                                : out;
   }
   for (const Episode& e : dataset.episodes) {
     Eigen::VectorXd r = Eigen::VectorXd::Zero(e.steps());
+    if (source.kind == RewardKind::kConstant) r.setConstant(source.constant);
     if (source.kind == RewardKind::kSparse && e.info.success && e.steps() > 0) r[e.steps() - 1] = 1;
     if (source.kind == RewardKind::kDataset) {
       if (e.rewards.size() != e.steps())

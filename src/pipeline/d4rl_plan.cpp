@@ -51,6 +51,12 @@ const std::vector<D4rlMethod>& d4rlMethods() {
       {"synil", "SynIL", "iql", "synergy"},
       {"bc", "BC", "bc", ""},
       {"iql_true", "IQL (true reward)", "iql", "dataset"},
+      // The offset ablation (the D4RL profiles' default is shift_nonnegative: falls end their
+      // episodes) and the controls (docs/reward_scale.md).
+      {"synil_offset_none", "SynIL, offset none", "iql", "synergy", {"--reward-offset", "none"}},
+      {"synil_shuffled", "SynIL, shuffled reward", "iql", "shuffled"},
+      {"iql_time", "IQL, r = -1 (time penalty)", "iql", "constant:-1"},
+      {"iql_survival", "IQL, r = +1 (survival)", "iql", "constant:1"},
   };
   return methods;
 }
@@ -295,15 +301,19 @@ std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
                            policy,
                            "--quiet"};
           train.deps = {makeId, score.id};
-          if (m.reward == "synergy") {
+          if (m.usesRewardModel()) {
             train.command.insert(train.command.end(),
-                                 {"--reward", "synergy:" + paths.reward(name)});
+                                 {"--reward", m.reward + ":" + paths.reward(name)});
             train.deps.push_back(reward.id);
           } else if (!m.reward.empty()) {
             train.command.insert(train.command.end(), {"--reward", m.reward});
           }
+          train.command.insert(train.command.end(), m.trainArgs.begin(), m.trainArgs.end());
+          std::string trainArgsText;
+          for (const std::string& arg : m.trainArgs) trainArgsText += " " + arg;
           train.outputs = {policy};
-          train.keyText = profile.policyText + m.algo + " " + m.reward + " " + std::to_string(seed);
+          train.keyText = profile.policyText + m.algo + " " + m.reward + " " +
+                          std::to_string(seed) + trainArgsText;
           train.estimatedSeconds = pol.steps /
                                    (m.algo == "bc" ? kBcStepsPerSecond : kIqlStepsPerSecond) *
                                    widthFactor(pol.hidden);

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "synil/learning/policy.h"
 #include "synil/learning/reward_model.h"
 #include "synil/pipeline/d4rl_plan.h"
 #include "table_text.h"
@@ -124,17 +125,20 @@ void writeD4rlTable(const PipelineProfile& profile, const PipelineLayout& layout
   // The paper's column order (BC, SynIL, IQL), whatever order the stages ran in.
   std::vector<D4rlMethod> methods = selectedD4rlMethods(profile);
   const auto column = [](const D4rlMethod& m) {
-    return m.id == "bc" ? 0 : m.id == "synil" ? 1 : 2;
+    return m.id == "bc" ? 0 : m.id == "synil" ? 1 : m.id == "iql_true" ? 2 : 3;
   };
+  const auto inPaper = [&](const D4rlMethod& m) { return column(m) < 3; };
   std::stable_sort(methods.begin(), methods.end(),
                    [&](const D4rlMethod& a, const D4rlMethod& b) { return column(a) < column(b); });
   md << "\n## Normalised return 100 (R − R_random) / (R_expert − R_random), mean ± std over "
         "seeds\n\nR_random and R_expert: this run's own reference returns (above), not D4RL's.\n\n"
      << "| dataset |";
   for (const D4rlMethod& m : methods) md << " " << m.label << " |";
-  for (const D4rlMethod& m : methods) md << " paper " << m.label << " |";
+  size_t columns = methods.size();
+  for (const D4rlMethod& m : methods)
+    if (inPaper(m)) md << " paper " << m.label << " |", ++columns;
   md << "\n|---|";
-  for (size_t i = 0; i < 2 * methods.size(); ++i) md << "---|";
+  for (size_t i = 0; i < columns; ++i) md << "---|";
   md << "\n";
   for (const std::string& robot : d.robots)
     for (const std::string& kind : d.datasets) {
@@ -143,7 +147,7 @@ void writeD4rlTable(const PipelineProfile& profile, const PipelineLayout& layout
       md << "| " << name << " |";
       const bool windows = std::find(noWindow.begin(), noWindow.end(), name) == noWindow.end();
       for (const D4rlMethod& m : methods) {
-        if (m.reward == "synergy" && !windows) {
+        if (m.usesRewardModel() && !windows) {
           md << " n/a |";
           continue;
         }
@@ -157,6 +161,7 @@ void writeD4rlTable(const PipelineProfile& profile, const PipelineLayout& layout
         md << " " << format("%.1f ± %.1f", s.mean, s.std) << " |";
       }
       for (const D4rlMethod& m : methods) {
+        if (!inPaper(m)) continue;
         const std::string text = !paper            ? "—"
                                  : m.id == "bc"    ? paper->bc
                                  : m.id == "synil" ? paper->synil
@@ -164,6 +169,43 @@ void writeD4rlTable(const PipelineProfile& profile, const PipelineLayout& layout
         md << " " << text << " |";
       }
       md << "\n";
+    }
+
+  // Advantage weights of every IQL row, as the arm table has them (docs/reward_scale.md).
+  md << "\n## Advantage weights at the end of training (IQL rows, mean ± std over seeds)\n\n"
+        "ESS / n of w = min(exp(beta A), clip) (1: every weight equal, i.e. BC), the share "
+        "clipped, and the reward's normalisation factor.\n\n| dataset | method | reward "
+        "normalisation | ESS / n | share clipped | mean A | std A "
+        "|\n|---|---|---|---|---|---|---|\n";
+  for (const std::string& robot : d.robots)
+    for (const std::string& kind : d.datasets) {
+      const std::string name = d4rlDatasetName(robot, kind);
+      const bool windows = std::find(noWindow.begin(), noWindow.end(), name) == noWindow.end();
+      for (const D4rlMethod& m : methods) {
+        if (m.algo != "iql" || (m.usesRewardModel() && !windows)) continue;
+        std::vector<double> ess, clipped, mean, std, scale;
+        std::string how;
+        for (uint64_t seed : profile.seeds) {
+          const Policy policy = Policy::load(paths.policy(name, m.id, seed));
+          const PolicyInfo& info = policy.info();
+          if (!info.hasDiagnostics) continue;
+          ess.push_back(info.diagnostics.effectiveSampleSize);
+          clipped.push_back(info.diagnostics.shareClipped);
+          mean.push_back(info.diagnostics.advantageMean);
+          std.push_back(info.diagnostics.advantageStd);
+          scale.push_back(info.rewardScaling.scale);
+          how = std::string(rewardNormalizationName(info.rewardScaling.method)) +
+                (info.rewardScaling.offsetMode == RewardOffset::kNone ? "" : ", shifted");
+        }
+        if (ess.empty()) continue;
+        const MeanStd e = meanStd(ess), c = meanStd(clipped), a = meanStd(mean), sd = meanStd(std),
+                      f = meanStd(scale);
+        md << "| " << name << " | " << m.label << " | " << how
+           << format(", × %.4g (± %.2g)", f.mean, f.std) << " | "
+           << format("%.3f ± %.3f", e.mean, e.std) << " | " << format("%.3f ± %.3f", c.mean, c.std)
+           << " | " << format("%.3g ± %.2g", a.mean, a.std) << " | "
+           << format("%.3g ± %.2g", sd.mean, sd.std) << " |\n";
+      }
     }
 
   if (!noWindow.empty()) {

@@ -145,6 +145,14 @@ const std::vector<PipelineMethod>& pipelineMethods() {
       // Does the data's quality matter? BC on one operator tier (the tier is metadata).
       {"bc_better", "BC, better operators only", "bc", false, "", "", {"--tiers", "better"}},
       {"bc_worse", "BC, worse operators only", "bc", false, "", "", {"--tiers", "worse"}},
+      // The offset ablation (the arm's default is none: success ends its episodes) and the
+      // controls: what the synergy signal adds beyond "be quick" (docs/reward_scale.md).
+      // clang-format off
+      {"synil_shift", "SynIL, reward offset shift_nonnegative", "iql", true, "", "", {"--reward-offset", "shift_nonnegative"}},
+      {"synil_shuffled", "SynIL, shuffled reward (null control)", "iql", true, "", "", {}, "", "shuffled"},
+      {"iql_time", "IQL, time penalty only (r = -1)", "iql", false, "", "", {}, "", "constant:-1"},
+      {"iql_survival", "IQL, survival only (r = +1)", "iql", false, "", "", {}, "", "constant:1"},
+      // clang-format on
   };
   return methods;
 }
@@ -281,9 +289,11 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile, const Pip
       PipelineTask train;
       train.id = trainTaskId(m.id, seed);
       train.description = m.label + ", seed " + std::to_string(seed);
-      const std::string rewardArg = m.algo == "bc"    ? "none"
-                                    : m.synergyReward ? "synergy:" + layout.reward()
-                                                      : "sparse";
+      const std::string rewardArg = m.algo == "bc"           ? "none"
+                                    : m.reward == "shuffled" ? "shuffled:" + layout.reward()
+                                    : !m.reward.empty()      ? m.reward
+                                    : m.synergyReward        ? "synergy:" + layout.reward()
+                                                             : "sparse";
       train.command = {bin + "synil_train_policy",
                        "--input",
                        demosDir,
@@ -316,7 +326,7 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile, const Pip
       if (m.synergyReward) train.deps.push_back("reward");
       train.keyText = profile.policyText + m.algo + " " + rewardArg.substr(0, 7) + " " +
                       std::to_string(seed) + " " + std::to_string(profile.curveEpisodes) +
-                      trainArgsText + taskKey;
+                      trainArgsText + taskKey + (m.reward.empty() ? "" : " reward " + m.reward);
       train.estimatedSeconds = pol.steps /
                                    (m.algo == "bc" ? kBcStepsPerSecond : kIqlStepsPerSecond) *
                                    widthFactor(pol.hidden) +

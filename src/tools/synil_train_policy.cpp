@@ -39,6 +39,7 @@ const char* kUsage =
                           [--curve FILE.csv [--curve-episodes 10] [--model FILE.xml]
                           [--task can|square]]
                           [--reward-normalization none|return_range|standardize]
+                          [--reward-offset none|shift_nonnegative]
                           [--weights-out FILE.csv] [--tiers better[,okay,worse]] [--quiet]
                           [--device cpu|cuda[:N]] [--world-size N --rank R --master HOST:PORT]
 
@@ -50,16 +51,25 @@ or BC (the same actor with beta = 0, every weight 1).
   --reward SOURCE         synergy:reward.pt  a synil_train_reward model (SynIL)
                           sparse             1 on the last step of a successful episode
                           dataset            the dataset's own per-step rewards (D4RL)
+                          constant:V         V at every step (controls: -1 a time penalty,
+                                             +1 a survival bonus)
+                          shuffled:reward.pt the model's per-step rewards permuted across the
+                                             dataset, seeded by --seed (a null control)
                           (not needed for bc)
   --config FILE           section policy: (steps, batch, hidden, lr, gamma, expectile, beta,
                           weight_clip, polyak, log_std_min/max, eval_every, checkpoint_every,
-                          threads, reward_normalization, input_normalization); see
+                          threads, reward_normalization, reward_offset,
+                          input_normalization); see
                           config/*.yaml
   --reward-normalization M  overrides policy.reward_normalization: none, return_range
                           (x 1000 / (max - min episode return), the IQL reference; the
                           default) or standardize (zero mean, unit std per step); see
                           docs/reward_scale.md. A zero return range or std (e.g. sparse reward,
                           every demo a success) leaves the scale at 1 with a warning
+  --reward-offset O       overrides policy.reward_offset, for learned rewards (synergy:,
+                          shuffled:) only: none, or shift_nonnegative (minus the smallest
+                          normalised reward: every step >= 0, the order kept); see
+                          docs/reward_scale.md for which suits which terminals
   --seed N                seed of initialisation and batch sampling
   --out FILE              the policy: actor weights, statistics, dims, hyperparameters, reward
                           source and synil version; FILE.ckpt holds periodic checkpoints
@@ -92,6 +102,7 @@ exit status: 0 ok, 2 bad input, 1 internal error
 struct Options {
   std::string input, algo, reward, config, out, torchscript, statsIn, curve, weightsOut;
   std::string rewardNormalization;  // empty: the profile's
+  std::string rewardOffset;         // empty: the profile's
   std::vector<std::string> tiers;   // empty: every episode
   std::string model, task = "can";
   int curveEpisodes = 10;
@@ -133,7 +144,10 @@ Options parseOptions(int argc, char** argv) {
       o.task = args.value();
     else if (args.is("--weights-out"))
       o.weightsOut = args.value();
-    else if (args.is("--reward-normalization")) {
+    else if (args.is("--reward-offset")) {
+      o.rewardOffset = args.value();
+      synil::parseRewardOffset(o.rewardOffset, "--reward-offset");
+    } else if (args.is("--reward-normalization")) {
       o.rewardNormalization = args.value();
       synil::parseRewardNormalization(o.rewardNormalization, "--reward-normalization");
     } else if (args.is("--curve-episodes")) {
@@ -161,7 +175,8 @@ Options parseOptions(int argc, char** argv) {
   if (o.algo != "iql" && o.algo != "bc")
     throw synil::InputError("--algo: '" + o.algo + "' is not iql or bc");
   if (o.algo == "iql" && o.reward.empty())
-    throw synil::InputError("--algo iql needs --reward synergy:PATH|sparse|dataset");
+    throw synil::InputError(
+        "--algo iql needs --reward synergy:PATH|shuffled:PATH|constant:V|sparse|dataset");
   if (o.reward.empty()) o.reward = "none";
   if (!o.weightsOut.empty() && o.algo != "iql")
     throw synil::InputError("--weights-out needs --algo iql (BC has no advantage weights)");
@@ -205,7 +220,13 @@ int run(const Options& o) {
   if (!o.rewardNormalization.empty())
     config.policy.rewardNormalization =
         synil::parseRewardNormalization(o.rewardNormalization, "--reward-normalization");
-  const synil::RewardSource source = synil::parseRewardSource(o.reward);
+  if (!o.rewardOffset.empty())
+    config.policy.rewardOffset = synil::parseRewardOffset(o.rewardOffset, "--reward-offset");
+  synil::RewardSource source = synil::parseRewardSource(o.reward);
+  source.shuffleSeed = o.seed;
+  // The offset places a learned reward's zero; the controls' constants keep their sign, the
+  // dataset's and the sparse reward are what they are (docs/reward_scale.md).
+  if (!source.learned()) config.policy.rewardOffset = synil::RewardOffset::kNone;
   synil::TrainingInput input = synil::loadTrainingInput(o.input, o.load, o.statsIn);
   keepTiers(input.data, o.tiers, o.input);
   const synil::Dataset& data = input.data;
@@ -214,10 +235,12 @@ int run(const Options& o) {
   // BC reads no reward: nothing to normalise.
   synil::RewardScaling scaling;
   if (o.algo == "iql") {
-    scaling = synil::computeRewardScaling(config.policy.rewardNormalization, rewards);
+    scaling = synil::computeRewardScaling(config.policy.rewardNormalization, rewards,
+                                          config.policy.rewardOffset);
     synil::applyRewardScaling(scaling, rewards);
   } else {
     config.policy.rewardNormalization = synil::RewardNormalization::kNone;
+    config.policy.rewardOffset = synil::RewardOffset::kNone;
   }
   const synil::Transitions transitions = synil::buildTransitions(data, rewards);
   std::printf(

@@ -142,9 +142,9 @@ TEST_F(D4rlPipelineTest, RerunSkipsEveryStage) {
   ASSERT_EQ(first_.exitCode, 0) << first_.out << first_.err;
   const synil_test::RunResult again = pipeline();
   ASSERT_EQ(again.exitCode, 0) << again.out << again.err;
-  // 1 make + 2 datasets x (score, reward, correlation, 3 methods x 2 seeds x train + eval) +
+  // 1 make + 2 datasets x (score, reward, correlation, 7 methods x 2 seeds x train + eval) +
   // plot + table; the table is an in-process step and always runs.
-  EXPECT_NE(again.out.find("1 ran, 32 skipped, 0 failed"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("1 ran, 64 skipped, 0 failed"), std::string::npos) << again.out;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pipeline_test_util.h"
@@ -40,8 +41,27 @@ TEST(D4rlPlan, QuickProfilePlansTheNineDatasetsOfThePaper) {
     EXPECT_TRUE(byId.emplace(t.id, &t).second) << "duplicate " << t.id;
     for (const std::string& o : t.outputs) EXPECT_TRUE(outputs.insert(o).second) << o;
   }
-  // 3 robots + 9 datasets x (score, reward, correlation + 3 methods x 3 seeds x 2) + plot + table
-  EXPECT_EQ(tasks.size(), 3u + 9u * (3u + 18u) + 2u);
+  // 3 robots + 9 datasets x (score, reward, correlation + 7 methods x 3 seeds x 2) + plot +
+  // table; the 7: the paper's BC, SynIL, IQL-true, the offset ablation and three controls.
+  ASSERT_EQ(d4rlMethods().size(), 7u);
+  EXPECT_EQ(tasks.size(), 3u + 9u * (3u + 42u) + 2u);
+  // The controls' rewards: the shuffled SSRR model (it waits for the model) and the constants.
+  const std::string name = d4rlDatasetName("hopper", "medium-replay");
+  for (const auto& [id, reward] :
+       std::vector<std::pair<std::string, std::string>>{{"synil_shuffled", "shuffled:"},
+                                                        {"iql_time", "constant:-1"},
+                                                        {"iql_survival", "constant:1"},
+                                                        {"synil_offset_none", "synergy:"}}) {
+    const PipelineTask& t = *byId.at("train_" + id + "_" + name + "_seed0");
+    const auto at = std::find(t.command.begin(), t.command.end(), "--reward");
+    ASSERT_NE(at, t.command.end()) << id;
+    EXPECT_EQ((at + 1)->rfind(reward, 0), 0u) << id << ": " << *(at + 1);
+    const bool waits = std::find(t.deps.begin(), t.deps.end(), "reward_" + name) != t.deps.end();
+    EXPECT_EQ(waits, reward.back() == ':') << id;
+  }
+  const PipelineTask& none = *byId.at("train_synil_offset_none_" + name + "_seed0");
+  EXPECT_NE(std::find(none.command.begin(), none.command.end(), "--reward-offset"),
+            none.command.end());
   int withPaper = 0;
   for (const std::string& robot : p.d4rl.robots)
     for (const std::string& kind : p.d4rl.datasets) {
@@ -100,7 +120,8 @@ TEST(D4rlPlan, PaperProfileHasD4rlsSizesAndThePapersHyperparameters) {
   EXPECT_EQ(p.d4rl.transitions, 1000000);
   EXPECT_EQ(p.learning.policy.steps, 1000000);
   EXPECT_EQ(p.learning.reward.hidden, 512);
-  EXPECT_EQ(planD4rlPipeline(p, layout()).size(), 3u + 9u * (3u + 18u) + 2u);
+  EXPECT_EQ(planD4rlPipeline(p, layout()).size(), 3u + 9u * (3u + 42u) + 2u);
+  EXPECT_EQ(p.learning.policy.rewardOffset, RewardOffset::kShiftNonNegative);
 }
 
 TEST(D4rlPlan, BadSectionsAreNamed) {

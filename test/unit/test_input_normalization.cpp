@@ -198,7 +198,7 @@ TEST(InputNormalization, OlderPolicyFormatsAreRefused) {
   stats.names = {"s_0", "a_0"};
   identityPolicy(stats).save(dir.file("new.pt"));
   EXPECT_NO_THROW(Policy::load(dir.file("new.pt")));
-  for (const std::string oldFormat : {"1", "2"}) {
+  for (const std::string oldFormat : {"1", "2", "3"}) {
     torch::serialize::InputArchive in;
     in.load_from(dir.file("new.pt"));
     torch::serialize::OutputArchive out;
@@ -207,7 +207,7 @@ TEST(InputNormalization, OlderPolicyFormatsAreRefused) {
       ASSERT_TRUE(in.try_read(key, value)) << key;
       if (key == "meta") {
         std::string meta = value.toStringRef();
-        const size_t at = meta.find("format: 3");
+        const size_t at = meta.find("format: 4");
         ASSERT_NE(at, std::string::npos) << meta;
         meta.replace(at, 9, "format: " + oldFormat);
         value = c10::IValue(meta);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -173,10 +174,12 @@ struct ToyValues {
   double qQuick, qSlow, vStart;
 };
 
-ToyValues learnToy(const Dataset& d) {
+ToyValues learnToy(const Dataset& d, RewardOffset offset = RewardOffset::kNone) {
   torch::set_num_threads(1);
-  const Transitions t =
-      buildTransitions(d, episodeRewards(d, RewardSource{RewardKind::kDataset, ""}, "toy"));
+  std::vector<Eigen::VectorXd> rewards =
+      episodeRewards(d, RewardSource{RewardKind::kDataset, ""}, "toy");
+  applyRewardScaling(computeRewardScaling(RewardNormalization::kNone, rewards, offset), rewards);
+  const Transitions t = buildTransitions(d, rewards);
   PolicyInfo info;
   info.stateDim = info.actionDim = 1;
   info.algo = "iql";
@@ -235,6 +238,139 @@ TEST(ToyMdp, NegativeRewardWithTerminalAtFailurePrefersFailingEarly) {
   expectClose(learned.qSlow, qSurvive, "Q(start, survive)");
   expectClose(learned.vStart, v, "V(start)");
   EXPECT_GT(learned.qQuick - learned.vStart, 0.0) << "falling early has the positive advantage";
+}
+
+// The offset modes on the toy MDP, with a learned-reward-like spread: the hasty step (falling,
+// or the one-step jump to the goal) has the lower reward -1.2, every other step -1.0.
+// shift_nonnegative subtracts the minimum -1.2: that step then earns 0, every other step 0.2.
+constexpr double kHasty = -1.2, kCalm = -1.0, kShift = kCalm - kHasty;
+
+Dataset hastyOrCalm(bool terminalAtHasty) {
+  Dataset d;
+  d.stateDim = d.actionDim = 1;
+  for (int i = 0; i < 20; ++i) {
+    Episode hasty = episode("hasty", {kS}, {kQuick}, kEnd, true, kHasty);
+    d.episodes.push_back(hasty);
+    if (terminalAtHasty) {  // the other way loops in the middle until a timeout
+      d.episodes.push_back(
+          episode("survive", {kS, kA, kA, kA, kA}, {kSlow, 0.0, 0.0, 0.0, 0.0}, kA, false, kCalm));
+    } else {  // the other way reaches the goal in two steps
+      d.episodes.push_back(episode("slow", {kS, kA}, {kSlow, 0.0}, kEnd, true, kCalm));
+    }
+  }
+  return d;
+}
+
+TEST(ToyMdp, ShiftNonNegativeWithTerminalAtFailureNoLongerPrefersFalling) {
+  const Dataset d = hastyOrCalm(true);
+  // none: Q(fall) = -1.2, Q(survive) = -1 + gamma * (-1 / (1 - gamma)) = -10: falling wins.
+  const ToyValues plain = learnToy(d, RewardOffset::kNone);
+  expectClose(plain.qQuick, kHasty, "none: Q(start, fall)");
+  expectClose(plain.qSlow, kCalm + kGamma * kCalm / (1.0 - kGamma), "none: Q(start, survive)");
+  EXPECT_GT(plain.qQuick, plain.qSlow) << "with the raw negative reward IQL prefers falling";
+  // shift_nonnegative: Q(fall) = 0, V(mid) = 0.2 / (1 - gamma) = 2, Q(survive) = 0.2 + 0.9 * 2.
+  const double qFall = 0.0, qSurvive = kShift + kGamma * kShift / (1.0 - kGamma);
+  const ToyValues shifted = learnToy(d, RewardOffset::kShiftNonNegative);
+  expectClose(shifted.qQuick, qFall, "shift: Q(start, fall)");
+  expectClose(shifted.qSlow, qSurvive, "shift: Q(start, survive)");
+  expectClose(shifted.vStart, expectileOfTwo(qFall, qSurvive), "shift: V(start)");
+  EXPECT_GT(shifted.qSlow - shifted.vStart, 0.0) << "surviving has the positive advantage";
+  EXPECT_LT(shifted.qQuick - shifted.vStart, 0.0);
+}
+
+TEST(ToyMdp, ShiftNonNegativeWithTerminalAtSuccessNoLongerPrefersTheShortPath) {
+  // Why the arm keeps offset none: where success ends the episode, a non-negative reward pays
+  // for taking longer. none: Q(quick) = -1.2 > Q(slow) = -1 - 0.9 = -1.9. shift: Q(quick) = 0 <
+  // Q(slow) = 0.2 + 0.9 * 0.2 = 0.38.
+  const Dataset d = hastyOrCalm(false);
+  const ToyValues plain = learnToy(d, RewardOffset::kNone);
+  expectClose(plain.qQuick, kHasty, "none: Q(start, quick)");
+  expectClose(plain.qSlow, kCalm + kGamma * kCalm, "none: Q(start, slow)");
+  EXPECT_GT(plain.qQuick, plain.qSlow);
+  const ToyValues shifted = learnToy(d, RewardOffset::kShiftNonNegative);
+  expectClose(shifted.qQuick, 0.0, "shift: Q(start, quick)");
+  expectClose(shifted.qSlow, kShift + kGamma * kShift, "shift: Q(start, slow)");
+  EXPECT_GT(shifted.qSlow, shifted.qQuick);
+}
+
+TEST(RewardOffset, ShiftNonNegativeFactorAndShiftByHand) {
+  // Episodes [-3, -1] and [-2, -2, -2]: returns -4 and -6, min step -3.
+  const std::vector<Eigen::VectorXd> rewards{(Eigen::VectorXd(2) << -3, -1).finished(),
+                                             Eigen::VectorXd::Constant(3, -2.0)};
+  // return_range: the factor from the unshifted returns, 1000 / 2; the offset is the minimum.
+  RewardScaling s = computeRewardScaling(RewardNormalization::kReturnRange, rewards,
+                                         RewardOffset::kShiftNonNegative);
+  EXPECT_DOUBLE_EQ(s.scale, 500.0);
+  EXPECT_DOUBLE_EQ(s.offset, -3.0);
+  EXPECT_EQ(s.offsetMode, RewardOffset::kShiftNonNegative);
+  std::vector<Eigen::VectorXd> out = rewards;
+  applyRewardScaling(s, out);
+  EXPECT_DOUBLE_EQ(out[0][0], 0.0);
+  EXPECT_DOUBLE_EQ(out[0][1], 1000.0);
+  EXPECT_DOUBLE_EQ(out[1][2], 500.0);
+  // standardize then shift: (r - mean) / std - min of it = (r - min r) / std.
+  s = computeRewardScaling(RewardNormalization::kStandardize, rewards,
+                           RewardOffset::kShiftNonNegative);
+  const double mean = -10.0 / 5.0, std = std::sqrt((1.0 + 1.0 + 0 + 0 + 0) / 5.0);
+  EXPECT_NEAR(s.scale, 1.0 / std, 1e-12);
+  EXPECT_DOUBLE_EQ(s.offset, -3.0);
+  EXPECT_NEAR(s.apply(-1.0), (-1.0 - mean) / std - (-3.0 - mean) / std, 1e-12);
+  // none: only the shift. The order of the steps is kept in every mode.
+  s = computeRewardScaling(RewardNormalization::kNone, rewards, RewardOffset::kShiftNonNegative);
+  EXPECT_DOUBLE_EQ(s.scale, 1.0);
+  EXPECT_DOUBLE_EQ(s.apply(-3.0), 0.0);
+  EXPECT_DOUBLE_EQ(s.apply(-1.0), 2.0);
+  EXPECT_EQ(parseRewardOffset("shift_nonnegative", "x"), RewardOffset::kShiftNonNegative);
+  EXPECT_STREQ(rewardOffsetName(RewardOffset::kNone), "none");
+  try {
+    parseRewardOffset("clip", "profile.yaml: field 'policy.reward_offset'");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("policy.reward_offset"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RewardSources, ShuffledIsASeededPermutationAndConstantsAreConstant) {
+  std::vector<Eigen::VectorXd> rewards;
+  for (int e = 0; e < 4; ++e) rewards.push_back(Eigen::VectorXd::LinSpaced(10 + e, e, e + 1.0));
+  const std::vector<Eigen::VectorXd> a = shuffledAcrossSteps(rewards, 7),
+                                     again = shuffledAcrossSteps(rewards, 7),
+                                     other = shuffledAcrossSteps(rewards, 8);
+  std::vector<double> before, after, afterOther;
+  bool moved = false, differs = false;
+  for (size_t e = 0; e < rewards.size(); ++e) {
+    ASSERT_EQ(a[e].size(), rewards[e].size()) << "episode lengths are kept";
+    for (long t = 0; t < a[e].size(); ++t) {
+      before.push_back(rewards[e][t]);
+      after.push_back(a[e][t]);
+      afterOther.push_back(other[e][t]);
+      EXPECT_EQ(a[e][t], again[e][t]);
+      moved = moved || a[e][t] != rewards[e][t];
+      differs = differs || a[e][t] != other[e][t];
+    }
+  }
+  EXPECT_TRUE(moved) << "a permutation that moves nothing is no null control";
+  EXPECT_TRUE(differs) << "another seed, another permutation";
+  std::sort(before.begin(), before.end());
+  std::sort(after.begin(), after.end());
+  std::sort(afterOther.begin(), afterOther.end());
+  EXPECT_EQ(before, after) << "the same multiset of rewards";
+  EXPECT_EQ(before, afterOther);
+
+  const RewardSource minusOne = parseRewardSource("constant:-1");
+  EXPECT_EQ(minusOne.kind, RewardKind::kConstant);
+  EXPECT_EQ(minusOne.constant, -1.0);
+  EXPECT_EQ(minusOne.describe(), "constant:-1");
+  Dataset d;
+  d.stateDim = d.actionDim = 1;
+  d.episodes.push_back(episode("e", {0.0, 1.0, 2.0}, {0.0, 0.0, 0.0}, 3.0, false, 5.0));
+  const std::vector<Eigen::VectorXd> r = episodeRewards(d, minusOne, "toy");
+  EXPECT_EQ(r[0], Eigen::VectorXd::Constant(3, -1.0));
+  EXPECT_EQ(parseRewardSource("shuffled:model.pt").kind, RewardKind::kShuffled);
+  EXPECT_TRUE(parseRewardSource("shuffled:model.pt").learned());
+  EXPECT_FALSE(parseRewardSource("constant:1").learned());
+  for (const char* bad : {"constant:", "constant:x", "constant:inf", "shuffled:"})
+    EXPECT_THROW(parseRewardSource(bad), InputError) << bad;
 }
 
 // ---- transitions, diagnostics of a learner, input epsilon, format ---------------------------
@@ -310,12 +446,14 @@ TEST(Diagnostics, LearnerReportsTheAwrFiguresOfItsCritics) {
   // The diagnostics and the reward scaling survive the policy file.
   TempDir dir;
   PolicyInfo scaled = policy.info();
-  scaled.rewardScaling = {RewardNormalization::kStandardize, 2.5, -0.125, false};
+  scaled.rewardScaling = {RewardNormalization::kStandardize, 2.5, -0.125, false,
+                          RewardOffset::kShiftNonNegative};
   Policy(policy.stats(), scaled, policy.actor()).save(dir.file("p.pt"));
   const PolicyInfo loaded = Policy::load(dir.file("p.pt")).info();
   EXPECT_EQ(loaded.rewardScaling.method, RewardNormalization::kStandardize);
   EXPECT_EQ(loaded.rewardScaling.scale, 2.5);
   EXPECT_EQ(loaded.rewardScaling.offset, -0.125);
+  EXPECT_EQ(loaded.rewardScaling.offsetMode, RewardOffset::kShiftNonNegative);
   EXPECT_EQ(loaded.diagnostics.effectiveSampleSize, policy.info().diagnostics.effectiveSampleSize);
   EXPECT_EQ(loaded.diagnostics.shareClipped, policy.info().diagnostics.shareClipped);
 

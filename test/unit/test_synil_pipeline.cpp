@@ -170,12 +170,24 @@ TEST_F(PipelineTest, EveryArtefactExistsLoadsAndIsSane) {
                            "SSRR fit of the window sums to xi", "| train | ", "| held-out | "})
     EXPECT_NE(correlation.find(line), std::string::npos) << line << "\n" << correlation;
   const std::string table = readAll(run() + "/table.md");
-  for (const char* label : {"| SynIL (IQL + SSRR reward) | ", "| IQL (sparse reward) | ", "| BC | ",
-                            "| SynIL, reward normalisation none | ",
-                            "| SynIL, reward normalisation standardize | ", "| ESS / n |"})
+  for (const char* label :
+       {"| SynIL (IQL + SSRR reward) | ", "| IQL (sparse reward) | ", "| BC | ",
+        "| SynIL, reward normalisation none | ", "| SynIL, reward normalisation standardize | ",
+        "| ESS / n |", "| SynIL, reward offset shift_nonnegative | ",
+        "| SynIL, shuffled reward (null control) | ", "| IQL, time penalty only (r = -1) | ",
+        "| IQL, survival only (r = +1) | "})
     EXPECT_NE(table.find(label), std::string::npos) << label << "\n" << table;
   EXPECT_NE(table.find("94.0 ± 3.3"), std::string::npos);   // the paper's column
   EXPECT_NE(table.find("| 20-step |"), std::string::npos);  // the correlation table inside
+
+  // The controls: their reward sources and the offset as recorded in the policy files.
+  EXPECT_NE(Policy::load(policyPath("synil_shuffled", 1)).info().rewardSource.find("(seed 1)"),
+            std::string::npos);
+  EXPECT_EQ(Policy::load(policyPath("iql_time", 0)).info().rewardSource, "constant:-1");
+  EXPECT_EQ(Policy::load(policyPath("synil_shift", 0)).info().rewardScaling.offsetMode,
+            RewardOffset::kShiftNonNegative);
+  EXPECT_EQ(Policy::load(policyPath("synil", 0)).info().rewardScaling.offsetMode,
+            RewardOffset::kNone);
 
   // BC on one tier trained on that tier's episodes only; the demos' statistics are reported.
   EXPECT_NE(Policy::load(policyPath("bc_better", 0)).info().trainedOn.find("(tiers better)"),
@@ -203,7 +215,9 @@ TEST_F(PipelineTest, RerunSkipsEveryStageAndAChangedPolicyConfigRerunsTraining) 
 
   const PipelineRun again = pipeline("");
   ASSERT_EQ(again.exitCode, 0) << again.out;
-  EXPECT_NE(again.out.find("1 ran, 37 skipped, 0 failed"), std::string::npos) << again.out;
+  // collect, score, reward, 11 rows x 2 seeds x (train, eval), report, dataset stats and the
+  // plots, and the table (in-process, always runs).
+  EXPECT_NE(again.out.find("1 ran, 53 skipped, 0 failed"), std::string::npos) << again.out;
   for (const char* stage : {"collect", "score", "reward", "train_bc_seed0", "eval_synil_seed1",
                             "report", "plot_curves"})
     EXPECT_NE(again.out.find(std::string("skipped ") + stage + " "), std::string::npos) << stage;

@@ -67,6 +67,9 @@ struct IqlConfig {
   // Rescaling of the reward IQL trains on (docs/reward_scale.md). Optional in the YAML
   // (policy.reward_normalization); the default is the IQL reference's return_range.
   RewardNormalization rewardNormalization = RewardNormalization::kReturnRange;
+  // Applied to learned rewards only (synergy:, shuffled:); docs/reward_scale.md chooses it per
+  // task kind: none where success ends an episode, shift_nonnegative where a fall does.
+  RewardOffset rewardOffset = RewardOffset::kNone;
   // Optional in the YAML (policy.input_normalization); the default is the IQL reference's. The
   // arm-task profiles use none, as robomimic: standardising the nearly constant gripper
   // orientation (std ~1e-3 in teleoperation) makes a small drift of it a huge input.

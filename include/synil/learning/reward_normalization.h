@@ -20,6 +20,17 @@ enum class RewardNormalization {
 RewardNormalization parseRewardNormalization(const std::string& text, const std::string& where);
 const char* rewardNormalizationName(RewardNormalization method);
 
+// Where the learned reward's zero lies (docs/reward_scale.md, "Offset"). Synergy scores are
+// negative, so the SSRR reward is negative at every step: ending an episode early stops the cost.
+enum class RewardOffset {
+  kNone,              // as the normalisation leaves it (success-terminal tasks: the arm)
+  kShiftNonNegative,  // minus the smallest normalised reward over the training steps: every
+                      // step >= 0, the order kept (failure-terminal tasks: falls in locomotion)
+};
+// "none" | "shift_nonnegative"; throws InputError naming `where` otherwise.
+RewardOffset parseRewardOffset(const std::string& text, const std::string& where);
+const char* rewardOffsetName(RewardOffset offset);
+
 // The episode-return span return_range maps to (IQL reference, D4RL locomotion).
 constexpr double kReturnRangeTarget = 1000.0;
 // A return span or per-step std below this is degenerate (e.g. sparse reward, every demo a
@@ -32,14 +43,18 @@ struct RewardScaling {
   double scale = 1.0;
   double offset = 0.0;
   bool degenerate = false;  // the spread was below kDegenerateRewardSpread; scale left at 1
+  RewardOffset offsetMode = RewardOffset::kNone;  // kShiftNonNegative: offset = min r
   double apply(double r) const { return scale * (r - offset); }
 };
 
 // The factor and offset for one reward vector per episode. Episode returns are the undiscounted
 // sums of the per-step rewards, as in the IQL reference. Throws std::invalid_argument when
 // there are no rewards at all.
+// With kShiftNonNegative the factor is the normalisation's (computed on the rewards as they
+// are) and the offset becomes the smallest reward, so that min r' = 0.
 RewardScaling computeRewardScaling(RewardNormalization method,
-                                   const std::vector<Eigen::VectorXd>& episodeRewards);
+                                   const std::vector<Eigen::VectorXd>& episodeRewards,
+                                   RewardOffset offset = RewardOffset::kNone);
 
 // In place on every episode's rewards.
 void applyRewardScaling(const RewardScaling& scaling, std::vector<Eigen::VectorXd>& episodeRewards);

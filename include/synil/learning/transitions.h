@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,20 +12,33 @@
 namespace synil {
 
 enum class RewardKind {
-  kSynergy,  // a synil reward model r_theta(s, a) (SynIL)
-  kSparse,   // 1 on the last transition of a successful episode, else 0 (IQL-sparse)
-  kDataset,  // the dataset's own per-step rewards (D4RL)
-  kNone,     // BC: no reward needed (all zero)
+  kSynergy,   // a synil reward model r_theta(s, a) (SynIL)
+  kSparse,    // 1 on the last transition of a successful episode, else 0 (IQL-sparse)
+  kDataset,   // the dataset's own per-step rewards (D4RL)
+  kNone,      // BC: no reward needed (all zero)
+  kConstant,  // the same value every step: the time-penalty (-1) and survival (+1) controls
+  kShuffled,  // a reward model's per-step rewards permuted across the whole dataset: the null
+              // control for the synergy signal (same values, no relation to the step)
 };
 
 struct RewardSource {
   RewardKind kind = RewardKind::kSparse;
-  std::string modelPath;         // kSynergy only
-  std::string describe() const;  // "synergy:PATH" | "sparse" | "dataset" | "none"
+  std::string modelPath;     // kSynergy, kShuffled
+  double constant = 0.0;     // kConstant
+  uint64_t shuffleSeed = 0;  // kShuffled: the permutation's seed (synil_train_policy's --seed)
+  bool learned() const { return kind == RewardKind::kSynergy || kind == RewardKind::kShuffled; }
+  // "synergy:PATH" | "shuffled:PATH (seed N)" | "constant:V" | "sparse" | "dataset" | "none"
+  std::string describe() const;
 };
 
-// Parses "synergy:PATH|sparse|dataset|none"; throws InputError otherwise.
+// Parses "synergy:PATH|shuffled:PATH|constant:V|sparse|dataset|none"; throws InputError
+// otherwise. V is a finite number.
 RewardSource parseRewardSource(const std::string& text);
+
+// The values of `rewards` (one vector per episode) permuted across all steps of all episodes by
+// a seeded Fisher-Yates shuffle, and cut back into the episodes' lengths.
+std::vector<Eigen::VectorXd> shuffledAcrossSteps(const std::vector<Eigen::VectorXd>& rewards,
+                                                 uint64_t seed);
 
 // One reward vector (size T) per episode. Throws InputError naming the file/episode when the
 // source cannot give one (no rewards in the dataset, model dims differ).

@@ -25,6 +25,9 @@ struct PipelineMethod {
   // part of the training stage's hash.
   std::vector<std::string> trainArgs = {};
   std::string paperSquareMh = "";  // the paper's Square-MH success (mean over 3 seeds; "": none)
+  // synil_train_policy --reward of a control row: "shuffled" (the SSRR model's rewards permuted,
+  // seeded), "constant:V"; "" derives it from algo and synergyReward.
+  std::string reward = "";
 };
 const std::vector<PipelineMethod>& pipelineMethods();
 // The rows a profile runs (its pipeline.methods, else every row), in pipelineMethods()'s order.
