@@ -36,7 +36,7 @@ add_service_files(FILES
 generate_messages(DEPENDENCIES std_msgs sensor_msgs geometry_msgs visualization_msgs)
 
 set(SYNIL_LIBRARIES synil_core synil_cli synil_io synil_data synil_sim synil_learning_config
-  synil_learning synil_eval synil_rollout synil_pipeline_core synil_results synil_pairing synil_nodes synil_nodelets)
+  synil_learning synil_eval synil_rollout synil_pipeline_core synil_results synil_pairing synil_markers synil_nodes synil_nodelets)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${SYNIL_LIBRARIES} synil_doctor_lib synil_doctor_input synil_tuning synil_tuned_params
@@ -68,7 +68,7 @@ add_library(synil_core
   src/core/dataset.cpp src/core/normalizer.cpp src/core/running_stats.cpp
   src/core/symmetric_eigenvalues.cpp src/core/synergy.cpp src/core/streaming_scorer.cpp
   src/core/duration_text.cpp src/core/package_paths.cpp src/core/topic_pairing.cpp
-  src/core/atomic_file.cpp)
+  src/core/atomic_file.cpp src/core/score_reference.cpp)
 # The source tree, for the devel space only: installed binaries find share/synil (package_paths).
 set_source_files_properties(src/core/package_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -79,7 +79,8 @@ add_library(synil_cli src/cli/command_line.cpp src/cli/run_tool.cpp)
 # io: CSV, statistics YAML, robomimic and D4RL HDF5. No ROS.
 add_library(synil_io
   src/io/csv_io.cpp src/io/stats_io.cpp src/io/hdf5_file.cpp src/io/hdf5_io.cpp src/io/d4rl_io.cpp
-  src/io/isolated_read.cpp src/io/hdf5_isolated.cpp src/io/dataset_bytes.cpp)
+  src/io/isolated_read.cpp src/io/hdf5_isolated.cpp src/io/dataset_bytes.cpp
+  src/io/score_reference_io.cpp)
 target_include_directories(synil_io SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(synil_io PUBLIC synil_core PRIVATE yaml-cpp ${HDF5_C_LIBRARIES})
 add_dependencies(synil_io synil_version)
@@ -145,9 +146,12 @@ add_dependencies(synil_pairing ${PROJECT_NAME}_generate_messages_cpp)
 # ros: the nodes as classes (constructed on a node handle, parameters read once and checked), so
 # an executable, a nodelet or a test constructs them alike; each main() only initialises, builds
 # one and spins.
+# ros: the scoring node's rviz markers as messages (no node handle: unit-tested without a master).
+add_library(synil_markers src/ros/score_markers.cpp)
+target_link_libraries(synil_markers PUBLIC synil_core ${rostime_LIBRARIES})
 add_library(synil_nodes src/ros/state_action_pairing_node.cpp src/ros/scoring_node.cpp
   src/ros/episode_recorder.cpp src/ros/recorder_params.cpp)
-target_link_libraries(synil_nodes PUBLIC synil_pairing synil_io ${diagnostic_updater_LIBRARIES}
+target_link_libraries(synil_nodes PUBLIC synil_pairing synil_io synil_markers ${diagnostic_updater_LIBRARIES}
   ${topic_tools_LIBRARIES} ${roscpp_LIBRARIES})
 add_dependencies(synil_nodes ${PROJECT_NAME}_generate_messages_cpp synil_version)
 
@@ -228,7 +232,7 @@ install(DIRECTORY config launch rviz scripts DESTINATION ${CATKIN_PACKAGE_SHARE_
   USE_SOURCE_PERMISSIONS)
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # The Python node, where rosrun looks for it (and with the interpreter catkin was given).
-catkin_install_python(PROGRAMS scripts/keyboard_teleop.py
+catkin_install_python(PROGRAMS scripts/keyboard_teleop.py scripts/live_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- tests ---------------------------------------------------------------------------------
@@ -674,3 +678,21 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/arm_bridge_square.test DEPENDENCIES test_arm_bridge)
 endif()
 # --- end square task ---
+
+# --- live feedback (issue 36) ---
+# Scores in reference terms (core: percentile and grade; io: the reference file), the scoring
+# node's markers as messages (synil_markers, above), their placement against the arm seen from
+# rviz's default camera, the node with a reference through real topics, and the terminal monitor
+# on a played bag.
+if(CATKIN_ENABLE_TESTING)
+  synil_add_unit_test(test_score_reference synil_io)
+  synil_add_unit_test(test_score_markers synil_markers)
+  synil_add_unit_test(test_feedback_view synil_sim synil_markers mujoco::mujoco yaml-cpp)
+  add_rostest_gtest(test_scoring_reference test/rostest/scoring_reference.test
+    test/rostest/test_scoring_reference.cpp)
+  target_link_libraries(test_scoring_reference synil_nodes synil_io ${catkin_LIBRARIES})
+  target_compile_definitions(test_scoring_reference PRIVATE ${SYNIL_TEST_DEFINITIONS})
+  add_dependencies(test_scoring_reference scoring ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest(test/rostest/live_monitor.test DEPENDENCIES scoring)
+endif()
+# --- end live feedback ---

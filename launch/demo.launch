@@ -13,12 +13,15 @@
        `rosrun synil keyboard_teleop.py` in a second shell yourself. Its keys b / k / x start,
        keep and discard a recorded episode.
        stats: online (running statistics, WARN on /diagnostics) or a stats.yaml of a pipeline
-       run (results/quick/stats.yaml) so the scores match the offline ones. -->
+       run (results/quick/stats.yaml) so the scores match the offline ones.
+       reference: that run's scores (results/quick/scores.csv) to see each window as a percentile
+       and grade among them (needs the same H and eta, and stats of the same dimensions). -->
   <arg name="operator" default="better_operator_1"/>
   <arg name="episodes" default="20"/>
   <arg name="dir" default="$(env HOME)/synil_demos"/>
   <arg name="record" default="true"/>
   <arg name="stats" default="online"/>
+  <arg name="reference" default=""/>
   <arg name="rviz" default="true"/>
   <arg name="terminal" default="x-terminal-emulator -e"/>
   <arg name="teleop_window" default="true"/>
@@ -30,6 +33,7 @@
     <arg name="operator" value="$(eval 'none' if operator == 'keyboard' else operator)"/>
     <arg name="episodes" value="$(arg episodes)"/>
     <arg name="stats" value="$(arg stats)"/>
+    <arg name="reference" value="$(arg reference)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
   <node if="$(eval operator == 'keyboard' and teleop_window)" pkg="synil" type="keyboard_teleop.py" name="keyboard_teleop"

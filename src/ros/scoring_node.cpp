@@ -4,7 +4,9 @@
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
 #include <visualization_msgs/Marker.h>
+#include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <boost/make_shared.hpp>
 #include <cmath>
 #include <deque>
@@ -15,6 +17,7 @@
 #include "synil/core/errors.h"
 #include "synil/core/running_stats.h"
 #include "synil/core/streaming_scorer.h"
+#include "synil/io/score_reference_io.h"
 #include "synil/io/stats_io.h"
 #include "synil/ros/ros_params.h"
 
@@ -50,6 +53,13 @@ ScoringParams readScoringParams(const ros::NodeHandle& pnh) {
   readParam(pnh, "trail_length", p->trailLength, &problem);
   readParam(pnh, "marker_rate", p->markerRate, &problem);
   readParam(pnh, "frame_id", p->frameId, &problem);
+  readParam(pnh, "reference", p->referencePath, &problem);
+  readParam(pnh, "grade_low_percent", p->grades.lowPercent, &problem);
+  readParam(pnh, "grade_high_percent", p->grades.highPercent, &problem);
+  readParam(pnh, "text_position", p->textPosition, &problem);
+  readParam(pnh, "text_height", p->textHeight, &problem);
+  readParam(pnh, "history_origin", p->historyOrigin, &problem);
+  readParam(pnh, "history_length", p->historyLength, &problem);
   if (problem.empty() && pnh.getParam("params", p->paramsPath)) {
     if (pnh.hasParam("horizon") || pnh.hasParam("eta")) {
       problem =
@@ -78,6 +88,23 @@ ScoringParams readScoringParams(const ros::NodeHandle& pnh) {
   }
   for (int i : p->eefIndices)
     if (i < 0) problem = "~eef_indices must be >= 0";
+  if (problem.empty()) {
+    const std::string grades = gradeThresholdsProblem(p->grades);
+    const auto finite3 = [](const std::vector<double>& v) {
+      return v.size() == 3 &&
+             std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+    };
+    if (!grades.empty())
+      problem = "~" + grades;
+    else if (!finite3(p->textPosition))
+      problem = "~text_position must be 3 finite numbers (x, y, z in ~frame_id)";
+    else if (!finite3(p->historyOrigin))
+      problem = "~history_origin must be 3 finite numbers (x, y, z in ~frame_id)";
+    else if (!(p->textHeight > 0.0) || !std::isfinite(p->textHeight))
+      problem = "~text_height must be > 0";
+    else if (p->historyLength < 2)
+      problem = "~history_length must be >= 2";
+  }
   if (!problem.empty()) throw InputError(problem);
   return params;
 }
@@ -86,17 +113,28 @@ class ScoringNode::Impl {
  public:
   Impl(ros::NodeHandle& nh, const ScoringParams& params, FatalHandler onFatal)
       : params_(params), onFatal_(std::move(onFatal)) {
+    setUpView();
+    if (!params_.referencePath.empty()) {
+      reference_ = loadScoreReference(params_.referencePath);  // InputError: fatal in main
+      feedback_.hasReference = true;
+      feedback_.lowScore = reference_.reference.scoreAt(params_.grades.lowPercent);
+      feedback_.highScore = reference_.reference.scoreAt(100.0 - params_.grades.highPercent);
+    }
     if (params_.statsPath != "online") {
       stats_ = loadStats(params_.statsPath);  // InputError: fatal in main
       makeScorer(stats_);
       std::string problem = eefIndicesProblem(stats_.stateDim, params_.statsPath);
       if (problem.empty())
         problem = tunedParamsProblem(params_, stats_.stateDim, stats_.actionDim, params_.statsPath);
+      if (problem.empty())
+        problem = referenceProblem(stats_.stateDim, stats_.actionDim, &stats_.names,
+                                   "~stats " + params_.statsPath);
       if (!problem.empty()) throw InputError(problem);
     }
     scorePub_ = nh.advertise<SynergyScore>("synergy_score", 100);
     valuePub_ = nh.advertise<std_msgs::Float64>("synergy_score/value", 100);
     markerPub_ = nh.advertise<visualization_msgs::Marker>("synergy_score/trail", 2);
+    feedbackPub_ = nh.advertise<visualization_msgs::MarkerArray>("synergy_score/feedback", 2);
     sub_ = nh.subscribe("arm/state_action", 1000, &Impl::onSample, this,
                         ros::TransportHints().tcpNoDelay());
     updater_.setHardwareID("synil_scoring");
@@ -107,12 +145,41 @@ class ScoringNode::Impl {
     ROS_INFO("scoring: horizon %d, stride %d, eta %g, statistics %s", params_.synergy.horizon,
              params_.synergy.stride, params_.synergy.eta,
              online() ? "online (running)" : params_.statsPath.c_str());
+    if (feedback_.hasReference)
+      ROS_INFO(
+          "scoring: reference %s (%ld valid of %ld windows, xi %.3f .. %.3f); grades: low "
+          "below p%g (xi %.3f), high above p%g (xi %.3f)",
+          reference_.path.c_str(), reference_.reference.size(), reference_.windows,
+          reference_.reference.min(), reference_.reference.max(), params_.grades.lowPercent,
+          feedback_.lowScore, 100.0 - params_.grades.highPercent, feedback_.highScore);
+    else
+      ROS_INFO(
+          "scoring: no ~reference: the score is shown as xi alone (set ~reference to a "
+          "synil_score CSV of trusted demonstrations for percentiles and grades)");
   }
 
   bool failed() const { return failed_; }
 
  private:
   bool online() const { return params_.statsPath == "online"; }
+
+  void setUpView() {
+    view_.frameId = params_.frameId;
+    std::copy(params_.textPosition.begin(), params_.textPosition.end(), view_.textPosition.begin());
+    std::copy(params_.historyOrigin.begin(), params_.historyOrigin.end(),
+              view_.historyOrigin.begin());
+    view_.textHeight = params_.textHeight;
+    view_.historyLength = params_.historyLength;
+    feedback_.thresholds = params_.grades;
+  }
+
+  // "" without a reference or when it fits live scores of these dimensions; else the error.
+  std::string referenceProblem(int stateDim, int actionDim, const std::vector<std::string>* names,
+                               const std::string& source) const {
+    if (!feedback_.hasReference) return "";
+    return scoreReferenceMismatch(reference_, params_.synergy.horizon, params_.synergy.eta,
+                                  stateDim, actionDim, names, source);
+  }
 
   // "" when every ~eef_indices entry lies inside a state of `stateDim` values; else the error,
   // naming where that dimension came from.
@@ -144,6 +211,9 @@ class ScoringNode::Impl {
       if (problem.empty())
         problem = tunedParamsProblem(params_, static_cast<int>(msg->state.size()),
                                      static_cast<int>(msg->action.size()), first);
+      if (problem.empty())  // online statistics carry no dimension names: dimensions only
+        problem = referenceProblem(static_cast<int>(msg->state.size()),
+                                   static_cast<int>(msg->action.size()), nullptr, first);
       if (!problem.empty()) {
         ROS_FATAL("scoring: %s", problem.c_str());
         failed_ = true;
@@ -177,6 +247,8 @@ class ScoringNode::Impl {
     if (!haveEpisode_ || msg->episode_id != episode_) {
       scorer_->reset();
       trail_.clear();
+      history_.clear();
+      feedback_.haveScore = false;
       episode_ = msg->episode_id;
       haveEpisode_ = true;
       ++episodes_;
@@ -196,7 +268,7 @@ class ScoringNode::Impl {
       p.x = msg->state[params_.eefIndices[0]];
       p.y = msg->state[params_.eefIndices[1]];
       p.z = msg->state[params_.eefIndices[2]];
-      trail_.push_back({p, lastScoreValid_ ? lastScore_ : std::nan("")});
+      trail_.push_back({p, trailUnit(feedback_, params_.scoreMin, params_.scoreMax)});
       if (static_cast<int>(trail_.size()) > params_.trailLength) trail_.pop_front();
     }
   }
@@ -216,59 +288,53 @@ class ScoringNode::Impl {
     out->score = score.score;
     const Eigen::VectorXd& r2 = scorer_->lastR2();
     out->r2.assign(r2.data(), r2.data() + r2.size());
+    out->has_reference = feedback_.hasReference;
+    out->percentile = std::nan("");
+    out->grade = SynergyScore::GRADE_NONE;
+    if (score.valid && feedback_.hasReference) {
+      out->percentile = reference_.reference.percentile(score.score);
+      out->grade = static_cast<int8_t>(gradeOf(out->percentile, params_.grades));
+    }
     scorePub_.publish(out);
     if (score.valid) {
       std_msgs::Float64 value;
       value.data = score.score;
       valuePub_.publish(value);
-      lastScore_ = score.score;
-      lastScoreValid_ = true;
+      feedback_.haveScore = true;
+      feedback_.score = score.score;
+      feedback_.percentile = out->percentile;
+      feedback_.grade = static_cast<Grade>(out->grade);
+      history_.push_back(trailUnit(feedback_, params_.scoreMin, params_.scoreMax));
+      if (static_cast<int>(history_.size()) > params_.historyLength) history_.pop_front();
+      if (feedback_.grade != Grade::kNone) ++graded_[static_cast<int>(feedback_.grade)];
     }
   }
 
   void publishTrail(const ros::SteadyTimerEvent&) {
-    if (trail_.size() < 2 || markerPub_.getNumSubscribers() == 0) return;
-    visualization_msgs::Marker m;
-    m.header.frame_id = params_.frameId;
-    m.header.stamp = ros::Time::now();
-    m.ns = "synergy_trail";
-    m.id = 0;
-    m.type = visualization_msgs::Marker::LINE_STRIP;
-    m.action = visualization_msgs::Marker::ADD;
-    m.pose.orientation.w = 1.0;
-    m.scale.x = 0.006;
-    for (const TrailPoint& tp : trail_) {
-      m.points.push_back(tp.point);
-      std_msgs::ColorRGBA c;
-      c.a = 1.0;
-      if (std::isnan(tp.score)) {
-        c.r = c.g = c.b = 0.6f;  // grey until the first window completes
-      } else {
-        const double u = std::clamp(
-            (tp.score - params_.scoreMin) / (params_.scoreMax - params_.scoreMin), 0.0, 1.0);
-        c.r = static_cast<float>(1.0 - u);  // red = low synergy, green = high
-        c.g = static_cast<float>(u);
-        c.b = 0.1f;
+    const ros::Time now = ros::Time::now();
+    const double unit = trailUnit(feedback_, params_.scoreMin, params_.scoreMax);
+    if (markerPub_.getNumSubscribers() > 0) {
+      if (trail_.size() >= 2) {
+        std::vector<geometry_msgs::Point> points;
+        std::vector<double> units;
+        for (const TrailPoint& tp : trail_) points.push_back(tp.point), units.push_back(tp.unit);
+        visualization_msgs::Marker m = trailMarker(view_, points, units);
+        m.header.stamp = now;
+        markerPub_.publish(m);
       }
-      m.colors.push_back(c);
+      // The latest score (and percentile, grade) as text at a fixed place above the workspace.
+      visualization_msgs::Marker text = textMarker(view_, feedback_, unit);
+      text.header.stamp = now;
+      markerPub_.publish(text);
     }
-    markerPub_.publish(m);
-    // The latest score as text above the end effector, so rviz shows the number too.
-    visualization_msgs::Marker text;
-    text.header = m.header;
-    text.ns = "synergy_score";
-    text.id = 1;
-    text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-    text.action = visualization_msgs::Marker::ADD;
-    text.pose.position = trail_.back().point;
-    text.pose.position.z += 0.12;
-    text.pose.orientation.w = 1.0;
-    text.scale.z = 0.04;
-    text.color = m.colors.back();
-    char label[64];
-    std::snprintf(label, sizeof(label), lastScoreValid_ ? "synergy %.3f" : "synergy -", lastScore_);
-    text.text = label;
-    markerPub_.publish(text);
+    if (feedbackPub_.getNumSubscribers() > 0) {
+      visualization_msgs::MarkerArray all = historyMarkers(view_, history_, feedback_);
+      const visualization_msgs::MarkerArray legend =
+          legendMarkers(view_, feedback_, params_.scoreMin, params_.scoreMax);
+      all.markers.insert(all.markers.end(), legend.markers.begin(), legend.markers.end());
+      for (auto& m : all.markers) m.header.stamp = now;
+      feedbackPub_.publish(all);
+    }
   }
 
   void onDiagnostics(const ros::SteadyTimerEvent& event) {
@@ -304,11 +370,18 @@ class ScoringNode::Impl {
     status.add("dropped_wrong_dimensions", droppedWrongDims_);
     status.add("dropped_non_finite", droppedNonFinite_);
     status.add("episodes", episodes_);
+    status.add("reference", feedback_.hasReference ? reference_.path : "none");
+    if (feedback_.hasReference) {
+      status.add("reference_valid_windows", reference_.reference.size());
+      status.add("grade_low_windows", graded_[0]);
+      status.add("grade_middle_windows", graded_[1]);
+      status.add("grade_high_windows", graded_[2]);
+    }
   }
 
   struct TrailPoint {
     geometry_msgs::Point point;
-    double score;
+    double unit;  // colour value (trailUnit) when the point was reached
   };
 
   ScoringParams params_;
@@ -321,12 +394,15 @@ class ScoringNode::Impl {
   std::deque<TrailPoint> trail_;
   uint32_t episode_ = 0;
   bool haveEpisode_ = false;
-  double lastScore_ = 0.0;
-  bool lastScoreValid_ = false;
+  ScoreReferenceFile reference_;
+  FeedbackView view_;
+  FeedbackState feedback_;
+  std::deque<double> history_;  // colour values of the episode's last valid windows
+  long graded_[3] = {0, 0, 0};  // valid windows per grade (low, middle, high)
   long received_ = 0, windows_ = 0, invalidWindows_ = 0, droppedWrongDims_ = 0,
        droppedNonFinite_ = 0, episodes_ = 0, receivedAtLast_ = 0, windowsAtLast_ = 0;
   double inputRate_ = 0.0, windowRate_ = 0.0;
-  ros::Publisher scorePub_, valuePub_, markerPub_;
+  ros::Publisher scorePub_, valuePub_, markerPub_, feedbackPub_;
   ros::Subscriber sub_;
   ros::SteadyTimer diagnosticsTimer_, markerTimer_;
   diagnostic_updater::Updater updater_;

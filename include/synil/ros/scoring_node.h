@@ -1,9 +1,13 @@
 // scoring: live synergy feedback. Subscribes arm/state_action (synil/StateAction), keeps one
 // streaming window per episode (restarting at a new episode_id) and publishes, for every
 // completed window, synergy_score (synil/SynergyScore) and synergy_score/value (std_msgs/Float64),
-// an end-effector trail coloured by score (synergy_score/trail, visualization_msgs/Marker) and
-// /diagnostics. Normalisation statistics come from `synil_score --stats-out` (~stats), or from
-// running statistics with ~stats: online (said on every diagnostics message).
+// an end-effector trail coloured by score, a text at a fixed place above the workspace
+// (synergy_score/trail, visualization_msgs/Marker), a sparkline of the last windows and a colour
+// legend (synergy_score/feedback, visualization_msgs/MarkerArray) and /diagnostics. Normalisation
+// statistics come from `synil_score --stats-out` (~stats), or from running statistics with
+// ~stats: online (said on every diagnostics message). With ~reference (a synil_score CSV of a
+// trusted dataset) every valid window also gets its percentile among the reference's valid
+// windows and a grade (low / middle / high), and the trail is coloured by percentile.
 #pragma once
 
 #include <ros/ros.h>
@@ -13,8 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "synil/core/score_reference.h"
 #include "synil/core/synergy.h"
 #include "synil/eval/tuned_params.h"
+#include "synil/ros/score_markers.h"
 
 namespace synil {
 
@@ -26,6 +32,16 @@ struct ScoringParams {
   int trailLength = 2000;
   double markerRate = 10.0;
   std::string frameId = "world";
+  // ~reference: a synil_score output CSV (with its .meta.yaml); "" for none (xi alone).
+  std::string referencePath;
+  GradeThresholds grades;  // ~grade_low/high_percent
+  // ~text_position, ~history_origin (in ~frame_id), ~text_height [m], ~history_length (windows)
+  std::vector<double> textPosition =
+      std::vector<double>(kDefaultTextPosition.begin(), kDefaultTextPosition.end());
+  std::vector<double> historyOrigin =
+      std::vector<double>(kDefaultHistoryOrigin.begin(), kDefaultHistoryOrigin.end());
+  double textHeight = kDefaultTextHeight;
+  int historyLength = 60;
   // ~params: a synil_tune output; its H and eta replace ~horizon and ~eta, so that live scores
   // match what the reward model was trained on (the stride stays the node's: live feedback).
   std::string paramsPath;
