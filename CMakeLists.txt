@@ -150,6 +150,7 @@ add_dependencies(synil_pairing ${PROJECT_NAME}_generate_messages_cpp)
 add_library(synil_markers src/ros/score_markers.cpp)
 target_link_libraries(synil_markers PUBLIC synil_core ${rostime_LIBRARIES})
 add_library(synil_nodes src/ros/state_action_pairing_node.cpp src/ros/scoring_node.cpp
+  src/ros/scoring_params.cpp
   src/ros/episode_recorder.cpp src/ros/recorder_params.cpp)
 target_link_libraries(synil_nodes PUBLIC synil_pairing synil_io synil_markers ${diagnostic_updater_LIBRARIES}
   ${topic_tools_LIBRARIES} ${roscpp_LIBRARIES})

@@ -84,6 +84,7 @@ std::string scoreReferenceMismatch(const ScoreReferenceFile& ref, int horizon, d
   if (std::abs(ref.eta - eta) > 1e-12 * std::max(1.0, std::abs(eta)))
     return head + "eta' is " + text(ref.eta) + " but the live eta is " + text(eta) + " (" +
            liveSource + ")";
+  if (stateDim < 0) return "";  // dimensions not known yet
   if (ref.stateDim != stateDim)
     return head + "stats.state_dim' is " + std::to_string(ref.stateDim) + " but " + liveSource +
            " has " + std::to_string(stateDim);

@@ -206,6 +206,12 @@ TEST(ScoringReference, MismatchedReferenceIsANamedErrorAtStart) {
   const std::string names = errorWith({{"s_1", "x_1"}});
   EXPECT_NE(names.find("'stats.names'"), std::string::npos) << names;
   EXPECT_EQ(errorWith({{"eta: 0.05", "eta: 0.05"}}), "");  // the unchanged file is accepted
+  // Online statistics: H and eta are checked at start already (the dimensions at the first
+  // message).
+  params.statsPath = "online";
+  params.synergy.horizon = 20;
+  const std::string online = errorWith({});
+  EXPECT_NE(online.find("'horizon'"), std::string::npos) << online;
 }
 
 int main(int argc, char** argv) {

@@ -134,6 +134,10 @@ TEST(ScoreReferenceFile, MismatchNamesFileAndField) {
                   "'stats.state_dim'"));
   EXPECT_TRUE(has(synil::scoreReferenceMismatch(ref, 10, 0.05, 2, 2, nullptr, "live"),
                   "'stats.action_dim'"));
+  // Dimensions not known yet (online statistics before the first message): H and eta only.
+  EXPECT_EQ(synil::scoreReferenceMismatch(ref, 10, 0.05, -1, -1, nullptr, "live"), "");
+  EXPECT_TRUE(
+      has(synil::scoreReferenceMismatch(ref, 5, 0.05, -1, -1, nullptr, "live"), "'horizon'"));
   const std::vector<std::string> other{"s_0", "x", "a_0"};
   EXPECT_TRUE(
       has(synil::scoreReferenceMismatch(ref, 10, 0.05, 2, 1, &other, "live"), "'stats.names'"));

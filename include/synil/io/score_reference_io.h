@@ -25,7 +25,8 @@ struct ScoreReferenceFile {
 ScoreReferenceFile loadScoreReference(const std::string& csvPath);
 
 // "" when live scores of these parameters are comparable with the reference; else an error naming
-// the sidecar, the field and both values. `names` null: not known (online statistics), unchecked.
+// the sidecar, the field and both values. `names` null: not known (online statistics), unchecked;
+// stateDim < 0: dimensions not known yet, only H and eta checked.
 std::string scoreReferenceMismatch(const ScoreReferenceFile& ref, int horizon, double eta,
                                    int stateDim, int actionDim,
                                    const std::vector<std::string>* names,
