@@ -22,6 +22,7 @@
   <arg name="record" default="true"/>
   <arg name="stats" default="online"/>
   <arg name="reference" default=""/>
+  <arg name="first_seed" default="0"/>
   <arg name="rviz" default="true"/>
   <arg name="terminal" default="x-terminal-emulator -e"/>
   <arg name="teleop_window" default="true"/>
@@ -34,6 +35,7 @@
     <arg name="episodes" value="$(arg episodes)"/>
     <arg name="stats" value="$(arg stats)"/>
     <arg name="reference" value="$(arg reference)"/>
+    <arg name="first_seed" value="$(arg first_seed)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
   <node if="$(eval operator == 'keyboard' and teleop_window)" pkg="synil" type="keyboard_teleop.py" name="keyboard_teleop"

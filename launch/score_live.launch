@@ -15,6 +15,7 @@
   <arg name="stride" default="1"/>
   <arg name="rviz" default="true"/>
   <arg name="reference" default=""/>
+  <arg name="first_seed" default="0"/>
   <include file="$(find synil)/launch/sim.launch">
     <arg name="mode" value="realtime"/>
   </include>
@@ -31,6 +32,7 @@
         output="screen">
     <param name="operator" value="$(arg operator)"/>
     <param name="episodes" value="$(arg episodes)"/>
+    <param name="first_seed" value="$(arg first_seed)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find synil)/rviz/synil.rviz"/>
 </launch>
