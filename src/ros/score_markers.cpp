@@ -7,8 +7,6 @@
 namespace synil {
 namespace {
 
-constexpr double kLegendGap = 0.03;    // [m] between the history plot and the colour bar
-constexpr double kLegendWidth = 0.03;  // [m] of the colour bar's cubes
 constexpr int kLegendSteps = 10;
 
 visualization_msgs::Marker base(const FeedbackView& v, const char* ns, int id, int type) {
@@ -37,14 +35,19 @@ geometry_msgs::Point planePoint(const FeedbackView& v, double across, double up)
   return point(v.historyOrigin[0], v.historyOrigin[1] - across, v.historyOrigin[2] + up);
 }
 
-// A legend label whose text starts `across` metres right of the origin (TEXT_VIEW_FACING is
-// centred on its position: shifted by half the text's approximate width).
-visualization_msgs::Marker label(const FeedbackView& v, int id, double across, double up,
+// A legend label whose text ends at kLegendLabelWidth (TEXT_VIEW_FACING is centred on its
+// position: shifted by half the longest line's approximate width, 0.6 text heights a character).
+visualization_msgs::Marker label(const FeedbackView& v, int id, double up,
                                  const std::string& text) {
   visualization_msgs::Marker m =
       base(v, "synergy_legend", id, visualization_msgs::Marker::TEXT_VIEW_FACING);
-  m.scale.z = 0.5 * v.textHeight;
-  m.pose.position = planePoint(v, across + 0.3 * m.scale.z * text.size(), up);
+  m.scale.z = 0.6 * v.textHeight;
+  size_t longest = 0;
+  for (size_t start = 0, end; start <= text.size(); start = end + 1) {
+    end = std::min(text.find('\n', start), text.size());
+    longest = std::max(longest, end - start);
+  }
+  m.pose.position = planePoint(v, kLegendLabelWidth - 0.3 * m.scale.z * longest, up);
   m.text = text;
   return m;
 }
@@ -100,7 +103,13 @@ visualization_msgs::Marker textMarker(const FeedbackView& v, const FeedbackState
       base(v, "synergy_score", 1, visualization_msgs::Marker::TEXT_VIEW_FACING);
   m.pose.position = point(v.textPosition[0], v.textPosition[1], v.textPosition[2]);
   m.scale.z = v.textHeight;
-  if (s.hasReference && s.haveScore) m.color = feedbackColor(unit);
+  if (s.hasReference &&
+      s.haveScore) {  // the colour lightened: dark red on rviz's grey is hard to read
+    const std_msgs::ColorRGBA c = feedbackColor(unit);
+    m.color.r = 0.6f * c.r + 0.4f;
+    m.color.g = 0.6f * c.g + 0.4f;
+    m.color.b = 0.6f * c.b + 0.4f;
+  }
   m.text = feedbackText(s);
   return m;
 }
@@ -116,7 +125,8 @@ visualization_msgs::MarkerArray historyMarkers(const FeedbackView& v,
   const size_t first = units.size() > static_cast<size_t>(n) ? units.size() - n : 0;
   for (size_t i = first; i < units.size(); ++i) {
     if (std::isnan(units[i])) continue;
-    const double across = kHistoryWidth * static_cast<double>(i - first) / (n - 1);
+    const double across =
+        kHistoryPlotStart + kHistoryWidth * static_cast<double>(i - first) / (n - 1);
     line.points.push_back(planePoint(v, across, kHistoryHeight * std::clamp(units[i], 0.0, 1.0)));
     line.colors.push_back(feedbackColor(units[i]));
   }
@@ -133,8 +143,8 @@ visualization_msgs::MarkerArray historyMarkers(const FeedbackView& v,
     levels.push_back(1.0 - s.thresholds.highPercent / 100.0);
   }
   for (double level : levels) {
-    frame.points.push_back(planePoint(v, 0.0, kHistoryHeight * level));
-    frame.points.push_back(planePoint(v, kHistoryWidth, kHistoryHeight * level));
+    frame.points.push_back(planePoint(v, kHistoryPlotStart, kHistoryHeight * level));
+    frame.points.push_back(planePoint(v, kFeedbackPanelWidth, kHistoryHeight * level));
   }
   out.markers.push_back(frame);
   return out;
@@ -143,11 +153,11 @@ visualization_msgs::MarkerArray historyMarkers(const FeedbackView& v,
 visualization_msgs::MarkerArray legendMarkers(const FeedbackView& v, const FeedbackState& s,
                                               double scoreMin, double scoreMax) {
   visualization_msgs::MarkerArray out;
-  const double across = kHistoryWidth + kLegendGap;
+  const double across = kLegendBarStart + 0.5 * kLegendBarWidth;
   visualization_msgs::Marker bar =
       base(v, "synergy_legend", 0, visualization_msgs::Marker::CUBE_LIST);
   const double step = kHistoryHeight / kLegendSteps;
-  bar.scale.x = bar.scale.y = kLegendWidth;
+  bar.scale.x = bar.scale.y = kLegendBarWidth;
   bar.scale.z = step;
   for (int i = 0; i < kLegendSteps; ++i) {
     const double unit = (i + 0.5) / kLegendSteps;
@@ -155,21 +165,19 @@ visualization_msgs::MarkerArray legendMarkers(const FeedbackView& v, const Feedb
     bar.colors.push_back(feedbackColor(unit));
   }
   out.markers.push_back(bar);
-  const double right = across + kLegendWidth;  // labels start right of the bar
   const double h = kHistoryHeight;
+  const double gap = 0.6 * v.textHeight;  // a label's height: the end labels sit outside the bar
   if (s.hasReference) {
     const double low = s.thresholds.lowPercent, high = 100.0 - s.thresholds.highPercent;
-    out.markers.push_back(label(v, 1, right, 0.0, "p0"));
-    out.markers.push_back(label(v, 2, right, h, "p100"));
-    out.markers.push_back(label(v, 3, right, h * low / 100.0 + 0.5 * step,
-                                format("low < p%.0f", low) + format(" (xi %.3f)", s.lowScore)));
-    out.markers.push_back(label(v, 4, right, h * high / 100.0 - 0.5 * step,
-                                format("high > p%.0f", high) + format(" (xi %.3f)", s.highScore)));
+    out.markers.push_back(label(v, 1, -gap, "p0"));
+    out.markers.push_back(label(v, 2, h + gap, "p100"));
+    out.markers.push_back(label(v, 3, h * low / 100.0, format("p%.0f low", low)));
+    out.markers.push_back(label(v, 4, h * high / 100.0, format("p%.0f high", high)));
   } else {
-    out.markers.push_back(label(v, 1, right, 0.0, format("xi %.2f", scoreMin)));
-    out.markers.push_back(label(v, 2, right, h, format("xi %.2f", scoreMax)));
+    out.markers.push_back(label(v, 1, -gap, format("xi %.2f", scoreMin)));
+    out.markers.push_back(label(v, 2, h + gap, format("xi %.2f", scoreMax)));
     for (int id : {3, 4}) {
-      visualization_msgs::Marker gone = label(v, id, right, 0.0, "");
+      visualization_msgs::Marker gone = label(v, id, 0.0, "");
       gone.action = visualization_msgs::Marker::DELETE;
       out.markers.push_back(gone);
     }

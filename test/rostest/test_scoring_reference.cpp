@@ -166,8 +166,8 @@ TEST(ScoringReference, PercentileGradeAndMarkersInReferenceTerms) {
             std::min<long>(valid, 30));  // ~history_length
   ASSERT_EQ(legendTexts.size(), 4u);
   EXPECT_EQ(legendTexts[0], "p0");
-  EXPECT_EQ(legendTexts[2].rfind("low < p20 (xi ", 0), 0u) << legendTexts[2];
-  EXPECT_EQ(legendTexts[3].rfind("high > p80 (xi ", 0), 0u) << legendTexts[3];
+  EXPECT_EQ(legendTexts[2], "p20 low");
+  EXPECT_EQ(legendTexts[3], "p80 high");
 }
 
 TEST(ScoringReference, MismatchedReferenceIsANamedErrorAtStart) {

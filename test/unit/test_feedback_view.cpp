@@ -125,24 +125,26 @@ class ArmGeometry {
 TEST(FeedbackView, TextIsInsideTheDefaultView) {
   const Camera c = defaultRvizCamera();
   const double halfFov = 0.5 * 0.785398;  // rviz (Ogre) default vertical field of view, 45 deg
+  const double halfWidthFov = 19.5 * M_PI / 180.0;  // the render area's (see below)
   for (const Eigen::Vector3d& p : textPoints(c)) {
     const Eigen::Vector3d v = p - c.eye;
     const double depth = v.dot(c.forward);
     ASSERT_GT(depth, 0.0);
     EXPECT_LT(std::abs(std::atan2(v.dot(c.up), depth)), halfFov) << p.transpose();
-    EXPECT_LT(std::abs(std::atan2(v.dot(c.right), depth)), halfFov) << p.transpose();
+    EXPECT_LT(std::abs(std::atan2(v.dot(c.right), depth)), halfWidthFov) << p.transpose();
   }
-  // The sparkline and the legend's colour bar beside the workspace: inside the view too
-  // (horizontally 26 deg: the render area of rviz/synil.rviz's 1200 x 800 window is about 1.2
-  // times wider than high).
+  // The legend and sparkline panel behind the bins: inside the view too, horizontally within
+  // 19.5 deg (rviz/synil.rviz's render area measured under Xvfb: 615 x 708 px, so
+  // atan(615 / 708 * tan 22.5 deg) = 19.8 deg); its labels' left edge included (kLegendLabelWidth
+  // holds them, right-aligned).
   const Eigen::Vector3d origin(synil::kDefaultHistoryOrigin[0], synil::kDefaultHistoryOrigin[1],
                                synil::kDefaultHistoryOrigin[2]);
-  for (double across : {0.0, synil::kHistoryWidth + 0.06})
+  for (double across : {0.0, synil::kFeedbackPanelWidth})
     for (double up : {0.0, synil::kHistoryHeight}) {
       const Eigen::Vector3d v = origin + Eigen::Vector3d(0.0, -across, up) - c.eye;
       const double depth = v.dot(c.forward);
       EXPECT_LT(std::abs(std::atan2(v.dot(c.up), depth)), halfFov) << across << " " << up;
-      EXPECT_LT(std::abs(std::atan2(v.dot(c.right), depth)), 26.0 * M_PI / 180.0)
+      EXPECT_LT(std::abs(std::atan2(v.dot(c.right), depth)), 19.5 * M_PI / 180.0)
           << across << " " << up;
     }
   // Readable: two lines of kDefaultTextHeight seen from the camera span at least 2 deg (about

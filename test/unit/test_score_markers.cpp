@@ -77,7 +77,8 @@ TEST(ScoreMarkers, TextIsFixedInTheWorldAndShowsPercentileAndGrade) {
   EXPECT_DOUBLE_EQ(m.pose.position.z, 0.8);
   EXPECT_DOUBLE_EQ(m.scale.z, synil::kDefaultTextHeight);
   EXPECT_EQ(m.text, "p 40 middle\nxi -0.300");
-  EXPECT_FLOAT_EQ(m.color.g, 0.8f);  // percentile 40 -> unit 0.4
+  EXPECT_FLOAT_EQ(m.color.g, 0.6f * 0.8f + 0.4f);  // percentile 40 -> unit 0.4, lightened
+  EXPECT_FLOAT_EQ(m.color.r, 1.0f);
 
   synil::FeedbackState raw = graded(-0.3, std::nan(""), synil::Grade::kNone);
   raw.hasReference = false;
@@ -98,9 +99,9 @@ TEST(ScoreMarkers, SparklineHoldsTheLastWindowsOldestLeft) {
   EXPECT_EQ(line.action, visualization_msgs::Marker::ADD);
   ASSERT_EQ(line.points.size(), 2u);  // the last 3 are 0.5, NaN (skipped), 1.0
   EXPECT_DOUBLE_EQ(line.points[0].x, 1.0);
-  EXPECT_DOUBLE_EQ(line.points[0].y, 2.0);  // oldest at the plot's left edge
+  EXPECT_DOUBLE_EQ(line.points[0].y, 2.0 - synil::kHistoryPlotStart);  // oldest: the left edge
   EXPECT_DOUBLE_EQ(line.points[0].z, 3.0 + 0.5 * synil::kHistoryHeight);
-  EXPECT_DOUBLE_EQ(line.points[1].y, 2.0 - synil::kHistoryWidth);  // newest at the right (-y)
+  EXPECT_DOUBLE_EQ(line.points[1].y, 2.0 - synil::kFeedbackPanelWidth);  // newest: right (-y)
   EXPECT_DOUBLE_EQ(line.points[1].z, 3.0 + synil::kHistoryHeight);
   // The frame: 0, 1 and both grade boundaries (p10, p90) as horizontal lines.
   EXPECT_EQ(array.markers[1].points.size(), 8u);
@@ -115,8 +116,15 @@ TEST(ScoreMarkers, LegendNamesGradeBoundaries) {
   EXPECT_EQ(withRef.markers[0].type, visualization_msgs::Marker::CUBE_LIST);
   EXPECT_EQ(withRef.markers[0].points.size(), withRef.markers[0].colors.size());
   EXPECT_LT(withRef.markers[0].colors.front().g, withRef.markers[0].colors.back().g);
-  EXPECT_EQ(withRef.markers[3].text, "low < p10 (xi -0.420)");
-  EXPECT_EQ(withRef.markers[4].text, "high > p90 (xi -0.040)");
+  EXPECT_EQ(withRef.markers[3].text, "p10 low");
+  EXPECT_EQ(withRef.markers[4].text, "p90 high");
+  EXPECT_NEAR(withRef.markers[3].pose.position.z,
+              view.historyOrigin[2] + 0.1 * synil::kHistoryHeight, 1e-12);  // at the boundary
+  // Labels left of the colour bar, which is left of the sparkline (towards world -y).
+  for (int id = 1; id <= 4; ++id)
+    EXPECT_GT(withRef.markers[id].pose.position.y, view.historyOrigin[1] - synil::kLegendBarStart);
+  EXPECT_LT(withRef.markers[0].points[0].y, view.historyOrigin[1] - synil::kLegendBarStart);
+  EXPECT_GT(withRef.markers[0].points[0].y, view.historyOrigin[1] - synil::kHistoryPlotStart);
   for (const auto& m : withRef.markers) EXPECT_EQ(m.ns, "synergy_legend");
   const auto raw = synil::legendMarkers(view, synil::FeedbackState{}, -0.6, 0.0);
   EXPECT_EQ(raw.markers[1].text, "xi -0.60");

@@ -22,12 +22,19 @@ namespace synil {
 // Default placement for the arm task (config/mujoco/arm_can.xml, table plane z = 0, bins around
 // x = 0.45) seen from rviz/synil.rviz's camera: the text above the bins, behind the arm's reach
 // along the view ray (test/unit/test_feedback_view.cpp checks it for whole demonstrations), the
-// sparkline and legend to the right of the start bin on screen (world -y).
+// legend and sparkline behind the bins towards the screen's right (world -y).
 constexpr std::array<double, 3> kDefaultTextPosition{0.45, 0.0, 0.9};
 constexpr double kDefaultTextHeight = 0.07;  // [m] per line; ~30 px at rviz's default view
-constexpr std::array<double, 3> kDefaultHistoryOrigin{0.6, -0.42, 0.05};  // lower left on screen
-constexpr double kHistoryWidth = 0.40;   // [m] along world -y (screen right)
-constexpr double kHistoryHeight = 0.20;  // [m] along z
+// The legend's labels, its colour bar and the sparkline side by side in a vertical plane, from the
+// origin (lower left as seen in rviz/synil.rviz) towards world -y (the screen's right).
+constexpr std::array<double, 3> kDefaultHistoryOrigin{0.9, -0.06, 0.05};
+constexpr double kLegendLabelWidth = 0.22;  // [m] labels end here, right-aligned
+constexpr double kLegendBarStart = 0.24;    // [m] the colour bar, kLegendBarWidth wide
+constexpr double kLegendBarWidth = 0.03;
+constexpr double kHistoryPlotStart = 0.29;  // [m] the sparkline's left edge
+constexpr double kHistoryWidth = 0.25;      // [m] along world -y (screen right)
+constexpr double kHistoryHeight = 0.30;     // [m] along z
+constexpr double kFeedbackPanelWidth = kHistoryPlotStart + kHistoryWidth;
 
 struct FeedbackView {
   std::string frameId = "world";
@@ -64,18 +71,20 @@ visualization_msgs::Marker trailMarker(const FeedbackView& v,
                                        const std::vector<geometry_msgs::Point>& points,
                                        const std::vector<double>& units);
 
-// ns "synergy_score", id 1: TEXT_VIEW_FACING at v.textPosition, scale.z = 2 lines of textHeight,
-// coloured by the grade's colour (white without a reference).
+// ns "synergy_score", id 1: TEXT_VIEW_FACING at v.textPosition, scale.z = textHeight (a line),
+// in the trail's colour of `unit` lightened 40 % towards white (white without a reference).
 visualization_msgs::Marker textMarker(const FeedbackView& v, const FeedbackState& s, double unit);
 
-// ns "synergy_history", id 0: LINE_STRIP of the last units (oldest left), x along the screen's
-// right (world -y), height = unit; id 1: LINE_LIST frame (0, the grade boundaries, 1).
+// ns "synergy_history", id 0: LINE_STRIP of the last units (oldest left) from kHistoryPlotStart
+// along the screen's right (world -y), height = unit; id 1: LINE_LIST frame (0, the grade
+// boundaries, 1).
 visualization_msgs::MarkerArray historyMarkers(const FeedbackView& v,
                                                const std::deque<double>& units,
                                                const FeedbackState& s);
 
-// ns "synergy_legend": id 0 CUBE_LIST colour bar from 0 to 1 beside the history plot, id 1..3
-// TEXT labels ("p0"/"p100" and the grade boundaries with a reference; ξ min/max without).
+// ns "synergy_legend": id 0 CUBE_LIST colour bar from 0 to 1 left of the history plot, ids 1..4
+// TEXT labels left of the bar: "p0" below it, "p100" above it and the grade boundaries "p10 low"
+// / "p90 high" beside it with a reference; the ξ scale without (ids 3 and 4 deleted).
 visualization_msgs::MarkerArray legendMarkers(const FeedbackView& v, const FeedbackState& s,
                                               double scoreMin, double scoreMax);
 
