@@ -143,12 +143,12 @@ add_library(synil_pairing src/ros/paired_source.cpp)
 target_link_libraries(synil_pairing PUBLIC synil_data synil_core ${roscpp_LIBRARIES})
 add_dependencies(synil_pairing ${PROJECT_NAME}_generate_messages_cpp)
 
-# ros: the nodes as classes (constructed on a node handle, parameters read once and checked), so
-# an executable, a nodelet or a test constructs them alike; each main() only initialises, builds
-# one and spins.
 # ros: the scoring node's rviz markers as messages (no node handle: unit-tested without a master).
 add_library(synil_markers src/ros/score_markers.cpp)
 target_link_libraries(synil_markers PUBLIC synil_core ${rostime_LIBRARIES})
+# ros: the nodes as classes (constructed on a node handle, parameters read once and checked), so
+# an executable, a nodelet or a test constructs them alike; each main() only initialises, builds
+# one and spins.
 add_library(synil_nodes src/ros/state_action_pairing_node.cpp src/ros/scoring_node.cpp
   src/ros/scoring_params.cpp
   src/ros/episode_recorder.cpp src/ros/recorder_params.cpp)
