@@ -1,6 +1,6 @@
-# The quick profile (`make demo`): the whole pipeline -- 300 demos, 7 table rows x 3 seeds,
-# 50 rollouts each -- in 15 minutes to an hour on a 2-core machine, by CPU (README: where the
-# time goes; the paper's three rows alone, --methods synil,iql_sparse,bc, take about half).
+# The quick profile (`make demo`): the whole pipeline -- 300 demos, 11 table rows x 3 seeds,
+# 50 rollouts each -- in 25 minutes to 1.5 hours on a 2-core machine, by CPU (README: where the
+# time goes; the paper's three rows alone, --methods synil,iql_sparse,bc, take about a third).
 # What it scales down from config/paper_robomimic.yaml, and nothing else:
 #   reward.hidden  1024 -> 256      (16x fewer multiply-adds per transition)
 #   reward.epochs 10000 -> at most 1000, early stopping after 20 epochs without a better

@@ -80,9 +80,11 @@ its bag); completed stages are kept.
                 overrides the profile's pipeline.task; the default run id gets a _square suffix
                 (arm profiles only)
   --methods L   only these rows of the table, by id (overrides pipeline.methods): synil,
-                synil_none, synil_standardize, iql_sparse, bc, bc_better, bc_worse; e.g.
+                synil_none, synil_standardize, iql_sparse, bc, bc_better, bc_worse,
+                synil_shift, synil_shuffled, iql_time, iql_survival; e.g.
                 synil,iql_sparse,bc for the paper's three methods (default: every row); on a
-                D4RL profile: synil, bc, iql_true
+                D4RL profile: synil, bc, iql_true, synil_offset_none, synil_shuffled,
+                iql_time, iql_survival
   -h, --help    this text
 
 exit status: 0 all stages succeeded, 1 a stage failed (its log is named), 2 bad input,
