@@ -324,10 +324,13 @@ SsrrResult trainSsrr(RewardModel& model, const Dataset& dataset,
       else
         std::snprintf(detail, sizeof detail, "loss %.4g  held-out %.4g  %.0f windows/s",
                       result.lossHistory.back(), result.heldOutLossHistory.back(), rate);
-      if (last)
-        progress.finish(detail);
-      else
+      if (!last)
         progress.update(epoch, detail);
+      else if (stopping.shouldStop())  // the bar would read "cap/cap": say where it stopped
+        progress.finish(std::string(detail) + "  stopped at epoch " + std::to_string(epoch) +
+                        " (plateau)");
+      else
+        progress.finish(detail);
     }
     if (stopping.shouldStop()) break;
   }
