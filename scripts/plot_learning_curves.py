@@ -19,7 +19,13 @@ METHODS = [("synil", "SynIL (IQL + SSRR reward)", "tab:green"),
            ("synil_none", "SynIL, reward normalisation none", "tab:olive"),
            ("synil_standardize", "SynIL, reward normalisation standardize", "tab:purple"),
            ("iql_sparse", "IQL (sparse reward)", "tab:blue"),
-           ("bc", "BC", "tab:red")]
+           ("bc", "BC", "tab:red"),
+           ("bc_better", "BC, better operators only", "tab:pink"),
+           ("bc_worse", "BC, worse operators only", "tab:brown"),
+           ("synil_shift", "SynIL, reward offset shift_nonnegative", "tab:cyan"),
+           ("synil_shuffled", "SynIL, shuffled reward (null control)", "tab:gray"),
+           ("iql_time", "IQL, time penalty only (r = -1)", "tab:orange"),
+           ("iql_survival", "IQL, survival only (r = +1)", "black")]
 
 
 def read_curve(path):
