@@ -114,7 +114,8 @@ add_library(synil_learning
   src/learning/progress.cpp src/learning/torch_util.cpp src/learning/version_string.cpp
   src/learning/reward_model.cpp src/learning/ssrr_trainer.cpp src/learning/transitions.cpp
   src/learning/policy.cpp src/learning/policy_actor.cpp src/learning/iql.cpp
-  src/learning/awr_diagnostics.cpp)
+  src/learning/awr_diagnostics.cpp src/learning/sac.cpp src/learning/sac_replay_buffer.cpp
+  src/learning/sac_policy.cpp)
 target_include_directories(synil_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_learning PUBLIC synil_learning_config synil_core
   PRIVATE synil_eval yaml-cpp ${TORCH_LIBRARIES})
@@ -304,7 +305,8 @@ if(CATKIN_ENABLE_TESTING)
   # Every tool the pipeline runs must be built before its test runs.
   add_dependencies(test_synil_pipeline synil_pipeline synil_collect synil_score
     synil_train_reward synil_train_policy synil_evaluate synil_report synil_dataset_stats)
-  foreach(t test_reward_model test_ssrr_fit test_iql test_reward_scale test_input_normalization)
+  foreach(t test_reward_model test_ssrr_fit test_iql test_reward_scale test_input_normalization
+      test_sac)
     synil_add_unit_test(${t} synil_data synil_learning ${TORCH_LIBRARIES})
     target_include_directories(${t} SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
   endforeach()
