@@ -609,15 +609,19 @@ target_link_libraries(synil_ars PUBLIC synil_core)
 add_library(synil_d4rl src/eval/d4rl_behaviour.cpp)
 target_link_libraries(synil_d4rl PUBLIC synil_locomotion synil_ars)
 add_dependencies(synil_d4rl synil_version)
+# SAC behaviour data (docs/d4rl.md): the D4RL behaviour layer plus the LibTorch learner, so only
+# this library and synil_make_d4rl load torch, not synil_d4rl.
+add_library(synil_d4rl_sac src/eval/d4rl_sac.cpp)
+target_link_libraries(synil_d4rl_sac PUBLIC synil_d4rl synil_learning)
 add_executable(synil_make_d4rl src/tools/synil_make_d4rl.cpp)
-target_link_libraries(synil_make_d4rl synil_cli synil_d4rl synil_io)
+target_link_libraries(synil_make_d4rl synil_cli synil_d4rl_sac synil_io)
 # Evaluation on the locomotion robots joins the arm task's in synil_rollout (and synil_evaluate).
 target_sources(synil_rollout PRIVATE src/eval/locomotion_rollout.cpp)
 target_link_libraries(synil_rollout PUBLIC synil_locomotion)
 # The D4RL correlation table: SSRR reward vs a dataset's own rewards per window.
 add_executable(synil_reward_correlation src/tools/synil_reward_correlation.cpp)
 target_link_libraries(synil_reward_correlation synil_cli synil_data synil_eval synil_learning)
-install(TARGETS synil_locomotion synil_ars synil_d4rl synil_make_d4rl synil_reward_correlation
+install(TARGETS synil_locomotion synil_ars synil_d4rl synil_d4rl_sac synil_make_d4rl synil_reward_correlation
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -626,6 +630,10 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_ars synil_ars)
   synil_add_unit_test(test_d4rl_behaviour synil_d4rl synil_io yaml-cpp)
   add_dependencies(test_d4rl_behaviour synil_convert synil_make_d4rl)
+  synil_add_unit_test(test_d4rl_sac synil_d4rl_sac synil_io yaml-cpp)
+  add_dependencies(test_d4rl_sac synil_make_d4rl)
+  target_compile_definitions(test_d4rl_sac PRIVATE
+    SYNIL_MAKE_D4RL_BIN="$<TARGET_FILE:synil_make_d4rl>")
   synil_add_unit_test(test_locomotion_rollout synil_rollout yaml-cpp)
   synil_add_unit_test(test_arm_rollout synil_rollout)
   add_dependencies(test_locomotion_rollout synil_evaluate)

@@ -293,24 +293,38 @@ LinearPolicySnapshot loadLinearPolicy(const std::string& path, const std::string
   return s;
 }
 
-int expertSnapshotIndex(const std::vector<LinearPolicySnapshot>& snapshots) {
+int expertReturnIndex(const std::vector<double>& returns) {
   int best = -1;
-  for (int i = 0; i < static_cast<int>(snapshots.size()); ++i) {
-    if (best < 0 || snapshots[i].eval_return > snapshots[best].eval_return) best = i;
+  for (int i = 0; i < static_cast<int>(returns.size()); ++i) {
+    if (best < 0 || returns[i] > returns[best]) best = i;
   }
   return best;
 }
 
-int mediumSnapshotIndex(const std::vector<LinearPolicySnapshot>& snapshots, int expert_index) {
-  if (expert_index < 0 || expert_index >= static_cast<int>(snapshots.size())) return -1;
-  const double target = snapshots[expert_index].eval_return / 3.0;
+int mediumReturnIndex(const std::vector<double>& returns, int expert_index) {
+  if (expert_index < 0 || expert_index >= static_cast<int>(returns.size())) return -1;
+  const double target = returns[expert_index] / 3.0;
   int best = 0;
   for (int i = 1; i <= expert_index; ++i) {
-    if (std::abs(snapshots[i].eval_return - target) <
-        std::abs(snapshots[best].eval_return - target))
-      best = i;
+    if (std::abs(returns[i] - target) < std::abs(returns[best] - target)) best = i;
   }
   return best;
+}
+
+namespace {
+std::vector<double> evalReturns(const std::vector<LinearPolicySnapshot>& snapshots) {
+  std::vector<double> r;
+  for (const LinearPolicySnapshot& s : snapshots) r.push_back(s.eval_return);
+  return r;
+}
+}  // namespace
+
+int expertSnapshotIndex(const std::vector<LinearPolicySnapshot>& snapshots) {
+  return expertReturnIndex(evalReturns(snapshots));
+}
+
+int mediumSnapshotIndex(const std::vector<LinearPolicySnapshot>& snapshots, int expert_index) {
+  return mediumReturnIndex(evalReturns(snapshots), expert_index);
 }
 
 Dataset thinEpisodes(const Dataset& data, long target) {

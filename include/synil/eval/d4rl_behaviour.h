@@ -71,6 +71,10 @@ void saveLinearPolicy(const std::string& path, const LinearPolicySnapshot& snaps
 LinearPolicySnapshot loadLinearPolicy(const std::string& path,
                                       const std::string& expected_robot = "");
 
+// The same choices on the snapshots' evaluation returns, in training order (any learner).
+int expertReturnIndex(const std::vector<double>& returns);
+int mediumReturnIndex(const std::vector<double>& returns, int expert_index);
+
 // The snapshot chosen as "medium": among those at or before the expert's, the one whose
 // evaluation return is closest to a third of the expert's (D4RL's medium ≈ 1/3 expert).
 int mediumSnapshotIndex(const std::vector<LinearPolicySnapshot>& snapshots, int expert_index);
