@@ -16,9 +16,10 @@ constexpr int kBarWidth = 24;
 
 }  // namespace
 
-Progress::Progress(std::string label, long total, bool enabled)
+Progress::Progress(std::string label, long total, bool enabled, long first)
     : label_(std::move(label)),
       total_(total),
+      first_(first),
       enabled_(enabled),
       terminal_(isatty(fileno(stderr)) != 0),
       start_(std::chrono::steady_clock::now()),
@@ -40,7 +41,7 @@ void Progress::update(long done, const std::string& detail, bool force) {
   const double fraction = total_ > 0 ? static_cast<double>(done) / total_ : 1.0;
   const int filled = static_cast<int>(fraction * kBarWidth);
   const double elapsed = elapsedSeconds();
-  const double eta = done > 0 ? elapsed * (total_ - done) / done : 0.0;
+  const double eta = done > first_ ? elapsed * (total_ - done) / (done - first_) : 0.0;
   std::string bar(filled, '#');
   bar.resize(kBarWidth, '.');
   std::fprintf(stderr, "%s%s [%s] %ld/%ld %s ETA %s%s", terminal_ ? "\r\033[K" : "", label_.c_str(),

@@ -10,7 +10,9 @@ namespace detail {
 
 class Progress {
  public:
-  Progress(std::string label, long total, bool enabled);
+  // `first`: where this run started counting (a resumed run, or the start of a slower phase):
+  // the ETA extrapolates the pace since then.
+  Progress(std::string label, long total, bool enabled, long first = 0);
   // Redraws if enough time has passed (or `force`); `detail` is appended after the bar.
   void update(long done, const std::string& detail, bool force = false);
   void finish(const std::string& detail);
@@ -23,6 +25,7 @@ class Progress {
  private:
   std::string label_;
   long total_;
+  long first_;
   bool enabled_;
   bool terminal_;
   std::chrono::steady_clock::time_point start_, last_;

@@ -269,7 +269,11 @@ void SacLearner::run(const SacEnvironment& env, const SacRunOptions& options) {
                      std::to_string(m.ds) + ", " + std::to_string(m.da) + ")");
   const SacConfig& c = m.config;
   const long start = m.buffer.size();
-  detail::Progress progress("sac", c.steps, options.progress);
+  // The ETA follows the pace since the resume, or since the updates began (random steps are
+  // far faster than update steps).
+  long counted = start;
+  auto progress = std::make_unique<detail::Progress>("sac", c.steps, options.progress, counted);
+  bool pacedFromUpdates = start >= c.randomSteps;
   std::vector<double> observation = m.buffer.resumeEpisode(env, c.envSeed);
   SacLosses last;
   double episodeReturn = 0.0, lastReturn = 0.0;
@@ -289,7 +293,14 @@ void SacLearner::run(const SacEnvironment& env, const SacRunOptions& options) {
       observation.clear();
       lastReturn = episodeReturn;
     }
-    if (m.buffer.size() >= c.randomSteps && m.buffer.size() >= c.batch) last = m.sampledUpdate();
+    if (m.buffer.size() >= c.randomSteps && m.buffer.size() >= c.batch) {
+      if (!pacedFromUpdates) {
+        counted = m.buffer.size() - 1;
+        progress = std::make_unique<detail::Progress>("sac", c.steps, options.progress, counted);
+        pacedFromUpdates = true;
+      }
+      last = m.sampledUpdate();
+    }
 
     const long done = m.buffer.size();
     const bool finished = done == c.steps;
@@ -299,22 +310,22 @@ void SacLearner::run(const SacEnvironment& env, const SacRunOptions& options) {
       char text[96];
       std::snprintf(text, sizeof text, "eval@%ld: return %.1f", done, value);
       evalText = std::string("  ") + text;
-      progress.message(text);
+      progress->message(text);
     }
     if (!options.checkpointPath.empty() && c.checkpointEvery > 0 &&
         (done % c.checkpointEvery == 0 || finished))
       saveCheckpoint(options.checkpointPath);
-    if (progress.due() || finished) {
+    if (progress->due() || finished) {
       char detail[160];
-      const double elapsed = progress.elapsedSeconds();
+      const double elapsed = progress->elapsedSeconds();
       std::snprintf(detail, sizeof detail,
                     "Q %.4g actor %.4g alpha %.3g  episode return %.1f  %.0f steps/s", last.critic,
                     last.actor, last.alpha, lastReturn,
-                    elapsed > 0 ? (done - start) / elapsed : 0.0);
+                    elapsed > 0 ? (done - counted) / elapsed : 0.0);
       if (finished)
-        progress.finish(detail + evalText);
+        progress->finish(detail + evalText);
       else
-        progress.update(done, detail + evalText);
+        progress->update(done, detail + evalText);
     }
   }
 }
