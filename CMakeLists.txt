@@ -697,3 +697,20 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/live_monitor.test DEPENDENCIES scoring)
 endif()
 # --- end live feedback ---
+
+# --- real human demonstrations (issue 32) ---
+# Push-T's coverage reward (Boost.Geometry, header-only) and the tool that writes it into a copy
+# of the dataset.
+find_package(Boost REQUIRED)
+add_library(synil_pusht src/eval/pusht_coverage.cpp)
+target_include_directories(synil_pusht SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
+add_executable(synil_pusht_reward src/tools/synil_pusht_reward.cpp)
+target_link_libraries(synil_pusht_reward synil_cli synil_data synil_pusht)
+install(TARGETS synil_pusht synil_pusht_reward
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  synil_add_unit_test(test_pusht_coverage synil_pusht)
+endif()
+# --- end real human ---

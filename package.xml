@@ -37,6 +37,7 @@
 
   <!-- system libraries (Debian bookworm packages) -->
   <depend>eigen</depend>
+  <build_depend>boost</build_depend>
   <depend>yaml-cpp</depend>
   <depend>hdf5</depend>
   <depend>libtorch-dev</depend>

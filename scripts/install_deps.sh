@@ -9,7 +9,7 @@ PACKAGES=(
   libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
   libdiagnostic-msgs-dev libdiagnostic-updater-dev ros-robot-state-publisher rviz
   python3-std-msgs python3-sensor-msgs python3-geometry-msgs python3-diagnostic-msgs
-  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libhdf5-dev libtorch-dev libgloo-dev libmujoco-dev
+  libboost-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libhdf5-dev libtorch-dev libgloo-dev libmujoco-dev
   libqhull-dev libopenblas0-pthread libblas-dev libgtest-dev libgmock-dev googletest libbenchmark-dev
   python3-numpy python3-sklearn python3-matplotlib python3-h5py python3-torch
   clang-14 libfuzzer-14-dev
