@@ -706,11 +706,24 @@ add_library(synil_pusht src/eval/pusht_coverage.cpp)
 target_include_directories(synil_pusht SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
 add_executable(synil_pusht_reward src/tools/synil_pusht_reward.cpp)
 target_link_libraries(synil_pusht_reward synil_cli synil_data synil_pusht)
-install(TARGETS synil_pusht synil_pusht_reward
+# synil_validate: label-free rankings of episodes against the user's labels (eval layer).
+add_library(synil_validation src/eval/episode_labels.cpp src/eval/rank_agreement.cpp
+  src/eval/episode_rankings.cpp src/eval/validation_report.cpp)
+target_link_libraries(synil_validation PUBLIC synil_eval synil_core)
+add_dependencies(synil_validation synil_version)
+add_executable(synil_validate src/tools/synil_validate.cpp)
+target_link_libraries(synil_validate synil_cli synil_validation synil_doctor_input synil_doctor_lib
+  synil_tuned_params synil_learning synil_io yaml-cpp)
+install(TARGETS synil_pusht synil_pusht_reward synil_validation synil_validate
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_pusht_coverage synil_pusht)
+  synil_add_unit_test(test_rank_agreement synil_validation)
+  synil_add_unit_test(test_synil_validate_cli synil_data synil_eval)
+  add_dependencies(test_synil_validate_cli synil_validate)
+  target_compile_definitions(test_synil_validate_cli PRIVATE
+    SYNIL_VALIDATE_BIN="$<TARGET_FILE:synil_validate>")
 endif()
 # --- end real human ---

@@ -1,0 +1,214 @@
+// synil_validate: how well each label-free ranking of a dataset's episodes (synergy, SSRR reward,
+// synil_doctor's score, one-line baselines) agrees with labels the user has (docs/validate.md).
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+#include "dataset_load_args.h"
+#include "synil/cli/command_line.h"
+#include "synil/cli/run_tool.h"
+#include "synil/core/atomic_file.h"
+#include "synil/core/errors.h"
+#include "synil/core/normalizer.h"
+#include "synil/core/package_paths.h"
+#include "synil/eval/doctor.h"
+#include "synil/eval/doctor_input.h"
+#include "synil/eval/tuned_params.h"
+#include "synil/eval/validation_report.h"
+#include "synil/io/json_io.h"
+#include "synil/io/stats_io.h"
+#include "synil/learning/reward_model.h"
+
+namespace {
+
+const char* kUsage =
+    R"(usage: synil_validate --input DATA [--labels labels.csv | --label-from KIND]
+                      [--out-dir DIR] [--reward-model reward.pt]
+                      [--horizon H] [--stride S] [--eta E | --params tuned.yaml]
+                      [--stats-in stats.yaml] [--path-dims D1,D2,..]
+                      [--resamples N] [--seed N] [--quiet]
+                      [--format auto|csv|bags|bag|robomimic|d4rl] [--obs-keys K1,K2,..]
+                      [--filter-key KEY] [--topics topics.yaml]
+
+Ranks the episodes by each label-free measure and says how well each ranking agrees with the
+labels: Spearman (ties get average ranks) and Kendall tau-b, with percentile bootstrap
+intervals, and whether each beats the duration baseline (and in what share of resamples).
+Rankings, each with its direction: mean xi, mean ln zeta, mean ln sigma over the episode's
+windows (higher = better); with --reward-model the SSRR reward's episode sum and per-step mean
+(higher = better); synil_doctor's 0-100 score (higher = better); duration, path length, idle
+share, mean squared jerk (lower = better). Where the dataset has per-step rewards, also the
+window level: Pearson and Spearman of xi and of the SSRR reward, summed over each window,
+against the true reward summed over it (as synil_reward_correlation).
+
+  --input PATH        any dataset synil reads (as synil_score)
+  --labels FILE       CSV with header 'episode,label' or 'episode,label,group': one line per
+                      episode (higher label = better). A group (e.g. the operator) makes the
+                      bootstrap resample whole groups
+  --label-from KIND   labels from the dataset: return (sum of rewards), max-reward,
+                      final-reward, success, tier (worse < okay < better). Default: return if
+                      every episode has rewards, else tier
+  --out-dir DIR       DIR/validate.json (schema: docs/validate.md), DIR/validate.md and
+                      DIR/intervals.png (scripts/plot_validate.py)
+  --reward-model F    an SSRR reward model (synil_train_reward) trained on this kind of data
+  --horizon H, --stride S, --eta E   window scoring (default 20, H, 0.05: the paper's)
+  --params FILE       H, S and eta from synil_tune (which never sees labels)
+  --stats-in FILE     normalise with saved statistics (default: this input's)
+  --path-dims LIST    state columns for path length, idle share and jerk, by name (the
+                      dataset's state names, e.g. agent_pos_0, or s_3) or index; default all
+  --resamples N       bootstrap resamples (default 2000)
+  --seed N            bootstrap seed (default 1); the same seed gives the same intervals
+  --quiet             no table
+  -h, --help          this text
+
+exit status: 0 ok, 2 bad input (e.g. a bad label line), 1 internal error
+)";
+
+std::vector<int> pathDims(const std::string& list, const synil::Dataset& data) {
+  std::vector<int> dims;
+  for (const std::string& item : synil::commaList(list)) {
+    int found = -1;
+    for (int d = 0; d < data.stateDim; ++d)
+      if ((d < static_cast<int>(data.stateNames.size()) && data.stateNames[d] == item) ||
+          item == "s_" + std::to_string(d) || item == std::to_string(d))
+        found = d;
+    if (found < 0) {
+      std::string names;
+      for (const std::string& n : data.stateNames) names += (names.empty() ? "" : ", ") + n;
+      throw synil::InputError("--path-dims: '" + item + "' is not a state column (" + names + ")");
+    }
+    dims.push_back(found);
+  }
+  return dims;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return synil::runTool([&]() -> int {
+    std::string input, labelsPath, labelKind, outDir, rewardPath, paramsPath, statsIn, dimsList;
+    synil::DatasetLoadOptions load;
+    synil::ValidationResult result;
+    bool strideGiven = false, quiet = false;
+    synil::CommandLine args(argc, argv, kUsage, {"--quiet"});
+    while (args.next()) {
+      if (args.is("--input"))
+        input = args.value();
+      else if (args.is("--labels"))
+        labelsPath = args.value();
+      else if (args.is("--label-from"))
+        labelKind = args.value();
+      else if (args.is("--out-dir"))
+        outDir = args.value();
+      else if (args.is("--reward-model"))
+        rewardPath = args.value();
+      else if (args.is("--horizon"))
+        result.synergy.horizon = args.integer(2);
+      else if (args.is("--stride"))
+        result.synergy.stride = args.integer(1), strideGiven = true;
+      else if (args.is("--eta"))
+        result.synergy.eta = args.number();
+      else if (args.is("--params"))
+        paramsPath = args.value();
+      else if (args.is("--stats-in"))
+        statsIn = args.value();
+      else if (args.is("--path-dims"))
+        dimsList = args.value();
+      else if (args.is("--resamples"))
+        result.bootstrap.resamples = args.integer(1);
+      else if (args.is("--seed"))
+        result.bootstrap.seed = args.unsignedInteger();
+      else if (args.is("--quiet"))
+        quiet = true;
+      else if (!synil::parseDatasetLoadOption(args, load))
+        args.unknown();
+    }
+    synil::requireOption(input, "--input");
+    if (!labelsPath.empty() && !labelKind.empty())
+      throw synil::InputError("--labels and --label-from exclude each other");
+
+    synil::DoctorInput in = synil::loadDoctorInput(input, load);
+    const synil::Dataset& data = in.data;
+    if (data.episodes.size() < 3)
+      throw synil::InputError(input + ": " + std::to_string(data.episodes.size()) +
+                              " episodes; ranking agreement needs at least 3");
+    result.paramsSource = "options";
+    if (!paramsPath.empty()) {
+      const synil::TunedParams tuned = synil::loadTunedParams(paramsPath);
+      synil::checkTunedParamsMatch(tuned, data.stateDim, data.actionDim, paramsPath, input);
+      result.synergy = tuned.synergy;
+      result.paramsSource = paramsPath;
+    } else if (!strideGiven) {
+      result.synergy.stride = result.synergy.horizon;
+    }
+    const std::string problem = synil::synergyParamsProblem(result.synergy);
+    if (!problem.empty()) throw synil::InputError(problem);
+
+    if (labelsPath.empty() && labelKind.empty()) labelKind = synil::defaultLabelKind(data);
+    if (labelsPath.empty() && labelKind.empty())
+      throw synil::InputError(input +
+                              ": the dataset carries no labels (rewards or tiers); give "
+                              "--labels FILE.csv");
+    result.labels = labelsPath.empty() ? synil::labelsFromDataset(data, labelKind, input)
+                                       : synil::readLabelsCsv(labelsPath, data);
+
+    const synil::NormalizationStats stats =
+        statsIn.empty() ? synil::computeStats(data) : synil::loadStats(statsIn);
+    result.statistics = statsIn.empty() ? "this input" : statsIn;
+    result.input = input;
+    for (const synil::Episode& e : data.episodes) result.episodes.push_back(e.name);
+
+    synil::RankingParams rankingParams;
+    rankingParams.synergy = result.synergy;
+    if (!dimsList.empty()) rankingParams.pathDims = pathDims(dimsList, data);
+    std::fprintf(stderr, "scoring %zu episodes...\n", data.episodes.size());
+    result.rankings = synil::episodeRankings(data, stats, rankingParams);
+
+    std::vector<Eigen::VectorXd> predicted;
+    if (!rewardPath.empty()) {
+      const synil::RewardModel reward = synil::RewardModel::load(rewardPath);
+      reward.checkCompatible(data, input);
+      for (const synil::Episode& e : data.episodes) predicted.push_back(reward.predictEpisode(e));
+      for (synil::EpisodeRanking& r : synil::rewardRankings(predicted))
+        result.rankings.push_back(std::move(r));
+      result.rewardModel = rewardPath;
+    }
+
+    synil::DoctorParams doctorParams;
+    doctorParams.synergy = result.synergy;
+    const synil::DoctorReport doctor =
+        synil::runDoctor(data, in.evidence, in.unreadable, statsIn.empty() ? nullptr : &stats,
+                         statsIn, doctorParams, input);
+    std::map<std::string, double> doctorScore;
+    for (const synil::EpisodeReport& e : doctor.episodes) doctorScore[e.name] = e.score;
+    synil::EpisodeRanking doctorRanking{"doctor_score", true, {}};
+    for (const synil::Episode& e : data.episodes)
+      doctorRanking.values.push_back(doctorScore.count(e.name) ? doctorScore[e.name]
+                                                               : std::nan(""));
+    result.rankings.push_back(doctorRanking);
+
+    std::fprintf(stderr, "bootstrap: %d resamples...\n", result.bootstrap.resamples);
+    synil::computeAgreement(result);
+    result.window = synil::windowAgreement(
+        synil::windowSums(data, stats, result.synergy, predicted), !predicted.empty());
+
+    if (!quiet) std::fputs(synil::validationTable(result).c_str(), stdout);
+    if (!outDir.empty()) {
+      std::filesystem::create_directories(outDir);
+      const std::string jsonPath = outDir + "/validate.json";
+      synil::writeJsonAtomically(jsonPath, synil::validationJson(result));
+      const std::string command = "/usr/bin/python3 '" +
+                                  synil::sharePath("scripts/plot_validate.py") + "' '" + jsonPath +
+                                  "' '" + outDir + "/intervals.png'";
+      const bool plotted = std::system(command.c_str()) == 0;
+      if (!plotted)
+        std::fprintf(stderr, "warning: the plot was not drawn (%s failed)\n", command.c_str());
+      synil::writeFileAtomically(outDir + "/validate.md", [&](std::ostream& out) {
+        out << synil::validationMarkdown(result, plotted ? "intervals.png" : "");
+      });
+      std::printf("wrote %s/validate.json, validate.md%s\n", outDir.c_str(),
+                  plotted ? ", intervals.png" : "");
+    }
+    return synil::kExitOk;
+  });
+}

@@ -1,0 +1,110 @@
+// synil_validate as a user runs it, on a small generated D4RL-schema dataset whose returns are
+// the labels: the table, the JSON schema, the duration baseline recomputed here, the Markdown,
+// and a bad labels file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "synil/eval/correlation.h"
+#include "synil/io/hdf5_io.h"
+#include "test_util.h"
+
+namespace synil {
+namespace {
+
+struct Fixture {
+  std::string dir, data;
+  std::vector<double> steps, returns;
+};
+
+const Fixture& fixture() {
+  static Fixture f = [] {
+    Fixture x;
+    x.dir = synil_test::freshTempDir("synil_validate_test");
+    Dataset d;
+    d.stateDim = 3;
+    d.actionDim = 2;
+    for (int i = 0; i < 8; ++i) {
+      Episode e;
+      e.name = "episode_" + std::to_string(i);
+      const long T = 45 + 7 * ((i * 5) % 8);
+      e.states.resize(T, 3);
+      e.actions.resize(T, 2);
+      e.rewards.resize(T);
+      for (long t = 0; t < T; ++t) {
+        for (int k = 0; k < 3; ++k) e.states(t, k) = std::sin(0.1 * (i + 1) * t + k) + 0.01 * k * t;
+        for (int k = 0; k < 2; ++k) e.actions(t, k) = std::cos(0.2 * t + i * k);
+        e.rewards(t) = 0.1 * std::sin(0.05 * t * (i + 1)) + 0.01 * i;
+      }
+      x.steps.push_back(static_cast<double>(T));
+      x.returns.push_back(e.rewards.sum());
+      d.episodes.push_back(std::move(e));
+    }
+    x.data = x.dir + "/demos.hdf5";
+    writeD4rlHdf5(x.data, d);
+    return x;
+  }();
+  return f;
+}
+
+synil_test::RunResult validate(const std::string& args) {
+  return synil_test::runCapture(std::string(SYNIL_VALIDATE_BIN) + " " + args, fixture().dir);
+}
+
+TEST(SynilValidateCli, Help) {
+  const synil_test::RunResult r = validate("--help");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.out.find("usage: synil_validate"), std::string::npos);
+}
+
+TEST(SynilValidateCli, RanksAgainstTheReturns) {
+  const Fixture& f = fixture();
+  const std::string out = f.dir + "/report";
+  const synil_test::RunResult r =
+      validate("--input " + f.data + " --out-dir " + out + " --resamples 200 --seed 3");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("labels from dataset: return"), std::string::npos) << r.out;
+  std::ifstream in(out + "/validate.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["schema"], "synil_validate");
+  EXPECT_EQ(j["schema_version"], 1);
+  EXPECT_EQ(j["episodes"], 8);
+  EXPECT_EQ(j["bootstrap"]["seed"], 3);
+  EXPECT_EQ(j["per_episode"].size(), 8u);
+  std::vector<std::string> names;
+  for (const auto& row : j["rankings"]) names.push_back(row["name"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"mean_xi", "mean_ln_zeta", "mean_ln_sigma", "duration",
+                                             "path_length", "idle_share", "mean_squared_jerk",
+                                             "doctor_score"}));
+  // Duration, lower = better: Spearman of -steps with the returns, computed here.
+  std::vector<double> negSteps;
+  for (double s : f.steps) negSteps.push_back(-s);
+  EXPECT_NEAR(j["rankings"][3]["spearman"].get<double>(), spearman(negSteps, f.returns), 1e-12);
+  EXPECT_EQ(j["rankings"][3]["direction"], "lower = better");
+  EXPECT_FALSE(j["rankings"][0]["beats_duration_share"].is_null());
+  EXPECT_TRUE(j["window_level"]["xi"]["pearson"].is_number());
+  EXPECT_TRUE(synil_test::exists(out + "/validate.md"));
+  // Same seed, same intervals.
+  const synil_test::RunResult again =
+      validate("--input " + f.data + " --out-dir " + out + "2 --resamples 200 --seed 3 --quiet");
+  ASSERT_EQ(again.exitCode, 0) << again.err;
+  std::ifstream in2(out + "2/validate.json");
+  const nlohmann::json j2 = nlohmann::json::parse(in2);
+  EXPECT_EQ(j["rankings"], j2["rankings"]);
+}
+
+TEST(SynilValidateCli, ABadLabelsFileIsNamedWithTheLine) {
+  const Fixture& f = fixture();
+  std::ofstream(f.dir + "/labels.csv") << "episode,label\nepisode_0,1\nepisode_1,x\n";
+  const synil_test::RunResult r =
+      validate("--input " + f.data + " --labels " + f.dir + "/labels.csv");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("labels.csv:3: label 'x' of episode 'episode_1' is not a finite number"),
+            std::string::npos)
+      << r.err;
+}
+
+}  // namespace
+}  // namespace synil
