@@ -28,7 +28,8 @@ def main():
     y = list(range(len(rows)))[::-1]
     colors = ["tab:gray" if r["name"] in ("duration", "path_length", "idle_share",
                                           "mean_squared_jerk") else "tab:blue" for r in rows]
-    ax.errorbar(rho, y, xerr=[low, high], fmt="none", ecolor=colors, capsize=3)
+    for yi, r, lo, hi, c in zip(y, rho, low, high, colors):
+        ax.errorbar([r], [yi], xerr=[[lo], [hi]], fmt="none", ecolor=c, capsize=3)
     ax.scatter(rho, y, c=colors, zorder=3)
     ax.axvline(0.0, color="black", lw=0.8)
     ax.set_yticks(y)

@@ -56,6 +56,7 @@ std::string beats(const ValidationResult& r, std::size_t i) {
   if (r.durationIndex < 0 || static_cast<int>(i) == r.durationIndex) return "-";
   const RankAgreement& a = r.agreement[i];
   const bool point = a.spearman > r.agreement[r.durationIndex].spearman;
+  if (!std::isfinite(a.spearman) || !std::isfinite(a.beatsReferenceShare)) return "n/a";
   char text[48];
   std::snprintf(text, sizeof text, "%s (%.0f %%)", point ? "yes" : "no",
                 100.0 * a.beatsReferenceShare);
