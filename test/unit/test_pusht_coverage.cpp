@@ -60,6 +60,36 @@ TEST(PushTCoverage, TurnedAboutTheBodyOrigin) {
   EXPECT_NEAR(pushTCoverage(offsetFromGoal(0, 0, 2 * M_PI)), 1.0, 1e-9);
 }
 
+// Independent of Boost: the share of a fine grid over the goal T (in its body axes) whose points
+// fall inside the block's T (two rectangles in the block's body axes), for poses around the goal.
+double gridCoverage(const PlanarPose& block) {
+  const PlanarPose g = synil::kPushTGoalPose;
+  const double step = 0.25;
+  long inside = 0, total = 0;
+  const auto inT = [](double x, double y) {
+    return (x >= -60 && x <= 60 && y >= 0 && y <= 30) || (x >= -15 && x <= 15 && y >= 30 && y <= 120);
+  };
+  for (double u = -60 + step / 2; u < 60; u += step)
+    for (double v = step / 2; v < 120; v += step) {
+      if (!inT(u, v)) continue;
+      ++total;
+      const double wx = g.x + std::cos(g.angle) * u - std::sin(g.angle) * v;
+      const double wy = g.y + std::sin(g.angle) * u + std::cos(g.angle) * v;
+      const double dx = wx - block.x, dy = wy - block.y;
+      const double c = std::cos(block.angle), s = std::sin(block.angle);
+      inside += inT(c * dx + s * dy, -s * dx + c * dy);
+    }
+  return static_cast<double>(inside) / total;
+}
+
+TEST(PushTCoverage, MatchesAGridCountAtArbitraryPoses) {
+  for (int i = 0; i < 12; ++i) {
+    const PlanarPose pose{256.0 + 40.0 * std::sin(1.7 * i), 256.0 + 35.0 * std::cos(2.3 * i),
+                          0.785 + 1.9 * std::sin(0.9 * i + 0.4)};
+    EXPECT_NEAR(pushTCoverage(pose), gridCoverage(pose), 3e-3) << "pose " << i;
+  }
+}
+
 TEST(PushTCoverage, FarAwayCoversNothing) { EXPECT_EQ(pushTCoverage({-1000.0, 3000.0, 0.3}), 0.0); }
 
 TEST(PushTCoverage, RewardIsCoverageOverTheThresholdClipped) {
