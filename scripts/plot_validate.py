@@ -36,7 +36,7 @@ def main():
     ax.set_yticklabels([f'{n} ({r["direction"]})' for n, r in zip(names, rows)])
     ax.set_xlim(-1.05, 1.05)
     boot = report["bootstrap"]
-    ax.set_xlabel(f'Spearman with the labels ({int(100 * boot["level"])} % interval, '
+    ax.set_xlabel(f'Spearman with the labels\n({int(100 * boot["level"])} % interval, '
                   f'{boot["resamples"]} resamples of {boot["units"]} {boot["unit"]}s)')
     syn = report["synergy"]
     ax.set_title(f'{report["input"].split("/")[-1]}: H {syn["horizon"]}, S {syn["stride"]}, '

@@ -42,3 +42,7 @@ for goal in "" -endpose; do
   run "pusht$goal-tuned" "$data" --label-from max-reward --path-dims s_0,s_1 \
     --reward-model "$out/pusht-reward.pt" --params "$out/pusht-tuned.yaml"
 done
+cd "$out"
+/usr/bin/python3 "$here/scripts/real_human_tables.py" door-default door-tuned pusht-default \
+  pusht-tuned pusht-endpose-default pusht-endpose-tuned >"$out/tables.md"
+echo "tables: $out/tables.md"
