@@ -714,6 +714,8 @@ add_dependencies(synil_validation synil_version)
 add_executable(synil_validate src/tools/synil_validate.cpp)
 target_link_libraries(synil_validate synil_cli synil_validation synil_doctor_input synil_doctor_lib
   synil_tuned_params synil_learning synil_io yaml-cpp)
+# synil_reward_correlation's windows come from the same code as synil_validate's window level.
+target_link_libraries(synil_reward_correlation synil_validation)
 install(TARGETS synil_pusht synil_pusht_reward synil_validation synil_validate
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -106,8 +106,11 @@ WindowSums windowSums(const Dataset& data, const NormalizationStats& stats,
     RowMatrix normalized = stateActionRows(e);
     stats.normalizeRows(normalized);
     for (long start : windowStarts(e.steps(), params.horizon, params.stride)) {
+      out.episode.push_back(static_cast<int>(i));
+      out.start.push_back(start);
       out.truth.push_back(e.rewards.segment(start, params.horizon).sum());
-      out.xi.push_back(scoreParts(scorer, normalized.middleRows(start, params.horizon)).xi);
+      out.parts.push_back(scoreParts(scorer, normalized.middleRows(start, params.horizon)));
+      out.xi.push_back(out.parts.back().xi);
       if (!predicted.empty())
         out.predicted.push_back(predicted[i].segment(start, params.horizon).sum());
     }

@@ -17,6 +17,7 @@
 #include "synil/core/version.h"
 #include "synil/data/dataset_io.h"
 #include "synil/eval/correlation.h"
+#include "synil/eval/episode_rankings.h"
 #include "synil/io/json_io.h"
 #include "synil/learning/reward_model.h"
 
@@ -78,13 +79,27 @@ int main(int argc, char** argv) {
       horizon = reward.info().synergy.horizon;
       stride = reward.info().synergy.stride;
     }
-    std::vector<double> predicted, truth;
     // The raw score's parts per window: what synergy itself says, with no model in between.
     enum Part { kXi, kLnZeta, kLnMeanStd, kLnMeanStdPerStep, kXiPerStep, kParts };
     const char* partNames[kParts] = {"xi", "ln_zeta", "ln_mean_std", "ln_mean_std_per_step",
                                      "xi_per_step"};
+    std::vector<Eigen::VectorXd> perStep;
+    for (const synil::Episode& e : data.episodes) {
+      if (e.rewards.size() != e.steps())
+        throw synil::InputError(input + ": episode '" + e.name + "' has " +
+                                std::to_string(e.rewards.size()) + " per-step rewards for " +
+                                std::to_string(e.steps()) +
+                                " steps (the true reward this tool compares with; D4RL files "
+                                "carry it in 'rewards')");
+      perStep.push_back(reward.predictEpisode(e));
+    }
+    synil::SynergyParams windows = reward.info().synergy;
+    windows.horizon = horizon;
+    windows.stride = stride;
+    const synil::WindowSums sums = synil::windowSums(data, reward.stats(), windows, perStep);
+    const std::vector<double>& predicted = sums.predicted;
+    const std::vector<double>& truth = sums.truth;
     std::vector<double> parts[kParts];
-    synil::SynergyScorer scorer(data.dims(), horizon, reward.info().synergy.eta);
     std::filesystem::create_directories(outDir);
     const std::string csvPath = outDir + "/windows.csv";
     std::ofstream csv(csvPath);
@@ -93,31 +108,17 @@ int main(int argc, char** argv) {
     csv << "episode,window_start,predicted_sum,true_sum";
     for (const char* name : partNames) csv << ',' << name;
     csv << '\n';
-    for (const synil::Episode& e : data.episodes) {
-      if (e.rewards.size() != e.steps())
-        throw synil::InputError(input + ": episode '" + e.name + "' has " +
-                                std::to_string(e.rewards.size()) + " per-step rewards for " +
-                                std::to_string(e.steps()) +
-                                " steps (the true reward this tool compares with; D4RL files "
-                                "carry it in 'rewards')");
-      const Eigen::VectorXd perStep = reward.predictEpisode(e);
-      synil::RowMatrix normalized = synil::stateActionRows(e);
-      reward.stats().normalizeRows(normalized);
-      for (long start : synil::windowStarts(e.steps(), horizon, stride)) {
-        predicted.push_back(perStep.segment(start, horizon).sum());
-        truth.push_back(e.rewards.segment(start, horizon).sum());
-        const synil::WindowScoreParts p =
-            synil::scoreParts(scorer, normalized.middleRows(start, horizon));
-        const double values[kParts] = {p.xi, p.lnZeta, p.lnMeanStd, p.lnMeanStdPerStep,
-                                       p.xiPerStep};
-        csv << e.name << ',' << start << ',' << predicted.back() << ',' << truth.back();
-        for (int k = 0; k < kParts; ++k) {
-          parts[k].push_back(values[k]);
-          csv << ',';
-          if (std::isfinite(values[k])) csv << values[k];  // an invalid window: empty
-        }
-        csv << '\n';
+    for (std::size_t w = 0; w < truth.size(); ++w) {
+      const synil::WindowScoreParts& p = sums.parts[w];
+      const double values[kParts] = {p.xi, p.lnZeta, p.lnMeanStd, p.lnMeanStdPerStep, p.xiPerStep};
+      csv << data.episodes[sums.episode[w]].name << ',' << sums.start[w] << ',' << predicted[w]
+          << ',' << truth[w];
+      for (int k = 0; k < kParts; ++k) {
+        parts[k].push_back(values[k]);
+        csv << ',';
+        if (std::isfinite(values[k])) csv << values[k];  // an invalid window: empty
       }
+      csv << '\n';
     }
     csv.close();
     if (predicted.empty())

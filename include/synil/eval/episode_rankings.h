@@ -41,10 +41,14 @@ std::vector<EpisodeRanking> episodeRankings(const Dataset& data, const Normaliza
 std::vector<EpisodeRanking> rewardRankings(const std::vector<Eigen::VectorXd>& perStep);
 
 // Every window (H, stride S) of the episodes with per-step true rewards: the true reward summed
-// over the window, xi of the window (NaN if invalid) and, when `predicted` is non-empty, the
-// predicted reward summed. What synil_reward_correlation correlates.
+// over the window, xi and its parts (NaN if invalid) and, when `predicted` is non-empty (one per
+// episode), the predicted reward summed. What synil_reward_correlation and synil_validate
+// correlate.
 struct WindowSums {
+  std::vector<int> episode;  // index into data.episodes
+  std::vector<long> start;
   std::vector<double> truth, xi, predicted;
+  std::vector<WindowScoreParts> parts;
 };
 WindowSums windowSums(const Dataset& data, const NormalizationStats& stats,
                       const SynergyParams& params, const std::vector<Eigen::VectorXd>& predicted);
