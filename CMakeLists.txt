@@ -724,7 +724,7 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_pusht_coverage synil_pusht)
   synil_add_unit_test(test_rank_agreement synil_validation)
   synil_add_unit_test(test_synil_validate_cli synil_data synil_eval)
-  add_dependencies(test_synil_validate_cli synil_validate)
+  add_dependencies(test_synil_validate_cli synil_validate synil_convert)
   target_compile_definitions(test_synil_validate_cli PRIVATE
     SYNIL_VALIDATE_BIN="$<TARGET_FILE:synil_validate>")
 endif()

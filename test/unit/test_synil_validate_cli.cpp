@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "synil/data/dataset_io.h"
 #include "synil/eval/correlation.h"
 #include "synil/io/hdf5_io.h"
 #include "test_util.h"
@@ -93,6 +94,34 @@ TEST(SynilValidateCli, RanksAgainstTheReturns) {
   std::ifstream in2(out + "2/validate.json");
   const nlohmann::json j2 = nlohmann::json::parse(in2);
   EXPECT_EQ(j["rankings"], j2["rankings"]);
+}
+
+// After a recording session: a directory of synil bags and a ratings file with the operator as
+// group; the bootstrap then resamples whole operators.
+TEST(SynilValidateCli, BagsWithRatingsAndOperators) {
+  const Fixture& f = fixture();
+  const std::string bags = f.dir + "/bags";
+  const synil_test::RunResult converted = synil_test::runCapture(
+      std::string(SYNIL_CONVERT_BIN) + " --input " + f.data + " --output " + bags + " --to bags",
+      f.dir);
+  ASSERT_EQ(converted.exitCode, 0) << converted.err;
+  const Dataset recorded = loadDataset(bags);
+  ASSERT_EQ(recorded.episodes.size(), 8u);
+  std::ofstream labels(f.dir + "/ratings.csv");
+  labels << "episode,label,group\n";
+  for (std::size_t i = 0; i < recorded.episodes.size(); ++i)
+    labels << recorded.episodes[i].name << ',' << (i % 5) + 1 << ",operator_" << i / 2 << '\n';
+  labels.close();
+  const synil_test::RunResult r =
+      validate("--input " + bags + " --labels " + f.dir + "/ratings.csv --out-dir " + f.dir +
+               "/bag_report --resamples 100");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(f.dir + "/bag_report/validate.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["bootstrap"]["unit"], "group");
+  EXPECT_EQ(j["bootstrap"]["units"], 4);
+  EXPECT_TRUE(j["window_level"].is_null() || j["window_level"]["windows"].is_number());
+  EXPECT_EQ(j["per_episode"][0]["group"], "operator_0");
 }
 
 TEST(SynilValidateCli, ABadLabelsFileIsNamedWithTheLine) {
