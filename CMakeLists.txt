@@ -707,3 +707,35 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/live_monitor.test DEPENDENCIES scoring)
 endif()
 # --- end live feedback ---
+
+# --- real human demonstrations (issue 32) ---
+# Push-T's coverage reward (Boost.Geometry, header-only) and the tool that writes it into a copy
+# of the dataset.
+find_package(Boost REQUIRED)
+add_library(synil_pusht src/eval/pusht_coverage.cpp)
+target_include_directories(synil_pusht SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
+add_executable(synil_pusht_reward src/tools/synil_pusht_reward.cpp)
+target_link_libraries(synil_pusht_reward synil_cli synil_data synil_pusht)
+# synil_validate: label-free rankings of episodes against the user's labels (eval layer).
+add_library(synil_validation src/eval/episode_labels.cpp src/eval/rank_agreement.cpp
+  src/eval/episode_rankings.cpp src/eval/validation_report.cpp)
+target_link_libraries(synil_validation PUBLIC synil_eval synil_core)
+add_dependencies(synil_validation synil_version)
+add_executable(synil_validate src/tools/synil_validate.cpp)
+target_link_libraries(synil_validate synil_cli synil_validation synil_doctor_input synil_doctor_lib
+  synil_tuned_params synil_learning synil_io yaml-cpp)
+# synil_reward_correlation's windows come from the same code as synil_validate's window level.
+target_link_libraries(synil_reward_correlation synil_validation)
+install(TARGETS synil_pusht synil_pusht_reward synil_validation synil_validate
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  synil_add_unit_test(test_pusht_coverage synil_pusht)
+  synil_add_unit_test(test_rank_agreement synil_validation)
+  synil_add_unit_test(test_synil_validate_cli synil_data synil_eval)
+  add_dependencies(test_synil_validate_cli synil_validate synil_convert)
+  target_compile_definitions(test_synil_validate_cli PRIVATE
+    SYNIL_VALIDATE_BIN="$<TARGET_FILE:synil_validate>")
+endif()
+# --- end real human ---
