@@ -27,6 +27,9 @@ find_package(mujoco REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Torch REQUIRED)  # Debian libtorch-dev
 
+# The Python package `synil` (setup.py, python/synil); must come before generate_messages().
+catkin_python_setup()
+
 add_message_files(FILES
   StateAction.msg SynergyScore.msg Transition.msg ArmCommand.msg ArmObservation.msg
   EpisodeMetadata.msg)
@@ -697,3 +700,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/live_monitor.test DEPENDENCIES scoring)
 endif()
 # --- end live feedback ---
+
+# The Python binding, `import synil` (issue 34): its own file, so it merges apart from the rest.
+include(cmake/python_binding.cmake)

@@ -43,6 +43,10 @@
   <depend>libmujoco-dev</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
 
+  <!-- the Python binding (cmake/python_binding.cmake, docs/python.md) -->
+  <build_depend>pybind11-dev</build_depend>
+  <depend>python3-numpy</depend>
+  <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-numpy</test_depend>

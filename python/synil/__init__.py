@@ -1,0 +1,13 @@
+"""synil from Python: the C++ library's synergy scorer, readers, doctor and reward model on NumPy
+arrays (docs/python.md). Everything here is the compiled extension synil._synil."""
+from synil._synil import (  # noqa: F401
+    InputError,
+    NormalizationStats,
+    RewardModel,
+    StreamingScorer,
+    __version__,
+    doctor,
+    git_hash,
+    load_dataset,
+    score,
+)
