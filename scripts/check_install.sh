@@ -62,5 +62,9 @@ check tiny_d4rl_pipeline in_install \
   "'$prefix/lib/synil/synil_pipeline' --profile '$tmp/tiny_d4rl.yaml' --results '$tmp/results' --run-id tiny_d4rl"
 check d4rl_no_source_paths bash -c "! grep -l '$root/\\(config\\|scripts\\|build/ws/devel\\)' '$tmp'/results/tiny_d4rl/logs/*"
 
+# --- Python binding (issue 34): `import synil` from the install space alone ---
+check python_import in_install "cd '$tmp' && /usr/bin/python3 -c 'import synil, numpy; assert synil.__file__.startswith(\"$prefix/\"), synil.__file__; assert synil.score(numpy.random.default_rng(0).normal(size=(4, 20, 6)))[\"valid\"].all(); print(synil.__version__)'"
+# --- end Python binding ---
+
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]
