@@ -19,7 +19,8 @@ help:
 	@echo "make test   - build and run every gtest and rostest; last line 'N passed, N failed'"
 	@echo "make test-unit - the fast tier: plain gtests (no ROS master), not the pipeline end to end"
 	@echo "make build  - install missing Debian packages and build the catkin workspace"
-	@echo "make bench  - benchmarks (machine DGEMM floor; synergy scorer vs NumPy; synil_score on"
+	@echo "make bench  - benchmarks (machine DGEMM floor; synergy scorer vs NumPy; the Python binding"
+	@echo "              vs the C++ scorer and its overhead per call; synil_score on"
 	@echo "              300 bags; scoring-node latency, remote and nodelet; reward service;"
 	@echo "              sim speed and 300-demo generation; IQL step vs PyTorch and the 2-core floor)"
 	@echo "make fuzz   - libFuzzer + ASan/UBSan on every reader; SECONDS=N each (default 60),"
@@ -44,6 +45,8 @@ demo: build
 bench: build
 	@$(RUN) /usr/bin/python3 scripts/bench_synergy.py --bench-bin $(BIN)/synil_bench_synergy \
 	  $$([[ -x $(BIN)/synil_bench_blas_floor ]] && echo --floor-bin $(BIN)/synil_bench_blas_floor)
+	@echo
+	@$(RUN) /usr/bin/python3 scripts/bench_python_binding.py --bench-bin $(BIN)/synil_bench_synergy
 	@echo
 	@$(RUN) scripts/bench_score_bags.sh $(BIN)
 	@echo
