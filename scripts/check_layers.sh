@@ -60,6 +60,8 @@ forbid "$lib/libsynil_nodelets.so" "$torch" "$mujoco"
 forbid "$lib/libsynil_sim_nodes.so" "$torch"
 forbid "$lib/libsynil_sim_nodelets.so" "$torch"
 forbid "$lib/libsynil_learning_nodes.so" "$mujoco"
+# The Python binding (docs/python.md): `import synil` starts no ROS client and loads no MuJoCo.
+forbid "$(echo "$lib"/python3/dist-packages/synil/_synil*.so)" "$roscpp" "$mujoco"
 forbid "$bin/synil_convert" "$roscpp" "$torch" "$mujoco"
 forbid "$bin/synil_score" "$roscpp" "$torch" "$mujoco"
 forbid "$bin/synil_bench_synergy" "$ros" "$torch" "$mujoco" "$hdf5"
