@@ -45,7 +45,7 @@
 
   <!-- the Python binding (cmake/python_binding.cmake, docs/python.md) -->
   <build_depend>pybind11-dev</build_depend>
-  <depend>python3-numpy</depend>
+  <exec_depend>python3-numpy</exec_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

@@ -47,6 +47,8 @@ py::object doctor(const std::string& path, const std::string& format,
     statsName = statsArg.cast<std::string>();
     stats = loadStats(statsName);
   } else if (statsGiven) {
+    if (!py::isinstance<NormalizationStats>(statsArg))
+      throw InputError("synil.doctor: stats must be a path, a synil.NormalizationStats or None");
     stats = statsArg.cast<NormalizationStats>();
     statsName = "NormalizationStats given to synil.doctor";
   }

@@ -110,6 +110,9 @@ py::dict score(const py::object& data, const py::object& horizonArg, const py::o
   if (dims < 1) throw InputError(what + ": no columns");
   if (threads < 0)
     throw InputError("synil.score: threads must be >= 0, got " + std::to_string(threads));
+  if (!statsArg.is_none() && !py::isinstance<NormalizationStats>(statsArg))
+    throw InputError("synil.score: stats must be a synil.NormalizationStats or None, got " +
+                     py::str(statsArg.get_type().attr("__name__")).cast<std::string>());
   const NormalizationStats* stats =
       statsArg.is_none() ? nullptr : statsArg.cast<const NormalizationStats*>();
   if (stats && stats->dims() != dims)

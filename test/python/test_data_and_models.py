@@ -119,6 +119,15 @@ def test_doctor_is_synil_doctors_json(demo_csv, workdir):
     assert len(report["episodes"]) == 10
     with pytest.raises(synil.InputError, match="horizon"):
         synil.doctor(str(path), horizon=0)
+    # Statistics as a file or an object: the same report as the tool's --stats-in.
+    stats = synil.NormalizationStats.fit(synil.load_dataset(str(path)))
+    stats.save(str(workdir / "stats.yaml"))
+    run_tool("synil_doctor", "--input", path, "--stats-in", workdir / "stats.yaml", "--json",
+             workdir / "doctor_stats.json", "--quiet", "--fail-on", "never")
+    with_file = synil.doctor(str(path), stats=str(workdir / "stats.yaml"))
+    assert with_file == json.loads((workdir / "doctor_stats.json").read_text())
+    with_object = synil.doctor(str(path), stats=stats)
+    assert with_object["episodes"] == with_file["episodes"]
 
 
 @pytest.fixture

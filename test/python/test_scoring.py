@@ -180,6 +180,8 @@ def test_parameter_problems_are_input_errors():
     stats = synil.NormalizationStats.fit([(episode[:, :3], episode[:, 3:])])
     with pytest.raises(synil.InputError, match="5 columns, the statistics have 4"):
         synil.score(np.zeros((30, 5)), stats=stats)
+    with pytest.raises(synil.InputError, match="stats must be a synil.NormalizationStats"):
+        synil.score(episode, stats="stats.yaml")
 
 
 def test_the_gil_is_released_while_scoring():
