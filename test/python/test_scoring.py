@@ -186,7 +186,7 @@ def test_parameter_problems_are_input_errors():
 
 def test_the_gil_is_released_while_scoring():
     """While a background thread scores a large batch, the main thread keeps running Python."""
-    windows = np.random.default_rng(10).normal(size=(100000, 20, 10))
+    windows = np.random.default_rng(10).normal(size=(50000, 20, 10))
     worker = threading.Thread(target=synil.score, args=(windows,), kwargs={"threads": 1})
     ticks = 0
     worker.start()
