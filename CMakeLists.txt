@@ -7,6 +7,10 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
+# __FILE__ (ROS_INFO, TORCH_CHECK) and debug info name sources relative to the package, so no
+# installed binary holds a path into the checkout or the build tree (scripts/check_install.sh).
+add_compile_options(-ffile-prefix-map=${CMAKE_CURRENT_SOURCE_DIR}/=synil/
+                    -ffile-prefix-map=${CMAKE_BINARY_DIR}/=build/)
 
 # make fuzz (scripts/fuzz.sh) configures a separate workspace with clang-14 and this option: all of
 # synil's code gets libFuzzer coverage instrumentation, ASan and UBSan; the targets are in test/fuzz.
@@ -69,9 +73,14 @@ add_library(synil_core
   src/core/symmetric_eigenvalues.cpp src/core/synergy.cpp src/core/streaming_scorer.cpp
   src/core/duration_text.cpp src/core/package_paths.cpp src/core/topic_pairing.cpp
   src/core/atomic_file.cpp src/core/score_reference.cpp)
-# The source tree, for the devel space only: installed binaries find share/synil (package_paths).
-set_source_files_properties(src/core/package_paths.cpp PROPERTIES
-  COMPILE_DEFINITIONS SYNIL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# package_paths finds <prefix>/share/synil from the loaded library's own location (dladdr). In the
+# devel space that directory gets one link, config -> the source tree's config/, and the source
+# tree is its canonical parent; nothing in a binary names the source tree.
+target_link_libraries(synil_core PRIVATE ${CMAKE_DL_LIBS})
+get_filename_component(SYNIL_REAL_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config REALPATH)
+file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION})
+file(CREATE_LINK ${SYNIL_REAL_CONFIG_DIR}
+  ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/config SYMBOLIC)
 
 # cli: the tools' command-line walk (no dependency at all).
 add_library(synil_cli src/cli/command_line.cpp src/cli/run_tool.cpp)
@@ -229,9 +238,32 @@ install(TARGETS ${SYNIL_LIBRARIES} synil_pipeline synil_score synil_convert syni
 # Headers by layer (include/synil/<layer>/), as in the source tree.
 install(DIRECTORY include/synil/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
   FILES_MATCHING PATTERN "*.h")
-install(DIRECTORY config launch rviz scripts DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
-  USE_SOURCE_PERMISSIONS)
-install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The workspace's src/synil is a directory of links (scripts/build_workspace.sh) and install()
+# copies a link as a link, so the share files are installed from the real source tree: the
+# install space holds copies, nothing that points back into the checkout.
+get_filename_component(SYNIL_REAL_SOURCE_DIR ${SYNIL_REAL_CONFIG_DIR} DIRECTORY)
+install(DIRECTORY ${SYNIL_REAL_SOURCE_DIR}/config ${SYNIL_REAL_SOURCE_DIR}/launch
+  ${SYNIL_REAL_SOURCE_DIR}/rviz ${SYNIL_REAL_SOURCE_DIR}/scripts
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} USE_SOURCE_PERMISSIONS)
+install(FILES ${SYNIL_REAL_SOURCE_DIR}/nodelet_plugins.xml
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# catkin_package() installed package.xml from the link; replace the installed link by a copy.
+install(CODE "
+  set(_synil_xml \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/package.xml\")
+  if(IS_SYMLINK \"\${_synil_xml}\")
+    file(REMOVE \"\${_synil_xml}\")
+    file(COPY_FILE \"${SYNIL_REAL_SOURCE_DIR}/package.xml\" \"\${_synil_xml}\")
+    message(STATUS \"Installing: \${_synil_xml} (a copy, not a link)\")
+  endif()
+  # genmsg installs the devel space's __pycache__ (bytecode naming the devel space's paths);
+  # Python writes fresh bytecode where it may.
+  file(GLOB_RECURSE _synil_pyc LIST_DIRECTORIES true
+    \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION}/synil/*\")
+  foreach(_dir IN LISTS _synil_pyc)
+    if(IS_DIRECTORY \"\${_dir}\" AND _dir MATCHES \"/__pycache__$\")
+      file(REMOVE_RECURSE \"\${_dir}\")
+    endif()
+  endforeach()")
 # The Python node, where rosrun looks for it (and with the interpreter catkin was given).
 catkin_install_python(PROGRAMS scripts/keyboard_teleop.py scripts/live_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,15 +1,33 @@
 #!/usr/bin/env bash
-# The install space on its own: `catkin_make install` (into build/ws/install), then, in an
-# environment that knows only the install space, rospack finds the package there, the launch
-# files resolve, and the tiny pipeline (collect, score, reward, train, evaluate, report, plots)
-# runs from the installed tools, scripts and config. No stage may read the source tree.
+# The install space on its own. Installs the built workspace (build/ws) for the prefix
+# /opt/synil into a fresh staging directory (DESTDIR), or, with --deb FILE, unpacks a .deb made
+# by `make deb` instead; then checks the staged files: no symbolic link, no file naming the
+# checkout or the build tree, no RPATH/RUNPATH into them. Then, in a mount namespace where the
+# checkout and the build tree are empty tmpfs mounts and the staged files sit at /opt/synil, it
+# runs scripts/installed_checks.sh: rospack, every launch file, the nodelets, rosrun, the tiny
+# arm and D4RL pipelines from the installed tools. Needs root (unshare --mount).
 # Last line: "N passed, N failed" (one check each).
 set -uo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
-ws="$root/build/ws"
+usage() {
+  echo "usage: scripts/check_install.sh [--deb FILE.deb]"
+  echo "  without --deb: install build/ws (configured for ${SYNIL_PREFIX:-/opt/synil}) into a"
+  echo "  scratch DESTDIR and check it; with --deb: check the files of that package instead"
+}
+deb=""
+case "${1:-}" in
+  --deb) deb=${2:?--deb needs a .deb file} ;;
+  -h | --help) usage; exit 0 ;;
+  "") ;;
+  *) usage >&2; exit 2 ;;
+esac
+root=$(cd "$(dirname "$0")/.." && pwd -P)
+ws=$(mkdir -p "${SYNIL_WS:-$root/build/ws}" && cd "${SYNIL_WS:-$root/build/ws}" && pwd -P)
+prefix=${SYNIL_PREFIX:-/opt/synil}
 export PATH=/usr/bin:$PATH
 passed=0
 failed=0
+tmp=$(mktemp -d /tmp/synil_install_check_XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
 check() {  # check NAME COMMAND...
   local name=$1
   shift
@@ -22,45 +40,62 @@ check() {  # check NAME COMMAND...
     tail -n 15 "$tmp/$name.log"
   fi
 }
-tmp=$(mktemp -d /tmp/synil_install_check_XXXXXX)
-trap 'rm -rf "$tmp"' EXIT
-
-cd "$ws" || exit 1
-if ! catkin_make install -j"${SYNIL_JOBS:-$(nproc)}" > "$tmp/install.log" 2>&1; then
-  tail -n 40 "$tmp/install.log"
-  echo "error: catkin_make install failed"
-  echo "0 passed, 1 failed"
+give_up() {
+  echo "error: $1"
+  echo "$passed passed, $((failed + 1)) failed"
   exit 1
-fi
-prefix="$ws/install"
-
-# Only the install space: no devel space, no source tree on any ROS path.
-in_install() {
-  env -i HOME="$tmp" PATH=/usr/bin:/bin ROS_LOG_DIR="$tmp/ros_log" LANG=C.UTF-8 \
-    bash -c "source '$prefix/setup.bash' && $1"
 }
-check rospack_find in_install "test \"\$(rospack find synil)\" = '$prefix/share/synil'"
-check package_xml test -f "$prefix/share/synil/package.xml"
-for launch in sim collect_mh record score_live demo "policy policy:=p.pt" \
-  "reward_service reward_model:=r.pt" state_action_pairing; do
-  read -r name args <<< "$launch"
-  check "launch_$name" in_install "roslaunch --nodes synil $name.launch $args"
-done
-# The nodelets: pluginlib finds synil's plugin description in the install space, and the library
-# it names is installed.
-check nodelet_plugins in_install "rospack plugins --attrib=plugin nodelet | grep -qx \"synil $prefix/share/synil/nodelet_plugins.xml\" && test -f '$prefix/lib/libsynil_nodelets.so'"
-check keyboard_teleop in_install "test -x \"\$(catkin_find --first-only --libexec synil keyboard_teleop.py)\""
-profile="$tmp/tiny.yaml"
-cp "$root/test/data/tiny_pipeline.yaml" "$profile"
-check tiny_pipeline in_install \
-  "'$prefix/lib/synil/synil_pipeline' --profile '$profile' --results '$tmp/results' --run-id tiny"
-# Every stage's command (the first line of its log) ran installed tools and scripts only.
-check no_source_paths bash -c "! grep -l '$root/\\(config\\|scripts\\|build/ws/devel\\)' '$tmp'/results/tiny/logs/*"
-# The D4RL pipeline from the install space too (robots' MJCF and the plot script from share/).
-cp "$root/test/data/tiny_d4rl.yaml" "$tmp/tiny_d4rl.yaml"
-check tiny_d4rl_pipeline in_install \
-  "'$prefix/lib/synil/synil_pipeline' --profile '$tmp/tiny_d4rl.yaml' --results '$tmp/results' --run-id tiny_d4rl"
-check d4rl_no_source_paths bash -c "! grep -l '$root/\\(config\\|scripts\\|build/ws/devel\\)' '$tmp'/results/tiny_d4rl/logs/*"
 
+staged="$tmp/root"
+mkdir -p "$staged"
+if [[ -n "$deb" ]]; then
+  deb=$(readlink -f "$deb")
+  dpkg-deb -x "$deb" "$staged" || give_up "dpkg-deb -x $deb failed"
+  echo "install check: the files of $(basename "$deb")"
+else
+  # The workspace as built, configured for the prefix, installed into a scratch root.
+  "$root/scripts/build_workspace.sh" -DCMAKE_INSTALL_PREFIX="$prefix" > "$tmp/build.log" 2>&1 ||
+    { tail -n 40 "$tmp/build.log"; give_up "build for prefix $prefix failed"; }
+  make -C "$ws/build" install DESTDIR="$staged" > "$tmp/install.log" 2>&1 ||
+    { tail -n 40 "$tmp/install.log"; give_up "make install DESTDIR=$staged failed"; }
+fi
+[[ -d "$staged$prefix" ]] || give_up "nothing installed under $prefix"
+
+# The files themselves: real files only, no path into the checkout or the build tree.
+no_symlinks() { [[ -z "$(find "$staged" -type l | tee /dev/stderr)" ]]; }
+check no_symlinks no_symlinks
+no_tree_paths() { ! grep -rlF -e "$root/" -e "$ws/" "$staged"; }
+check no_checkout_paths no_tree_paths
+no_tree_rpath() {
+  local file bad=0
+  while IFS= read -r -d '' file; do
+    [[ "$(head -c 4 "$file")" == $'\x7fELF' ]] || continue
+    if readelf -d "$file" | grep -E 'R(UN)?PATH' | grep -F -e "$root" -e "$ws"; then
+      echo "$file"
+      bad=1
+    fi
+  done < <(find "$staged" -type f -print0)
+  [[ $bad -eq 0 ]]
+}
+check no_build_rpath no_tree_rpath
+
+# The rest in a mount namespace in which the checkout and the build tree are hidden.
+if ! unshare --mount --propagation private true 2> "$tmp/unshare.log"; then
+  cat "$tmp/unshare.log"
+  give_up "unshare --mount failed: hiding the source tree needs root and util-linux's unshare"
+fi
+cp "$root/scripts/installed_checks.sh" "$root/test/data/tiny_pipeline.yaml" \
+  "$root/test/data/tiny_d4rl.yaml" "$tmp/"
+mv "$tmp/tiny_pipeline.yaml" "$tmp/tiny.yaml"
+hide="$root"
+[[ "$ws" == "$root"/* ]] || hide+=":$ws"
+SYNIL_STAGE="$staged$prefix" SYNIL_PREFIX="$prefix" SYNIL_HIDE="$hide" SYNIL_CHECK_TMP="$tmp" \
+  SYNIL_LAUNCH_COUNT=$(find "$root/launch" -maxdepth 1 -name '*.launch' | wc -l) \
+  unshare --mount --propagation private bash "$tmp/installed_checks.sh" 2>&1 | tee "$tmp/inside.log"
+read -r p f < <(grep -E '^[0-9]+ passed, [0-9]+ failed' "$tmp/inside.log" | tail -n 1 |
+  awk '{print $1, $3}')
+passed=$((passed + ${p:-0}))
+failed=$((failed + ${f:-1}))
+# The inner script printed its own count above; this total is the last line.
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]

@@ -5,10 +5,11 @@
 
 namespace synil {
 
-// The directory holding config/ and scripts/: $SYNIL_SHARE_DIR if set; else, for an installed
-// executable (<prefix>/lib/synil/TOOL), <prefix>/share/synil; else the source tree the binary was
-// built from (the catkin devel space). Throws InputError naming every place looked at when none
-// has a config/ directory.
+// The directory holding config/ and scripts/: $SYNIL_SHARE_DIR if set; else <prefix>/share/synil
+// of the prefix the binary runs from (found from libsynil_core.so's or the executable's own
+// location, never from a path recorded at build time). In the catkin devel space that directory
+// links config/ to the source tree, and the source tree is returned. Throws InputError naming
+// every place looked at when none has a config/ directory.
 std::string shareDir();
 // shareDir() + "/" + relative, e.g. sharePath("config/operators.yaml").
 std::string sharePath(const std::string& relative);
