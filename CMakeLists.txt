@@ -244,7 +244,10 @@ install(DIRECTORY include/synil/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATIO
 get_filename_component(SYNIL_REAL_SOURCE_DIR ${SYNIL_REAL_CONFIG_DIR} DIRECTORY)
 install(DIRECTORY ${SYNIL_REAL_SOURCE_DIR}/config ${SYNIL_REAL_SOURCE_DIR}/launch
   ${SYNIL_REAL_SOURCE_DIR}/rviz ${SYNIL_REAL_SOURCE_DIR}/scripts
-  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} USE_SOURCE_PERMISSIONS)
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} USE_SOURCE_PERMISSIONS
+  # the build, test, CI and packaging scripts serve the checkout, not an installed synil
+  REGEX "/(build_workspace|check_install|installed_checks|make_deb|fuzz|run_tests|install_deps|check_layers)[.]sh$" EXCLUDE
+  REGEX "/(deb_depends|count_test_results)[.]py$|/header_moves[.]txt$" EXCLUDE)
 install(FILES ${SYNIL_REAL_SOURCE_DIR}/nodelet_plugins.xml
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # catkin_package() installed package.xml from the link; replace the installed link by a copy.

@@ -8,7 +8,7 @@ DEVEL := $(WS)/devel
 BIN := $(DEVEL)/lib/synil
 RUN := source $(DEVEL)/setup.bash &&
 
-.PHONY: all deps build test test-unit demo bench fuzz clean help
+.PHONY: all deps build test test-unit demo bench fuzz deb clean help
 
 all: build
 
@@ -24,6 +24,7 @@ help:
 	@echo "              sim speed and 300-demo generation; IQL step vs PyTorch and the 2-core floor)"
 	@echo "make fuzz   - libFuzzer + ASan/UBSan on every reader; SECONDS=N each (default 60),"
 	@echo "              TARGETS=\"csv bag hdf5 profile topics\" to choose"
+	@echo "make deb    - a Debian package of synil (prefix /opt/synil) in build/deb/, then lintian"
 	@echo "make clean  - remove build/"
 
 deps:
@@ -57,6 +58,9 @@ SECONDS ?= 60
 TARGETS ?= csv bag hdf5 profile topics
 fuzz: deps
 	@scripts/fuzz.sh $(SECONDS) "$(TARGETS)"
+
+deb: deps
+	@scripts/make_deb.sh
 
 clean:
 	rm -rf build

@@ -34,6 +34,9 @@
   <build_depend>message_generation</build_depend>
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
+  <!-- the launch files, the pipeline's private roscore, rosrun -->
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rosbash</exec_depend>
 
   <!-- system libraries (Debian bookworm packages) -->
   <depend>eigen</depend>
