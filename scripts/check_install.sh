@@ -5,7 +5,8 @@
 # checkout or the build tree, no RPATH/RUNPATH into them. Then, in a mount namespace where the
 # checkout and the build tree are empty tmpfs mounts and the staged files sit at /opt/synil, it
 # runs scripts/installed_checks.sh: rospack, every launch file, the nodelets, rosrun, the tiny
-# arm and D4RL pipelines from the installed tools. Needs root (unshare --mount).
+# arm pipeline and (not with --deb) the tiny D4RL pipeline from the installed tools. Needs root
+# (unshare --mount).
 # Last line: "N passed, N failed" (one check each).
 set -uo pipefail
 usage() {
@@ -89,7 +90,10 @@ cp "$root/scripts/installed_checks.sh" "$root/test/data/tiny_pipeline.yaml" \
 mv "$tmp/tiny_pipeline.yaml" "$tmp/tiny.yaml"
 hide="$root"
 [[ "$ws" == "$root"/* ]] || hide+=":$ws"
-SYNIL_STAGE="$staged$prefix" SYNIL_PREFIX="$prefix" SYNIL_HIDE="$hide" SYNIL_CHECK_TMP="$tmp" \
+# The package's files are the install space's (same build, same install rules): its check leaves
+# out the D4RL pipeline, which the install-space check runs, to keep CI short.
+SYNIL_CHECK_D4RL=$([[ -n "$deb" ]] && echo 0 || echo 1) \
+  SYNIL_STAGE="$staged$prefix" SYNIL_PREFIX="$prefix" SYNIL_HIDE="$hide" SYNIL_CHECK_TMP="$tmp" \
   SYNIL_LAUNCH_COUNT=$(find "$root/launch" -maxdepth 1 -name '*.launch' | wc -l) \
   unshare --mount --propagation private bash "$tmp/installed_checks.sh" 2>&1 | tee "$tmp/inside.log"
 read -r p f < <(grep -E '^[0-9]+ passed, [0-9]+ failed' "$tmp/inside.log" | tail -n 1 |

@@ -6,7 +6,8 @@
 # tools run from exactly the files that were installed (or unpacked from the .deb), at the path
 # they were built for, and nothing else of synil exists.
 # Environment: SYNIL_STAGE (staged prefix), SYNIL_PREFIX (e.g. /opt/synil), SYNIL_HIDE (paths to
-# hide, colon-separated), SYNIL_CHECK_TMP (scratch directory, with the tiny profiles in it).
+# hide, colon-separated), SYNIL_CHECK_TMP (scratch directory, with the tiny profiles in it),
+# SYNIL_CHECK_D4RL (0: leave out the tiny D4RL pipeline).
 # Last line: "N passed, N failed".
 set -uo pipefail
 shopt -s nullglob
@@ -101,6 +102,11 @@ no_hidden_paths() {  # no_hidden_paths DIR: no log names the checkout or the bui
 check tiny_pipeline in_install \
   "'$prefix/lib/synil/synil_pipeline' --profile '$tmp/tiny.yaml' --results '$tmp/results' --run-id tiny"
 check no_source_paths no_hidden_paths "$tmp/results/tiny/logs"
+[[ "${SYNIL_CHECK_D4RL:-1}" == 1 ]] || {
+  echo "$passed passed, $failed failed"
+  [[ $failed -eq 0 ]]
+  exit
+}
 check tiny_d4rl_pipeline in_install \
   "'$prefix/lib/synil/synil_pipeline' --profile '$tmp/tiny_d4rl.yaml' --results '$tmp/results' --run-id tiny_d4rl"
 check d4rl_no_source_paths no_hidden_paths "$tmp/results/tiny_d4rl/logs"

@@ -5,8 +5,8 @@
 # setup.bash). Depends: package.xml's run dependencies mapped to Debian packages
 # (scripts/deb_depends.py) plus the shared-library packages dpkg-shlibdeps finds in the binaries.
 # Version: package.xml's version + the commit count and hash (+dirty for uncommitted changes).
-# Then lintian on the result: its full output, then a run that fails on any error or warning
-# not listed, with its reason, in packaging/lintian-accepted.
+# Then lintian on the result: its full output, and a failure for any error or warning whose tag
+# packaging/lintian-accepted does not list with its reason.
 # Output: build/deb/synil_<version>_<arch>.deb; the path is the last line printed.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd -P)
@@ -85,11 +85,14 @@ deb="$out/$name.deb"
 [[ -f "$deb" ]] || { echo "error: cpack made no $deb" >&2; exit 1; }
 dpkg-deb --info "$deb" | sed -n '/Package:/,$p'
 echo "lintian $(lintian --version | awk '{print $2}'):"
-lintian --info --display-info "$deb" 2>&1 | tee "$out/lintian.log" || true
-if ! lintian --fail-on error,warning --suppress-tags-from-file "$root/packaging/lintian-accepted" \
-  "$deb" > "$out/lintian_unaccepted.log" 2>&1; then
-  cat "$out/lintian_unaccepted.log" >&2
-  echo "error: lintian reports the above, not in packaging/lintian-accepted" >&2
+lintian --info --display-info "$deb" > "$out/lintian.log" 2>&1 || true
+cat "$out/lintian.log"
+# Errors and warnings whose tag packaging/lintian-accepted does not list.
+accepted=$(grep -v '^#' "$root/packaging/lintian-accepted" | sed '/^$/d')
+unaccepted=$(grep -E '^[EW]: ' "$out/lintian.log" | awk '{print $3}' | sort -u |
+  grep -vxF "$accepted" || true)
+if [[ -n "$unaccepted" ]]; then
+  echo "error: lintian tags not in packaging/lintian-accepted: $unaccepted" >&2
   exit 1
 fi
 echo "lintian: every error and warning is accepted in packaging/lintian-accepted"
