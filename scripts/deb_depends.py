@@ -57,6 +57,7 @@ DEBIAN = {
     "libtorch-dev": SHLIBS,
     "libmujoco-dev": SHLIBS,
     "python3-matplotlib": "python3-matplotlib",
+    "python3-numpy": "python3-numpy",  # the Python binding (import synil)
 }
 # Python modules synil's own scripts import (the .py nodes and plots), which package.xml's
 # rosdep keys above do not pull in by themselves.
@@ -98,7 +99,8 @@ def known_to_apt(debs):
     return sorted(set(debs) - known)
 
 
-def check(keys):
+def check(keys, where):
+    mapped(keys, where)  # an unmapped dependency is a named error before anything else
     ros = {k: DEBIAN[k] for k in keys if DEBIAN[k] not in (SHLIBS, HEADERS_ONLY)}
     bad = 0
     for deb in known_to_apt(list(ros.values()) + PYTHON_RUNTIME):
@@ -128,7 +130,7 @@ def main():
     run = run_dependencies(args.package_xml)
     launch_only = [k for k in launch_packages(args.launch_dir) if k not in run]
     if args.check:
-        bad = check(run + launch_only)
+        bad = check(run + launch_only, args.package_xml)
         if bad:
             sys.exit(1)
     if args.field == "depends":
