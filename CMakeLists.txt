@@ -637,6 +637,10 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_d4rl_sac synil_make_d4rl)
   target_compile_definitions(test_d4rl_sac PRIVATE
     SYNIL_MAKE_D4RL_BIN="$<TARGET_FILE:synil_make_d4rl>")
+  synil_add_unit_test(test_d4rl_sac_log_probs synil_d4rl_sac synil_io yaml-cpp)
+  add_dependencies(test_d4rl_sac_log_probs synil_make_d4rl)
+  target_compile_definitions(test_d4rl_sac_log_probs PRIVATE
+    SYNIL_MAKE_D4RL_BIN="$<TARGET_FILE:synil_make_d4rl>")
   synil_add_unit_test(test_locomotion_rollout synil_rollout yaml-cpp)
   synil_add_unit_test(test_arm_rollout synil_rollout)
   add_dependencies(test_locomotion_rollout synil_evaluate)

@@ -17,7 +17,7 @@ namespace {
 
 // Growing buffers of one episode (row-major), turned into an Episode when it ends.
 struct EpisodeBuffer {
-  std::vector<double> states, actions, rewards;
+  std::vector<double> states, actions, rewards, log_probs;
   std::vector<double> final_state;
   bool open = false, terminal = false;
   uint32_t seed = 0;
@@ -30,6 +30,8 @@ Episode toEpisode(const EpisodeBuffer& b, int k, int m, const std::string& name)
   e.states = Eigen::Map<const RowMatrix>(b.states.data(), T, k);
   e.actions = Eigen::Map<const RowMatrix>(b.actions.data(), T, m);
   e.rewards = Eigen::Map<const Eigen::VectorXd>(b.rewards.data(), T);
+  if (static_cast<long>(b.log_probs.size()) == T)
+    e.actionLogProbs = Eigen::Map<const Eigen::VectorXd>(b.log_probs.data(), T);
   if (!b.final_state.empty())
     e.finalState = Eigen::Map<const Eigen::RowVectorXd>(b.final_state.data(), k);
   e.info.success = b.terminal;
@@ -153,8 +155,11 @@ LocomotionPolicy uniformRandomPolicy(int action_dim, uint32_t seed) {
   };
 }
 
-Dataset collectLocomotionDataset(LocomotionTask& task, const LocomotionPolicy& policy,
-                                 long transitions, uint32_t seed0) {
+namespace {
+
+// policy, or sampler with the log densities recorded.
+Dataset collect(LocomotionTask& task, const LocomotionPolicy* policy,
+                const LocomotionSampler* sampler, long transitions, uint32_t seed0) {
   const int k = task.spec().observation_dim, m = task.spec().action_dim;
   Dataset d;
   d.stateDim = k;
@@ -167,7 +172,10 @@ Dataset collectLocomotionDataset(LocomotionTask& task, const LocomotionPolicy& p
     std::vector<double> obs = task.reset(seed);
     while (total < transitions) {
       b.states.insert(b.states.end(), obs.begin(), obs.end());
-      const Eigen::VectorXd a = policy(toEigen(obs));
+      double log_prob = 0.0;
+      const Eigen::VectorXd a =
+          policy ? (*policy)(toEigen(obs)) : (*sampler)(toEigen(obs), &log_prob);
+      if (sampler) b.log_probs.push_back(log_prob);
       std::vector<double> action(m);
       for (int i = 0; i < m; ++i)
         action[i] = std::isfinite(a[i]) ? std::max(-1.0, std::min(1.0, a[i])) : 0.0;
@@ -185,6 +193,18 @@ Dataset collectLocomotionDataset(LocomotionTask& task, const LocomotionPolicy& p
     d.episodes.push_back(toEpisode(b, k, m, "episode_" + std::to_string(d.episodes.size())));
   }
   return d;
+}
+
+}  // namespace
+
+Dataset collectLocomotionDataset(LocomotionTask& task, const LocomotionPolicy& policy,
+                                 long transitions, uint32_t seed0) {
+  return collect(task, &policy, nullptr, transitions, seed0);
+}
+
+Dataset collectLocomotionDataset(LocomotionTask& task, const LocomotionSampler& sampler,
+                                 long transitions, uint32_t seed0) {
+  return collect(task, nullptr, &sampler, transitions, seed0);
 }
 
 double meanLocomotionReturn(LocomotionTask& task, const LocomotionPolicy& policy, int episodes,

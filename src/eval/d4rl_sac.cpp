@@ -47,6 +47,7 @@ Dataset sacReplayEpisodes(const SacReplay& replay, long upTo, const SacConfig& c
     e.states = replay.states.middleRows(first, T);
     e.actions = replay.actions.middleRows(first, T);
     e.rewards = replay.rewards.segment(first, T);
+    e.actionLogProbs = replay.logProbs.segment(first, T);
     e.finalState = replay.nextStates.row(last);
     e.info.success = replay.terminals[last] != 0;
     e.info.seed = config.envSeed + static_cast<uint32_t>(replay.episode[first]);
@@ -59,6 +60,13 @@ Dataset sacReplayEpisodes(const SacReplay& replay, long upTo, const SacConfig& c
 LocomotionPolicy sampledSacPolicy(const SacPolicy& policy, uint32_t seed) {
   auto gen = std::make_shared<std::mt19937>(seed);
   return [policy, gen](const Eigen::VectorXd& o) { return policy.sample(o, *gen); };
+}
+
+LocomotionSampler sampledSacSampler(const SacPolicy& policy, uint32_t seed) {
+  auto gen = std::make_shared<std::mt19937>(seed);
+  return [policy, gen](const Eigen::VectorXd& o, double* logProb) {
+    return policy.sample(o, *gen, logProb);
+  };
 }
 
 LocomotionPolicy meanSacPolicy(const SacPolicy& policy) {

@@ -13,6 +13,8 @@ std::string rows(const std::vector<hsize_t>& dims) {
   return std::to_string(static_cast<unsigned long long>(dims.empty() ? 0 : dims[0]));
 }
 
+const char* const kActionLogProbs = "infos/action_log_probs";
+
 }  // namespace
 
 Dataset detail::readD4rlHdf5Direct(const std::string& path) {
@@ -50,6 +52,14 @@ Dataset detail::readD4rlHdf5Direct(const std::string& path) {
                                         : ""));
   }
 
+  // D4RL's stochastic behaviours store the log density of each action; absent in most files.
+  std::vector<double> logProbs;
+  if (h5::exists(f.id.get(), kActionLogProbs)) {
+    std::vector<hsize_t> ldims;
+    logProbs = h5::readDoubles(f, kActionLogProbs, &ldims);
+    if (logProbs.size() != N) throw mismatch(kActionLogProbs, std::to_string(logProbs.size()));
+  }
+
   Dataset dataset;
   dataset.stateDim = static_cast<int>(k);
   dataset.actionDim = static_cast<int>(m);
@@ -65,6 +75,8 @@ Dataset detail::readD4rlHdf5Direct(const std::string& path) {
     e.actions = Eigen::Map<const RowMatrix>(actions.data() + start * m, T, m);
     e.rewards = Eigen::Map<const Eigen::VectorXd>(rewards.data() + start, T);
     e.info.success = terminals[i] != 0;
+    if (!logProbs.empty())
+      e.actionLogProbs = Eigen::Map<const Eigen::VectorXd>(logProbs.data() + start, T);
     if (!next.empty()) e.finalState = Eigen::Map<const Eigen::RowVectorXd>(next.data() + i * k, k);
     dataset.episodes.push_back(std::move(e));
     start = i + 1;
@@ -81,6 +93,11 @@ void writeD4rlHdf5(const std::string& path, const Dataset& dataset) {
   RowMatrix observations(N, k), next(N, k), actions(N, m);
   std::vector<double> rewards(N, 0.0);
   std::vector<uint8_t> terminals(N, 0), timeouts(N, 0);
+  // Written only when every episode has them (a partial column would mean nothing).
+  bool haveLogProbs = N > 0;
+  for (const Episode& e : dataset.episodes)
+    if (e.steps() > 0 && e.actionLogProbs.size() != e.steps()) haveLogProbs = false;
+  std::vector<double> logProbs(haveLogProbs ? N : 0, 0.0);
   long row = 0;
   for (const Episode& e : dataset.episodes) {
     const long T = e.steps();
@@ -91,6 +108,8 @@ void writeD4rlHdf5(const std::string& path, const Dataset& dataset) {
       next.row(row + t) = e.nextState(t);
       rewards[row + t] = e.rewards.size() == T ? e.rewards(t) : 0.0;
     }
+    if (haveLogProbs)
+      for (long t = 0; t < T; ++t) logProbs[row + t] = e.actionLogProbs(t);
     if (e.rewards.size() != T && e.info.success) rewards[row + T - 1] = 1.0;
     (e.info.success ? terminals : timeouts)[row + T - 1] = 1;
     row += T;
@@ -103,6 +122,10 @@ void writeD4rlHdf5(const std::string& path, const Dataset& dataset) {
   h5::writeDoubles(file, "rewards", rewards.data(), N, 0);
   h5::writeUint8(file, "terminals", terminals);
   h5::writeUint8(file, "timeouts", timeouts);
+  if (haveLogProbs) {
+    h5::createGroup(file, "infos");
+    h5::writeDoubles(file, kActionLogProbs, logProbs.data(), N, 0);
+  }
   partial.commit();
 }
 

@@ -104,6 +104,7 @@ std::string datasetToBytes(const Dataset& d) {
     w.pod<int64_t>(e.info.dropped);
     w.vector(e.finalState);
     w.vector(e.rewards);
+    w.vector(e.actionLogProbs);
     w.text(e.modelXml);
   }
   return w.out;
@@ -133,6 +134,7 @@ Dataset datasetFromBytes(const std::string& bytes) {
     e.info.dropped = static_cast<long>(r.pod<int64_t>());
     e.finalState = r.vector<Eigen::RowVectorXd>();
     e.rewards = r.vector<Eigen::VectorXd>();
+    e.actionLogProbs = r.vector<Eigen::VectorXd>();
     e.modelXml = r.text();
     d.episodes.push_back(std::move(e));
   }

@@ -70,6 +70,8 @@ struct Options {
 // What a behaviour learner leaves for the datasets.
 struct Behaviour {
   std::function<synil::LocomotionPolicy(uint32_t seed)> medium, expert;  // seed: sampled actions
+  // Stochastic behaviours: the same draws with their log densities (empty: deterministic).
+  std::function<synil::LocomotionSampler(uint32_t seed)> medium_sampler, expert_sampler;
   synil::Dataset replay;  // everything the learner stored up to the medium snapshot
   nlohmann::json meta;    // behaviour, its parameters, the chosen snapshots
   long env_steps = 0;
@@ -224,6 +226,12 @@ Behaviour trainSac(const Options& o, synil::LocomotionRobot robot) {
   Behaviour b;
   b.expert = [expert_policy](uint32_t seed) { return sampledSacPolicy(expert_policy, seed); };
   b.medium = [medium_policy](uint32_t seed) { return sampledSacPolicy(medium_policy, seed); };
+  b.expert_sampler = [expert_policy](uint32_t seed) {
+    return sampledSacSampler(expert_policy, seed);
+  };
+  b.medium_sampler = [medium_policy](uint32_t seed) {
+    return sampledSacSampler(medium_policy, seed);
+  };
   b.replay = sacReplayEpisodes(learner.replay(), medium_steps, config);
   b.meta["behaviour"] = "sac";
   b.meta["sac"] = {{"env_steps", config.steps},
@@ -334,12 +342,17 @@ int main(int argc, char** argv) {
           collectLocomotionDataset(eval_task, uniformRandomPolicy(spec.action_dim, seed + 11), n,
                                    2000000 + seed));
     say("recording medium (" + std::to_string(n) + " transitions)");
+    // A stochastic behaviour's datasets carry each action's log density (D4RL's infos).
+    auto collect = [&](const auto& policy, const auto& sampler, uint32_t s, uint32_t seed0) {
+      return sampler ? collectLocomotionDataset(eval_task, sampler(s), n, seed0)
+                     : collectLocomotionDataset(eval_task, policy(s), n, seed0);
+    };
     const Dataset medium_data =
-        collectLocomotionDataset(eval_task, behaviour.medium(seed + 12), n, 3000000 + seed);
+        collect(behaviour.medium, behaviour.medium_sampler, seed + 12, 3000000 + seed);
     write("medium", medium_data);
     say("recording expert (" + std::to_string(n) + " transitions)");
     const Dataset expert_data =
-        collectLocomotionDataset(eval_task, behaviour.expert(seed + 13), n, 4000000 + seed);
+        collect(behaviour.expert, behaviour.expert_sampler, seed + 13, 4000000 + seed);
     write("expert", expert_data);
     Dataset medium_expert = medium_data;
     for (const Episode& e : expert_data.episodes) medium_expert.episodes.push_back(e);
@@ -361,6 +374,7 @@ int main(int argc, char** argv) {
                              {"our_expert_fraction", expert_return / published.expert_return}};
     ref["transitions"] = o.transitions;
     ref["medium_replay"] = {{"transitions", medium_replay.totalSteps()},
+                            {"replay_transitions", o.replay_transitions},
                             {"episodes", medium_replay.episodes.size()},
                             {"replay_transitions_before_thinning", replay_total}};
     ref["training_env_steps"] = behaviour.env_steps;

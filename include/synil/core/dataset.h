@@ -34,6 +34,9 @@ struct Episode {
   Eigen::RowVectorXd finalState;
   // The dataset's own per-step rewards (D4RL, robomimic "rewards"): size T, or 0 if none.
   Eigen::VectorXd rewards;
+  // log density of each action under the stochastic behaviour that took it (D4RL's
+  // infos/action_log_probs): size T, or 0 if the source has none.
+  Eigen::VectorXd actionLogProbs;
   // The simulator model the episode was recorded with, when the source keeps one (robosuite's
   // per-demo `model_file` attribute); written back to robomimic files, not carried by bags.
   std::string modelXml;

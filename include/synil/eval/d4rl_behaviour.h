@@ -47,6 +47,13 @@ LocomotionPolicy uniformRandomPolicy(int action_dim, uint32_t seed);
 // episode is cut at the budget (neither terminal nor timeout, as D4RL's last episode).
 Dataset collectLocomotionDataset(LocomotionTask& task, const LocomotionPolicy& policy,
                                  long transitions, uint32_t seed0);
+// A stochastic behaviour that also gives the log density of the action it returns.
+using LocomotionSampler =
+    std::function<Eigen::VectorXd(const Eigen::VectorXd& observation, double* logProb)>;
+// As above, with each action's log density in Episode::actionLogProbs (D4RL's
+// infos/action_log_probs).
+Dataset collectLocomotionDataset(LocomotionTask& task, const LocomotionSampler& sampler,
+                                 long transitions, uint32_t seed0);
 // Every k-th episode (k = ceil(total transitions / target), from the first), so that about
 // `target` transitions remain, spread evenly over the data's order (the learner's replay keeps
 // its early and late rollouts alike). target <= 0 or a dataset within it: unchanged.

@@ -20,11 +20,13 @@ SacEnvironment locomotionSacEnvironment(LocomotionTask& task);
 
 // Transitions [0, upTo) of the replay as episodes in run order, each with its reset seed, its
 // terminal flag (info.success) and its last next state; an episode open at upTo is cut there
-// (neither terminal nor timeout, as D4RL's last episode).
+// (neither terminal nor timeout, as D4RL's last episode). actionLogProbs: the replay's.
 Dataset sacReplayEpisodes(const SacReplay& replay, long upTo, const SacConfig& config);
 
 // Actions sampled from the tanh-Gaussian (std::mt19937(seed), portable draws).
 LocomotionPolicy sampledSacPolicy(const SacPolicy& policy, uint32_t seed);
+// The same draws with each action's log density (the recorded datasets' action_log_probs).
+LocomotionSampler sampledSacSampler(const SacPolicy& policy, uint32_t seed);
 // The deterministic action tanh(mean) (the evaluations that pick the snapshots).
 LocomotionPolicy meanSacPolicy(const SacPolicy& policy);
 

@@ -68,12 +68,14 @@ std::vector<FilterKey> robomimicFilterKeys(const Dataset& dataset);
 // episode (docs/method.md §3 names episodes too short for a window). Episodes are "episode_<i>";
 // rewards go to Episode::rewards; info.success = terminals on the last step (D4RL's
 // done = 1); finalState = next_observations of the last step if present. InputError naming the
-// file, the dataset and the lengths for a missing key or mismatched lengths.
+// file, the dataset and the lengths for a missing key or mismatched lengths. Optional
+// infos/action_log_probs N (D4RL's stochastic behaviours) goes to Episode::actionLogProbs.
 Dataset readD4rlHdf5(const std::string& path);
 
 // Writes the D4RL schema (float64): terminals = success on each episode's last step, timeouts =
 // !success there; rewards = the episode's rewards, else sparse; next_observations from
-// nextState(). Written to PATH.partial and renamed on success.
+// nextState(); infos/action_log_probs when every episode has actionLogProbs. Written to
+// PATH.partial and renamed on success.
 void writeD4rlHdf5(const std::string& path, const Dataset& dataset);
 
 // ---- detection ----
