@@ -195,7 +195,7 @@ target_link_libraries(synil_score synil_cli synil_data)
 add_executable(synil_bench_synergy src/tools/synil_bench_synergy.cpp)
 target_link_libraries(synil_bench_synergy synil_cli synil_core)
 
-foreach(tool synil_train_reward synil_bench_iql)
+foreach(tool synil_train_reward synil_bench_iql synil_bench_sac)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} synil_cli synil_data synil_learning)
 endforeach()
@@ -224,7 +224,7 @@ add_executable(synil_bench_sim src/tools/synil_bench_sim.cpp)
 target_link_libraries(synil_bench_sim synil_cli synil_sim)
 
 install(TARGETS ${SYNIL_LIBRARIES} synil_pipeline synil_score synil_convert synil_collect synil_train_reward synil_train_policy synil_evaluate
-  synil_report synil_dataset_stats synil_bench_iql synil_bench_synergy synil_bench_sim synil_bench_scoring_latency
+  synil_report synil_dataset_stats synil_bench_iql synil_bench_sac synil_bench_synergy synil_bench_sim synil_bench_scoring_latency
   synil_bench_recorder arm_bridge demonstrator recorder policy reward_service scoring
   state_action_pairing
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -673,6 +673,8 @@ set_source_files_properties(src/learning/data_parallel.cpp PROPERTIES
 # The IQL benchmark times torch's SGEMM itself (the floor of the step).
 target_include_directories(synil_bench_iql SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_bench_iql ${TORCH_LIBRARIES})
+target_include_directories(synil_bench_sac SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+target_link_libraries(synil_bench_sac ${TORCH_LIBRARIES})
 if(CATKIN_ENABLE_TESTING)
   # Two processes on loopback against one (each tool run a few seconds).
   synil_add_unit_test(test_data_parallel synil_data synil_learning)

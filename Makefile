@@ -22,7 +22,7 @@ help:
 	@echo "make bench  - benchmarks (machine DGEMM floor; synergy scorer vs NumPy; the Python binding"
 	@echo "              vs the C++ scorer and its overhead per call; synil_score on"
 	@echo "              300 bags; scoring-node latency, remote and nodelet; reward service;"
-	@echo "              sim speed and 300-demo generation; IQL step vs PyTorch and the 2-core floor)"
+	@echo "              sim speed and 300-demo generation; IQL step and SAC update vs PyTorch and the 2-core floor)"
 	@echo "make fuzz   - libFuzzer + ASan/UBSan on every reader; SECONDS=N each (default 60),"
 	@echo "              TARGETS=\"csv bag hdf5 profile topics\" to choose"
 	@echo "make clean  - remove build/"
@@ -55,6 +55,8 @@ bench: build
 	@$(BIN)/synil_bench_sim
 	@echo
 	@$(RUN) /usr/bin/python3 scripts/bench_iql.py --synil-bin $(BIN)/synil_bench_iql
+	@echo
+	@$(RUN) /usr/bin/python3 scripts/bench_sac.py --synil-bin $(BIN)/synil_bench_sac
 
 SECONDS ?= 60
 TARGETS ?= csv bag hdf5 profile topics
