@@ -614,7 +614,7 @@ target_link_libraries(synil_d4rl PUBLIC synil_locomotion synil_ars)
 add_dependencies(synil_d4rl synil_version)
 # SAC behaviour data (docs/d4rl.md): the D4RL behaviour layer plus the LibTorch learner, so only
 # this library and synil_make_d4rl load torch, not synil_d4rl.
-add_library(synil_d4rl_sac src/eval/d4rl_sac.cpp)
+add_library(synil_d4rl_sac src/eval/d4rl_sac.cpp src/eval/d4rl_sac_bundle.cpp)
 target_link_libraries(synil_d4rl_sac PUBLIC synil_d4rl synil_learning)
 add_executable(synil_make_d4rl src/tools/synil_make_d4rl.cpp)
 target_link_libraries(synil_make_d4rl synil_cli synil_d4rl_sac synil_io)
@@ -636,6 +636,10 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_d4rl_sac synil_d4rl_sac synil_io yaml-cpp)
   add_dependencies(test_d4rl_sac synil_make_d4rl)
   target_compile_definitions(test_d4rl_sac PRIVATE
+    SYNIL_MAKE_D4RL_BIN="$<TARGET_FILE:synil_make_d4rl>")
+  synil_add_unit_test(test_d4rl_sac_bundle synil_d4rl_sac synil_io)
+  add_dependencies(test_d4rl_sac_bundle synil_make_d4rl)
+  target_compile_definitions(test_d4rl_sac_bundle PRIVATE
     SYNIL_MAKE_D4RL_BIN="$<TARGET_FILE:synil_make_d4rl>")
   synil_add_unit_test(test_d4rl_sac_log_probs synil_d4rl_sac synil_io yaml-cpp)
   add_dependencies(test_d4rl_sac_log_probs synil_make_d4rl)

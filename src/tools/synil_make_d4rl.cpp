@@ -13,6 +13,7 @@
 #include "synil/core/version.h"
 #include "synil/eval/d4rl_behaviour.h"
 #include "synil/eval/d4rl_sac.h"
+#include "synil/eval/d4rl_sac_bundle.h"
 #include "synil/io/hdf5_io.h"
 #include "synil/io/json_io.h"
 
@@ -25,6 +26,8 @@ const char* kUsage =
                        ARS:  [--iterations N] [--eval-every K]
                        SAC:  [--env-steps N] [--eval-every-steps K] [--checkpoint-every C]
                              [--random-steps R] [--threads T] [--restart]
+       synil_make_d4rl --robot ROBOT --out-dir RUN_DIR --export-bundle BUNDLE_DIR
+       synil_make_d4rl --robot ROBOT --out-dir DIR --from-bundle BUNDLE_DIR
 
 --behaviour ars (default, minutes): a linear policy trained with ARS V2-t (Mania et al. 2018
 hyperparameters) for N iterations (default 100), evaluated every K iterations (default 10) on E
@@ -49,6 +52,11 @@ transitions spread over the whole run.
 Writes also DIR/reference_returns.json (random and expert mean returns over 10 episodes, for
 100 × (R − R_random) / (R_expert − R_random); the behaviour and its parameters), DIR/training.csv
 (the learning curve).
+--export-bundle BUNDLE_DIR: from the finished SAC run in --out-dir, writes the snapshot bundle
+(docs/formats.md "SAC snapshot bundle": the medium and expert actors and medium-replay's seeds,
+actions and log densities; MBs, not the GBs of the datasets). --from-bundle BUNDLE_DIR: rebuilds the five datasets and
+reference_returns.json from a bundle in minutes, without training, deterministically (the
+recording seeds come from the bundle's --seed; --transitions is the bundle's).
 )";
 
 std::string fixed(double v, int digits = 1) {
@@ -65,6 +73,7 @@ struct Options {
   long random_steps = synil::kSacRandomSteps;
   uint32_t seed = 0;
   bool quiet = false, restart = false;
+  std::string export_bundle, from_bundle;
 };
 
 // What a behaviour learner leaves for the datasets.
@@ -254,6 +263,23 @@ Behaviour trainSac(const Options& o, synil::LocomotionRobot robot) {
   return b;
 }
 
+// The behaviour of a finished SAC run, from its bundle: no training.
+Behaviour bundleBehaviour(const synil::SacBundle& bundle, synil::LocomotionRobot robot) {
+  using namespace synil;
+  LocomotionTask task(robot);
+  Behaviour b;
+  const SacPolicy expert = bundle.expert.policy, medium = bundle.medium.policy;
+  b.expert = [expert](uint32_t seed) { return sampledSacPolicy(expert, seed); };
+  b.medium = [medium](uint32_t seed) { return sampledSacPolicy(medium, seed); };
+  b.expert_sampler = [expert](uint32_t seed) { return sampledSacSampler(expert, seed); };
+  b.medium_sampler = [medium](uint32_t seed) { return sampledSacSampler(medium, seed); };
+  b.replay = resimulateSacReplay(task, bundle);
+  for (const char* key : {"behaviour", "sac", "expert_snapshot", "medium_snapshot"})
+    if (bundle.meta.contains(key)) b.meta[key] = bundle.meta[key];
+  b.env_steps = bundle.meta.value("training_env_steps", 0L);
+  return b;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -290,6 +316,10 @@ int main(int argc, char** argv) {
         o.threads = args.integer(1);
       else if (args.is("--seed"))
         o.seed = static_cast<uint32_t>(args.unsignedInteger());
+      else if (args.is("--export-bundle"))
+        o.export_bundle = args.value();
+      else if (args.is("--from-bundle"))
+        o.from_bundle = args.value();
       else if (args.is("--quiet"))
         o.quiet = true;
       else if (args.is("--restart"))
@@ -308,9 +338,29 @@ int main(int argc, char** argv) {
       throw InputError(std::string("--robot: ") + e.what());
     }
     const LocomotionSpec& spec = locomotionSpec(robot);
+    if (!o.export_bundle.empty()) {
+      const SacBundle bundle = exportSacBundle(o.out_dir, o.replay_transitions);
+      if (bundle.robot != spec.name)
+        throw InputError(o.out_dir + ": a run of " + bundle.robot + ", not of " + spec.name);
+      writeSacBundle(o.export_bundle, bundle);
+      std::printf("%s: wrote the SAC bundle %s (%zu medium-replay episodes, %ld transitions)\n",
+                  spec.name.c_str(), o.export_bundle.c_str(), bundle.replayEpisodes.size(),
+                  static_cast<long>(bundle.replayActions.rows()));
+      return 0;
+    }
+    SacBundle bundle;
+    if (!o.from_bundle.empty()) {
+      bundle = readSacBundle(o.from_bundle, spec.name);
+      o.seed = bundle.seed;
+      o.transitions = bundle.transitions;
+      o.replay_transitions = 0;  // the bundle holds medium-replay as thinned
+      o.behaviour = "sac";
+    }
     std::filesystem::create_directories(o.out_dir + "/policies");
     const auto start = Clock::now();
-    const Behaviour behaviour = o.behaviour == "sac" ? trainSac(o, robot) : trainArs(o, robot);
+    const Behaviour behaviour = !o.from_bundle.empty() ? bundleBehaviour(bundle, robot)
+                                : o.behaviour == "sac" ? trainSac(o, robot)
+                                                       : trainArs(o, robot);
     const double training_seconds = secondsSince(start);
 
     LocomotionTask eval_task(robot);
@@ -377,6 +427,10 @@ int main(int argc, char** argv) {
                             {"replay_transitions", o.replay_transitions},
                             {"episodes", medium_replay.episodes.size()},
                             {"replay_transitions_before_thinning", replay_total}};
+    if (!o.from_bundle.empty()) {  // the run's own counts, and where these files came from
+      ref["medium_replay"] = bundle.meta.value("medium_replay", ref["medium_replay"]);
+      ref["rebuilt_from_bundle"] = {{"format", "synil_sac_bundle"}, {"version", kSacBundleVersion}};
+    }
     ref["training_env_steps"] = behaviour.env_steps;
     ref["training_seconds"] = training_seconds;
     writeJsonAtomically(o.out_dir + "/reference_returns.json", ref);
