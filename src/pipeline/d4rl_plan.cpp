@@ -146,6 +146,38 @@ long validScoredWindows(const std::string& scoresCsv) {
   return valid;
 }
 
+namespace {
+
+// A robot's datasets rebuilt from its committed SAC bundle (synil_make_d4rl --from-bundle).
+PipelineTask bundleTask(const D4rlProfile& d, const std::string& robot,
+                        const PipelineLayout& layout, const std::string& dir,
+                        const std::string& bin) {
+  const std::string bundle =
+      (fs::path(d.bundleDir).is_absolute() ? d.bundleDir : layout.sourceDir + "/" + d.bundleDir) +
+      "/" + robot;
+  if (!fs::exists(bundle + "/bundle.json"))
+    throw InputError("d4rl.behaviour sac_bundle: no SAC bundle for " + robot + " at " + bundle +
+                     "/bundle.json (export one from a finished SAC run with synil_make_d4rl "
+                     "--robot " +
+                     robot + " --out-dir RUN --export-bundle " + bundle + ")");
+  const D4rlPaths paths(layout);
+  PipelineTask make;
+  make.id = "d4rl_" + robot;
+  make.description = robot + ": datasets rebuilt from the SAC bundle " + bundle;
+  make.command = {bin + "synil_make_d4rl", "--robot", robot,    "--out-dir", dir,
+                  "--from-bundle",         bundle,    "--quiet"};
+  for (const std::string& kind : d4rlDatasetKinds())
+    make.outputs.push_back(paths.dataset(robot, kind));
+  make.outputs.push_back(paths.reference(robot));
+  make.keyText = make.description + "\n" + fileText(bundle + "/bundle.json") +
+                 fileText(layout.sourceDir + "/config/mujoco/" + robot + ".xml");
+  make.estimatedSeconds = kDatasetSecondsPerTransition * 4.0 * d.transitions;
+  make.prepare = [dir] { fs::create_directories(dir); };
+  return make;
+}
+
+}  // namespace
+
 std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
                                            const PipelineLayout& layout,
                                            const ResultsTableWriter& writeTable) {
@@ -165,10 +197,14 @@ std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
   for (const std::string& robot : d.robots) {
     PipelineTask make;
     make.id = "d4rl_" + robot;
+    const std::string dir = paths.robotDir(robot);
+    if (d.behaviour == "sac_bundle") {
+      tasks.push_back(bundleTask(d, robot, layout, dir, bin));
+      continue;
+    }
     const int iterations = d.arsIterations.at(robot);
     make.description = robot + ": ARS behaviour learner (" + std::to_string(iterations) +
                        " iterations) and its datasets (synil_make_d4rl)";
-    const std::string dir = paths.robotDir(robot);
     make.command = {bin + "synil_make_d4rl",
                     "--robot",
                     robot,

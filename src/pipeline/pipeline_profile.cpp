@@ -78,13 +78,21 @@ D4rlProfile loadD4rlSection(const YAML::Node& root, const std::string& path) {
   if (!section || !section.IsMap())
     throw InputError(path +
                      ": 'pipeline.benchmark: d4rl' needs a section 'd4rl:' (robots, datasets, "
-                     "transitions, ars_iterations)");
+                     "transitions, ars_iterations or behaviour: sac_bundle)");
   D4rlProfile d;
   d.robots = nameList(section, "robots", d4rlRobotNames(), path);
   d.datasets = nameList(section, "datasets", d4rlDatasetKinds(), path);
   d.transitions = longField(section, "transitions", 1, d.transitions, path);
   d.replayTransitions = longField(section, "replay_transitions", 0, d.replayTransitions, path);
   d.arsEvalEvery = static_cast<int>(longField(section, "ars_eval_every", 1, d.arsEvalEvery, path));
+  if (const YAML::Node b = section["behaviour"]) {
+    d.behaviour = b.IsScalar() ? b.as<std::string>() : YAML::Dump(b);
+    if (d.behaviour != "ars" && d.behaviour != "sac_bundle")
+      throw InputError(path + ": field 'd4rl.behaviour' is '" + d.behaviour +
+                       "', not ars or sac_bundle");
+  }
+  if (const YAML::Node b = section["bundle_dir"]) d.bundleDir = b.as<std::string>();
+  if (d.behaviour == "sac_bundle") return d;  // no learner to configure
   const YAML::Node iterations = section["ars_iterations"];
   if (!iterations || !iterations.IsMap())
     throw InputError(path +

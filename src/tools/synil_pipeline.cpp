@@ -32,7 +32,7 @@ using synil::kExitOk;
 constexpr int kExitFailed = 1, kExitInterrupted = 130;
 
 const char* kUsage =
-    R"(usage: synil_pipeline [--profile quick|paper|d4rl-quick|d4rl-paper|FILE.yaml] [--run-id ID]
+    R"(usage: synil_pipeline [--profile quick|paper|d4rl-quick|d4rl-paper|d4rl-sac-quick|FILE.yaml] [--run-id ID]
                       [--results DIR]
                       [--jobs N] [--force] [--task can|square] [--methods ID,ID,..]
 
@@ -69,7 +69,9 @@ its bag); completed stages are kept.
                 (config/paper_robomimic.yaml: the paper's hyperparameters, days on 2 cores),
                 d4rl-quick (config/d4rl_quick.yaml: the nine D4RL datasets, about 35 min on
                 2 cores), d4rl-paper (config/d4rl_paper.yaml: D4RL's sizes and the paper's
-                hyperparameters, days), or a YAML file with sections synergy:, reward:,
+                hyperparameters, days), d4rl-sac-quick (config/d4rl_sac_quick.yaml: as
+                d4rl-quick on SAC behaviour data rebuilt from data/d4rl_sac/ROBOT bundles),
+                or a YAML file with sections synergy:, reward:,
                 policy:, pipeline: (and d4rl: when pipeline.benchmark is d4rl)
   --run-id ID   the run directory's name (default: the profile's file name without .yaml)
   --results DIR where run directories go (default: results/ in the synil source tree;
@@ -145,10 +147,12 @@ std::string profilePath(const std::string& profile) {
   if (profile == "paper") return config + "paper_robomimic.yaml";
   if (profile == "d4rl-quick") return config + "d4rl_quick.yaml";
   if (profile == "d4rl-paper") return config + "d4rl_paper.yaml";
+  if (profile == "d4rl-sac-quick") return config + "d4rl_sac_quick.yaml";
   if (!fs::exists(profile))
-    throw synil::InputError("--profile: '" + profile +
-                            "' is not quick, paper, d4rl-quick, d4rl-paper or an existing YAML "
-                            "file");
+    throw synil::InputError(
+        "--profile: '" + profile +
+        "' is not quick, paper, d4rl-quick, d4rl-paper, d4rl-sac-quick or an existing YAML "
+        "file");
   return fs::absolute(profile).string();
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <string>
@@ -19,6 +20,7 @@ namespace synil {
 namespace {
 
 const std::string kSrc = SYNIL_SOURCE_DIR;
+namespace fs = std::filesystem;
 
 using synil_test::has;
 PipelineLayout layout() { return synil_test::planLayout(); }
@@ -158,6 +160,44 @@ TEST(D4rlPlan, BadSectionsAreNamed) {
   EXPECT_NE(synil_test::inputErrorOf([&] {
               planD4rlPipeline(loadPipelineProfile(path), layout());
             }).find("synergy: auto is not supported on D4RL"),
+            std::string::npos);
+}
+
+TEST(D4rlPlan, SacQuickProfileRebuildsFromBundlesAndNamesAMissingOne) {
+  synil_test::TempDir dir;
+  std::string text = synil_test::readAll(kSrc + "/config/d4rl_sac_quick.yaml");
+  const std::string from = "bundle_dir: data/d4rl_sac";
+  ASSERT_NE(text.find(from), std::string::npos);
+  const PipelineProfile shipped = loadPipelineProfile(kSrc + "/config/d4rl_sac_quick.yaml");
+  EXPECT_EQ(shipped.d4rl.behaviour, "sac_bundle");
+  EXPECT_TRUE(shipped.d4rl.arsIterations.empty());
+  // The same profile with its bundles in a fresh directory: none there yet, then all three.
+  text.replace(text.find(from), from.size(), "bundle_dir: " + dir.path() + "/bundles");
+  const std::string path = dir.path() + "/p.yaml";
+  synil_test::writeFile(path, text);
+  const PipelineProfile p = loadPipelineProfile(path);
+  const std::string missing = synil_test::inputErrorOf([&] { planD4rlPipeline(p, layout()); });
+  EXPECT_NE(missing.find("no SAC bundle for half_cheetah at " + dir.path() +
+                         "/bundles/half_cheetah/bundle.json"),
+            std::string::npos)
+      << missing;
+  for (const std::string& robot : p.d4rl.robots) {
+    fs::create_directories(dir.path() + "/bundles/" + robot);
+    synil_test::writeFile(dir.path() + "/bundles/" + robot + "/bundle.json", "{}");
+  }
+  const auto tasks = planD4rlPipeline(p, layout());
+  EXPECT_EQ(tasks.size(), 3u + 9u * (3u + 2u * 3u * d4rlMethods().size()) + 2u);
+  for (const PipelineTask& t : tasks) {
+    if (t.id.rfind("d4rl_", 0) != 0) continue;
+    EXPECT_TRUE(has(t.command, "--from-bundle")) << t.id;
+    EXPECT_FALSE(has(t.command, "--iterations")) << t.id;
+  }
+  std::string bad = text;
+  bad.replace(bad.find("behaviour: sac_bundle"), 21, "behaviour: ppo");
+  synil_test::writeFile(path, bad);
+  EXPECT_NE(synil_test::inputErrorOf([&] {
+              loadPipelineProfile(path);
+            }).find("'d4rl.behaviour' is 'ppo', not ars or sac_bundle"),
             std::string::npos);
 }
 

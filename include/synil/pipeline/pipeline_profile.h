@@ -30,8 +30,12 @@ struct D4rlProfile {
   std::vector<std::string> datasets;  // of random, medium, medium-replay, expert, medium-expert
   long transitions = 100000;          // per random / medium / expert dataset
   long replayTransitions = 0;         // medium-replay thinned to about this many (0: all)
-  std::map<std::string, int> arsIterations;  // per robot
+  std::map<std::string, int> arsIterations;  // per robot (behaviour ars)
   int arsEvalEvery = 10;
+  // ars: an ARS learner per robot makes the datasets; sac_bundle: they are rebuilt from the
+  // committed SAC snapshot bundle bundleDir/ROBOT (docs/formats.md), no training.
+  std::string behaviour = "ars";
+  std::string bundleDir = "data/d4rl_sac";  // relative to the source tree unless absolute
 };
 
 struct PipelineProfile {
