@@ -54,9 +54,10 @@ Writes also DIR/reference_returns.json (random and expert mean returns over 10 e
 (the learning curve).
 --export-bundle BUNDLE_DIR: from the finished SAC run in --out-dir, writes the snapshot bundle
 (docs/formats.md "SAC snapshot bundle": the medium and expert actors and medium-replay's seeds,
-actions and log densities; MBs, not the GBs of the datasets). --from-bundle BUNDLE_DIR: rebuilds the five datasets and
-reference_returns.json from a bundle in minutes, without training, deterministically (the
-recording seeds come from the bundle's --seed; --transitions is the bundle's).
+actions and log densities; megabytes, not the datasets' size).
+--from-bundle BUNDLE_DIR: rebuilds the five datasets and reference_returns.json from a bundle
+in minutes, without training, deterministically (the recording seeds come from the bundle's
+--seed; --transitions is the bundle's).
 )";
 
 std::string fixed(double v, int digits = 1) {

@@ -36,6 +36,7 @@ Dataset example() {
   e.info = {"worse_operator_2", "worse", "arm_square", 4000000000u, true, 3};
   e.finalState = Eigen::RowVectorXd::LinSpaced(3, -1.0, 1.0);
   e.rewards = Eigen::VectorXd::Constant(4, 0.25);
+  e.actionLogProbs = Eigen::VectorXd::LinSpaced(4, -3.5, 0.5);
   e.modelXml = "<mujoco/>";
   d.episodes.push_back(e);
   Episode empty;  // nothing but a name: every size 0
@@ -74,6 +75,9 @@ TEST(DatasetBytes, EveryFieldComesBackBitForBit) {
     EXPECT_TRUE(sameBits(a.finalState.data(), b.finalState.data(), a.finalState.size()));
     ASSERT_EQ(b.rewards.size(), a.rewards.size());
     EXPECT_TRUE(sameBits(a.rewards.data(), b.rewards.data(), a.rewards.size()));
+    ASSERT_EQ(b.actionLogProbs.size(), a.actionLogProbs.size());
+    EXPECT_TRUE(
+        sameBits(a.actionLogProbs.data(), b.actionLogProbs.data(), a.actionLogProbs.size()));
     EXPECT_EQ(b.modelXml, a.modelXml);
   }
   EXPECT_TRUE(std::signbit(r.episodes[0].states(1, 1)));
