@@ -204,7 +204,7 @@ target_link_libraries(synil_score synil_cli synil_data)
 add_executable(synil_bench_synergy src/tools/synil_bench_synergy.cpp)
 target_link_libraries(synil_bench_synergy synil_cli synil_core)
 
-foreach(tool synil_train_reward synil_bench_iql)
+foreach(tool synil_train_reward synil_bench_iql synil_bench_sac)
   add_executable(${tool} src/tools/${tool}.cpp)
   target_link_libraries(${tool} synil_cli synil_data synil_learning)
 endforeach()
@@ -233,7 +233,7 @@ add_executable(synil_bench_sim src/tools/synil_bench_sim.cpp)
 target_link_libraries(synil_bench_sim synil_cli synil_sim)
 
 install(TARGETS ${SYNIL_LIBRARIES} synil_pipeline synil_score synil_convert synil_collect synil_train_reward synil_train_policy synil_evaluate
-  synil_report synil_dataset_stats synil_bench_iql synil_bench_synergy synil_bench_sim synil_bench_scoring_latency
+  synil_report synil_dataset_stats synil_bench_iql synil_bench_sac synil_bench_synergy synil_bench_sim synil_bench_scoring_latency
   synil_bench_recorder arm_bridge demonstrator recorder policy reward_service scoring
   state_action_pairing
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -649,7 +649,7 @@ target_link_libraries(synil_d4rl PUBLIC synil_locomotion synil_ars)
 add_dependencies(synil_d4rl synil_version)
 # SAC behaviour data (docs/d4rl.md): the D4RL behaviour layer plus the LibTorch learner, so only
 # this library and synil_make_d4rl load torch, not synil_d4rl.
-add_library(synil_d4rl_sac src/eval/d4rl_sac.cpp)
+add_library(synil_d4rl_sac src/eval/d4rl_sac.cpp src/eval/d4rl_sac_bundle.cpp)
 target_link_libraries(synil_d4rl_sac PUBLIC synil_d4rl synil_learning)
 add_executable(synil_make_d4rl src/tools/synil_make_d4rl.cpp)
 target_link_libraries(synil_make_d4rl synil_cli synil_d4rl_sac synil_io)
@@ -671,6 +671,14 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_d4rl_sac synil_d4rl_sac synil_io yaml-cpp)
   add_dependencies(test_d4rl_sac synil_make_d4rl)
   target_compile_definitions(test_d4rl_sac PRIVATE
+    SYNIL_MAKE_D4RL_BIN="$<TARGET_FILE:synil_make_d4rl>")
+  synil_add_unit_test(test_d4rl_sac_bundle synil_d4rl_sac synil_io)
+  add_dependencies(test_d4rl_sac_bundle synil_make_d4rl)
+  target_compile_definitions(test_d4rl_sac_bundle PRIVATE
+    SYNIL_MAKE_D4RL_BIN="$<TARGET_FILE:synil_make_d4rl>")
+  synil_add_unit_test(test_d4rl_sac_log_probs synil_d4rl_sac synil_io yaml-cpp)
+  add_dependencies(test_d4rl_sac_log_probs synil_make_d4rl)
+  target_compile_definitions(test_d4rl_sac_log_probs PRIVATE
     SYNIL_MAKE_D4RL_BIN="$<TARGET_FILE:synil_make_d4rl>")
   synil_add_unit_test(test_locomotion_rollout synil_rollout yaml-cpp)
   synil_add_unit_test(test_arm_rollout synil_rollout)
@@ -704,6 +712,8 @@ set_source_files_properties(src/learning/data_parallel.cpp PROPERTIES
 # The IQL benchmark times torch's SGEMM itself (the floor of the step).
 target_include_directories(synil_bench_iql SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_bench_iql ${TORCH_LIBRARIES})
+target_include_directories(synil_bench_sac SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+target_link_libraries(synil_bench_sac ${TORCH_LIBRARIES})
 if(CATKIN_ENABLE_TESTING)
   # Two processes on loopback against one (each tool run a few seconds).
   synil_add_unit_test(test_data_parallel synil_data synil_learning)

@@ -13,6 +13,7 @@
 #include "synil/core/version.h"
 #include "synil/eval/d4rl_behaviour.h"
 #include "synil/eval/d4rl_sac.h"
+#include "synil/eval/d4rl_sac_bundle.h"
 #include "synil/io/hdf5_io.h"
 #include "synil/io/json_io.h"
 
@@ -25,6 +26,8 @@ const char* kUsage =
                        ARS:  [--iterations N] [--eval-every K]
                        SAC:  [--env-steps N] [--eval-every-steps K] [--checkpoint-every C]
                              [--random-steps R] [--threads T] [--restart]
+       synil_make_d4rl --robot ROBOT --out-dir RUN_DIR --export-bundle BUNDLE_DIR
+       synil_make_d4rl --robot ROBOT --out-dir DIR --from-bundle BUNDLE_DIR
 
 --behaviour ars (default, minutes): a linear policy trained with ARS V2-t (Mania et al. 2018
 hyperparameters) for N iterations (default 100), evaluated every K iterations (default 10) on E
@@ -49,6 +52,12 @@ transitions spread over the whole run.
 Writes also DIR/reference_returns.json (random and expert mean returns over 10 episodes, for
 100 × (R − R_random) / (R_expert − R_random); the behaviour and its parameters), DIR/training.csv
 (the learning curve).
+--export-bundle BUNDLE_DIR: from the finished SAC run in --out-dir, writes the snapshot bundle
+(docs/formats.md "SAC snapshot bundle": the medium and expert actors and medium-replay's seeds,
+actions and log densities; megabytes, not the datasets' size).
+--from-bundle BUNDLE_DIR: rebuilds the five datasets and reference_returns.json from a bundle
+in minutes, without training, deterministically (the recording seeds come from the bundle's
+--seed; --transitions is the bundle's).
 )";
 
 std::string fixed(double v, int digits = 1) {
@@ -65,11 +74,14 @@ struct Options {
   long random_steps = synil::kSacRandomSteps;
   uint32_t seed = 0;
   bool quiet = false, restart = false;
+  std::string export_bundle, from_bundle;
 };
 
 // What a behaviour learner leaves for the datasets.
 struct Behaviour {
   std::function<synil::LocomotionPolicy(uint32_t seed)> medium, expert;  // seed: sampled actions
+  // Stochastic behaviours: the same draws with their log densities (empty: deterministic).
+  std::function<synil::LocomotionSampler(uint32_t seed)> medium_sampler, expert_sampler;
   synil::Dataset replay;  // everything the learner stored up to the medium snapshot
   nlohmann::json meta;    // behaviour, its parameters, the chosen snapshots
   long env_steps = 0;
@@ -224,6 +236,12 @@ Behaviour trainSac(const Options& o, synil::LocomotionRobot robot) {
   Behaviour b;
   b.expert = [expert_policy](uint32_t seed) { return sampledSacPolicy(expert_policy, seed); };
   b.medium = [medium_policy](uint32_t seed) { return sampledSacPolicy(medium_policy, seed); };
+  b.expert_sampler = [expert_policy](uint32_t seed) {
+    return sampledSacSampler(expert_policy, seed);
+  };
+  b.medium_sampler = [medium_policy](uint32_t seed) {
+    return sampledSacSampler(medium_policy, seed);
+  };
   b.replay = sacReplayEpisodes(learner.replay(), medium_steps, config);
   b.meta["behaviour"] = "sac";
   b.meta["sac"] = {{"env_steps", config.steps},
@@ -243,6 +261,23 @@ Behaviour trainSac(const Options& o, synil::LocomotionRobot robot) {
   b.meta["expert_snapshot"] = {{"env_steps", expert_steps}, {"eval_return", returns[expert]}};
   b.meta["medium_snapshot"] = {{"env_steps", medium_steps}, {"eval_return", returns[medium]}};
   b.env_steps = learner.envSteps();
+  return b;
+}
+
+// The behaviour of a finished SAC run, from its bundle: no training.
+Behaviour bundleBehaviour(const synil::SacBundle& bundle, synil::LocomotionRobot robot) {
+  using namespace synil;
+  LocomotionTask task(robot);
+  Behaviour b;
+  const SacPolicy expert = bundle.expert.policy, medium = bundle.medium.policy;
+  b.expert = [expert](uint32_t seed) { return sampledSacPolicy(expert, seed); };
+  b.medium = [medium](uint32_t seed) { return sampledSacPolicy(medium, seed); };
+  b.expert_sampler = [expert](uint32_t seed) { return sampledSacSampler(expert, seed); };
+  b.medium_sampler = [medium](uint32_t seed) { return sampledSacSampler(medium, seed); };
+  b.replay = resimulateSacReplay(task, bundle);
+  for (const char* key : {"behaviour", "sac", "expert_snapshot", "medium_snapshot"})
+    if (bundle.meta.contains(key)) b.meta[key] = bundle.meta[key];
+  b.env_steps = bundle.meta.value("training_env_steps", 0L);
   return b;
 }
 
@@ -282,6 +317,10 @@ int main(int argc, char** argv) {
         o.threads = args.integer(1);
       else if (args.is("--seed"))
         o.seed = static_cast<uint32_t>(args.unsignedInteger());
+      else if (args.is("--export-bundle"))
+        o.export_bundle = args.value();
+      else if (args.is("--from-bundle"))
+        o.from_bundle = args.value();
       else if (args.is("--quiet"))
         o.quiet = true;
       else if (args.is("--restart"))
@@ -300,9 +339,29 @@ int main(int argc, char** argv) {
       throw InputError(std::string("--robot: ") + e.what());
     }
     const LocomotionSpec& spec = locomotionSpec(robot);
+    if (!o.export_bundle.empty()) {
+      const SacBundle bundle = exportSacBundle(o.out_dir, o.replay_transitions);
+      if (bundle.robot != spec.name)
+        throw InputError(o.out_dir + ": a run of " + bundle.robot + ", not of " + spec.name);
+      writeSacBundle(o.export_bundle, bundle);
+      std::printf("%s: wrote the SAC bundle %s (%zu medium-replay episodes, %ld transitions)\n",
+                  spec.name.c_str(), o.export_bundle.c_str(), bundle.replayEpisodes.size(),
+                  static_cast<long>(bundle.replayActions.rows()));
+      return 0;
+    }
+    SacBundle bundle;
+    if (!o.from_bundle.empty()) {
+      bundle = readSacBundle(o.from_bundle, spec.name);
+      o.seed = bundle.seed;
+      o.transitions = bundle.transitions;
+      o.replay_transitions = 0;  // the bundle holds medium-replay as thinned
+      o.behaviour = "sac";
+    }
     std::filesystem::create_directories(o.out_dir + "/policies");
     const auto start = Clock::now();
-    const Behaviour behaviour = o.behaviour == "sac" ? trainSac(o, robot) : trainArs(o, robot);
+    const Behaviour behaviour = !o.from_bundle.empty() ? bundleBehaviour(bundle, robot)
+                                : o.behaviour == "sac" ? trainSac(o, robot)
+                                                       : trainArs(o, robot);
     const double training_seconds = secondsSince(start);
 
     LocomotionTask eval_task(robot);
@@ -334,12 +393,17 @@ int main(int argc, char** argv) {
           collectLocomotionDataset(eval_task, uniformRandomPolicy(spec.action_dim, seed + 11), n,
                                    2000000 + seed));
     say("recording medium (" + std::to_string(n) + " transitions)");
+    // A stochastic behaviour's datasets carry each action's log density (D4RL's infos).
+    auto collect = [&](const auto& policy, const auto& sampler, uint32_t s, uint32_t seed0) {
+      return sampler ? collectLocomotionDataset(eval_task, sampler(s), n, seed0)
+                     : collectLocomotionDataset(eval_task, policy(s), n, seed0);
+    };
     const Dataset medium_data =
-        collectLocomotionDataset(eval_task, behaviour.medium(seed + 12), n, 3000000 + seed);
+        collect(behaviour.medium, behaviour.medium_sampler, seed + 12, 3000000 + seed);
     write("medium", medium_data);
     say("recording expert (" + std::to_string(n) + " transitions)");
     const Dataset expert_data =
-        collectLocomotionDataset(eval_task, behaviour.expert(seed + 13), n, 4000000 + seed);
+        collect(behaviour.expert, behaviour.expert_sampler, seed + 13, 4000000 + seed);
     write("expert", expert_data);
     Dataset medium_expert = medium_data;
     for (const Episode& e : expert_data.episodes) medium_expert.episodes.push_back(e);
@@ -361,8 +425,13 @@ int main(int argc, char** argv) {
                              {"our_expert_fraction", expert_return / published.expert_return}};
     ref["transitions"] = o.transitions;
     ref["medium_replay"] = {{"transitions", medium_replay.totalSteps()},
+                            {"replay_transitions", o.replay_transitions},
                             {"episodes", medium_replay.episodes.size()},
                             {"replay_transitions_before_thinning", replay_total}};
+    if (!o.from_bundle.empty()) {  // the run's own counts, and where these files came from
+      ref["medium_replay"] = bundle.meta.value("medium_replay", ref["medium_replay"]);
+      ref["rebuilt_from_bundle"] = {{"format", "synil_sac_bundle"}, {"version", kSacBundleVersion}};
+    }
     ref["training_env_steps"] = behaviour.env_steps;
     ref["training_seconds"] = training_seconds;
     writeJsonAtomically(o.out_dir + "/reference_returns.json", ref);
