@@ -67,7 +67,8 @@ double gridCoverage(const PlanarPose& block) {
   const double step = 0.25;
   long inside = 0, total = 0;
   const auto inT = [](double x, double y) {
-    return (x >= -60 && x <= 60 && y >= 0 && y <= 30) || (x >= -15 && x <= 15 && y >= 30 && y <= 120);
+    return (x >= -60 && x <= 60 && y >= 0 && y <= 30) ||
+           (x >= -15 && x <= 15 && y >= 30 && y <= 120);
   };
   for (double u = -60 + step / 2; u < 60; u += step)
     for (double v = step / 2; v < 120; v += step) {
