@@ -43,7 +43,7 @@ add_service_files(FILES
 generate_messages(DEPENDENCIES std_msgs sensor_msgs geometry_msgs visualization_msgs)
 
 set(SYNIL_LIBRARIES synil_core synil_cli synil_io synil_data synil_sim synil_learning_config
-  synil_learning synil_eval synil_rollout synil_pipeline_core synil_results synil_pairing synil_markers synil_nodes synil_nodelets)
+  synil_learning synil_eval synil_rollout synil_pipeline_core synil_results synil_pairing synil_markers synil_graph synil_nodes synil_nodelets)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${SYNIL_LIBRARIES} synil_doctor_lib synil_doctor_input synil_tuning synil_tuned_params
@@ -75,7 +75,8 @@ add_library(synil_core
   src/core/dataset.cpp src/core/normalizer.cpp src/core/running_stats.cpp
   src/core/symmetric_eigenvalues.cpp src/core/synergy.cpp src/core/streaming_scorer.cpp
   src/core/duration_text.cpp src/core/package_paths.cpp src/core/topic_pairing.cpp
-  src/core/atomic_file.cpp src/core/score_reference.cpp)
+  src/core/atomic_file.cpp src/core/score_reference.cpp src/core/stream_gaps.cpp
+  src/core/disk_space.cpp src/core/sample_check.cpp)
 # package_paths finds <prefix>/share/synil from the loaded library's own location (dladdr). In the
 # devel space that directory gets one link, config -> the source tree's config/, and the source
 # tree is its canonical parent; nothing in a binary names the source tree.
@@ -156,6 +157,11 @@ add_library(synil_pairing src/ros/paired_source.cpp)
 target_link_libraries(synil_pairing PUBLIC synil_data synil_core ${roscpp_LIBRARIES})
 add_dependencies(synil_pairing ${PROJECT_NAME}_generate_messages_cpp)
 
+# ros: what every node does about the master (master_watch.h): notices it going away and coming
+# back, and registers the node's topics with a restarted one.
+add_library(synil_graph src/ros/master_watch.cpp)
+target_link_libraries(synil_graph PUBLIC ${roscpp_LIBRARIES})
+
 # ros: the scoring node's rviz markers as messages (no node handle: unit-tested without a master).
 add_library(synil_markers src/ros/score_markers.cpp)
 target_link_libraries(synil_markers PUBLIC synil_core ${rostime_LIBRARIES})
@@ -164,8 +170,8 @@ target_link_libraries(synil_markers PUBLIC synil_core ${rostime_LIBRARIES})
 # one and spins.
 add_library(synil_nodes src/ros/state_action_pairing_node.cpp src/ros/scoring_node.cpp
   src/ros/scoring_params.cpp
-  src/ros/episode_recorder.cpp src/ros/recorder_params.cpp)
-target_link_libraries(synil_nodes PUBLIC synil_pairing synil_io synil_markers ${diagnostic_updater_LIBRARIES}
+  src/ros/episode_recorder.cpp src/ros/recorder_accounting.cpp src/ros/recorder_params.cpp)
+target_link_libraries(synil_nodes PUBLIC synil_pairing synil_io synil_markers synil_graph ${diagnostic_updater_LIBRARIES}
   ${topic_tools_LIBRARIES} ${roscpp_LIBRARIES})
 add_dependencies(synil_nodes ${PROJECT_NAME}_generate_messages_cpp synil_version)
 
@@ -311,6 +317,9 @@ if(CATKIN_ENABLE_TESTING)
     src/learning/version_string.cpp)
   synil_add_unit_test(test_streaming_scorer synil_core)
   synil_add_unit_test(test_atomic_file synil_core)
+  synil_add_unit_test(test_stream_gaps synil_core)
+  synil_add_unit_test(test_disk_space synil_core)
+  synil_add_unit_test(test_sample_check synil_core)
   synil_add_unit_test(test_model_metadata synil_core yaml-cpp)
   synil_add_unit_test(test_normalizer synil_data)
   synil_add_unit_test(test_synil_score_cli synil_data)
@@ -401,6 +410,12 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/recorder_nodelet.test DEPENDENCIES test_recorder synil_nodelets)
   add_rostest(test/rostest/recorder_start_race.test DEPENDENCIES recorder demonstrator arm_bridge)
   add_rostest(test/rostest/private_graph.test)
+  # Faults of the live path and a short soak (docs/nodes.md "Faults", scripts/soak/).
+  foreach(fault master_restart disk_full unwritable_dir bridge_stall flood)
+    add_rostest(test/rostest/fault_${fault}.test DEPENDENCIES recorder arm_bridge scoring)
+  endforeach()
+  add_rostest(test/rostest/soak_short.test DEPENDENCIES recorder arm_bridge scoring reward_service
+    synil_nodelets synil_collect synil_train_reward)
   # A tiny BC policy made at build time for the policy-node rostest (determinism, not quality).
   set(SYNIL_TEST_POLICY ${CMAKE_CURRENT_BINARY_DIR}/test_policy.pt)
   add_custom_command(OUTPUT ${SYNIL_TEST_POLICY}
@@ -554,11 +569,11 @@ endif()
 # (LibTorch through synil_learning), each in a library of its own so that synil_nodes and
 # synil_nodelets stay free of both (docs/architecture.md).
 add_library(synil_sim_nodes src/ros/arm_bridge_node.cpp src/ros/demonstrator_node.cpp)
-target_link_libraries(synil_sim_nodes PUBLIC synil_sim ${diagnostic_updater_LIBRARIES}
+target_link_libraries(synil_sim_nodes PUBLIC synil_sim synil_graph ${diagnostic_updater_LIBRARIES}
   ${roscpp_LIBRARIES})
 add_dependencies(synil_sim_nodes ${PROJECT_NAME}_generate_messages_cpp)
 add_library(synil_learning_nodes src/ros/policy_node.cpp src/ros/reward_service_node.cpp)
-target_link_libraries(synil_learning_nodes PUBLIC synil_learning ${diagnostic_updater_LIBRARIES}
+target_link_libraries(synil_learning_nodes PUBLIC synil_learning synil_graph ${diagnostic_updater_LIBRARIES}
   ${roscpp_LIBRARIES})
 add_dependencies(synil_learning_nodes ${PROJECT_NAME}_generate_messages_cpp)
 install(TARGETS synil_sim_nodes synil_learning_nodes

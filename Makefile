@@ -8,7 +8,7 @@ DEVEL := $(WS)/devel
 BIN := $(DEVEL)/lib/synil
 RUN := source $(DEVEL)/setup.bash &&
 
-.PHONY: all deps build test test-unit demo bench fuzz deb clean help
+.PHONY: all deps build test test-unit demo bench soak fuzz deb clean help
 
 all: build
 
@@ -23,6 +23,9 @@ help:
 	@echo "              vs the C++ scorer and its overhead per call; synil_score on"
 	@echo "              300 bags; scoring-node latency, remote and nodelet; reward service;"
 	@echo "              sim speed and 300-demo generation; IQL step and SAC update vs PyTorch and the 2-core floor)"
+	@echo "make soak   - the live graph (bridge 100 Hz, recorder, scoring x2, reward service) for"
+	@echo "              MINUTES=N (default 30): RSS, fds, latency, drops every 10 s; CSV, PNG,"
+	@echo "              verdict in results/soak/ (ARGS=\"--help\" for the options)"
 	@echo "make fuzz   - libFuzzer + ASan/UBSan on every reader; SECONDS=N each (default 60),"
 	@echo "              TARGETS=\"csv bag hdf5 profile topics\" to choose"
 	@echo "make deb    - a Debian package of synil (prefix /opt/synil) in build/deb/, then lintian"
@@ -58,6 +61,10 @@ bench: build
 	@$(RUN) /usr/bin/python3 scripts/bench_iql.py --synil-bin $(BIN)/synil_bench_iql
 	@echo
 	@$(RUN) /usr/bin/python3 scripts/bench_sac.py --synil-bin $(BIN)/synil_bench_sac
+
+MINUTES ?= 30
+soak: build
+	@$(RUN) /usr/bin/python3 scripts/soak/soak.py --minutes $(MINUTES) --bin $(BIN) $(ARGS)
 
 SECONDS ?= 60
 TARGETS ?= csv bag hdf5 profile topics

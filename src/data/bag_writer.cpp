@@ -147,6 +147,18 @@ void SynilBagWriter::discard() {
     throw std::runtime_error(activePath_ + ": cannot delete: " + std::strerror(errno));
 }
 
+std::string SynilBagWriter::abandon() {
+  if (bag_) {
+    try {
+      bag_->close();
+    } catch (...) {
+      // Whatever reached the disk stays there; the reindex recovers the completed chunks.
+    }
+    bag_.reset();
+  }
+  return activePath_;
+}
+
 synil::EpisodeMetadata metadataFromEpisode(const Episode& episode) {
   synil::EpisodeMetadata m;
   m.operator_id = episode.info.operatorId;

@@ -10,6 +10,7 @@
 #include "synil/StateAction.h"
 #include "synil/core/errors.h"
 #include "synil/core/package_paths.h"
+#include "synil/ros/master_watch.h"
 #include "synil/ros/ros_params.h"
 #include "synil/sim/square_task.h"
 
@@ -27,6 +28,7 @@ ArmBridgeParams readArmBridgeParams(const ros::NodeHandle& pnh) {
   readParam(pnh, "bad_command", badCommand, &problem);
   readParam(pnh, "command_timeout", p.commandTimeout, &problem);
   readParam(pnh, "initial_seed", p.initialSeed, &problem);
+  readParam(pnh, "rate", p.rateHz, &problem);
   ros::param::param("/use_sim_time", p.publishClock, false);
   if (!problem.empty()) throw InputError(problem);
   if (mode == "lockstep")
@@ -40,6 +42,8 @@ ArmBridgeParams readArmBridgeParams(const ros::NodeHandle& pnh) {
   if (!(p.commandTimeout > 0.0))
     throw InputError("parameter ~command_timeout must be > 0 s, got " +
                      std::to_string(p.commandTimeout));
+  if (!(p.rateHz > 0.0) || p.rateHz > 1000.0)
+    throw InputError("parameter ~rate must be in (0, 1000] Hz, got " + std::to_string(p.rateHz));
   if (p.initialSeed < 0)
     throw InputError("parameter ~initial_seed must be >= 0, got " + std::to_string(p.initialSeed));
   return p;
@@ -60,12 +64,20 @@ ArmBridgeNode::ArmBridgeNode(ros::NodeHandle& nh, const ArmBridgeParams& params)
   resetService_ = nh.advertiseService("arm/reset", &ArmBridgeNode::onReset, this);
   if (params_.mode == ArmBridgeMode::kRealtime)
     timer_ =
-        nh.createSteadyTimer(ros::WallDuration(1.0 / kControlHz), &ArmBridgeNode::onTick, this);
+        nh.createSteadyTimer(ros::WallDuration(1.0 / params_.rateHz), &ArmBridgeNode::onTick, this);
+  masterWatch_ = std::make_unique<MasterWatch>(
+      nh, "arm_bridge", MasterWatch::Handlers{nullptr, [this, nh](double) mutable {
+                                                resetService_.shutdown();
+                                                resetService_ = nh.advertiseService(
+                                                    "arm/reset", &ArmBridgeNode::onReset, this);
+                                              }});
   // force_update: in lockstep with sim time, ros::Time stands still while no client steps.
   diagnosticsTimer_ = nh.createSteadyTimer(
       ros::WallDuration(1.0), [this](const ros::SteadyTimerEvent&) { updater_.force_update(); });
   ROS_INFO("arm_bridge: %s mode, model %s, out-of-range commands %s",
-           params_.mode == ArmBridgeMode::kLockstep ? "lockstep" : "realtime",
+           params_.mode == ArmBridgeMode::kLockstep
+               ? "lockstep"
+               : ("realtime (" + std::to_string(params_.rateHz) + " Hz)").c_str(),
            params_.modelPath.c_str(),
            params_.outOfRange == OutOfRangePolicy::kReject ? "rejected" : "clamped");
 }

@@ -1,7 +1,6 @@
 #include "synil/ros/episode_recorder.h"
 
 #include <rosbag/bag.h>
-#include <sys/statvfs.h>
 
 #include <algorithm>
 #include <boost/filesystem.hpp>
@@ -15,17 +14,21 @@
 namespace synil {
 namespace {
 
-double freeBytes(const std::string& dir) {
-  struct statvfs s;
-  if (statvfs(dir.c_str(), &s) != 0) return -1.0;
-  return static_cast<double>(s.f_bavail) * static_cast<double>(s.f_frsize);
-}
+double mib(double bytes) { return bytes / (1024.0 * 1024.0); }
 
 }  // namespace
 
 EpisodeRecorder::EpisodeRecorder(ros::NodeHandle& nh, const RecorderParams& params)
-    : params_(params) {
-  boost::filesystem::create_directories(params_.directory);
+    : params_(params),
+      sampleCheck_(params.stateDim, params.actionDim),
+      stalls_(params.stallSeconds),
+      reserve_(params.directory, params.reserveBytes) {
+  // A directory the recorder cannot write is found now, not at the first episode.
+  boost::system::error_code error;
+  boost::filesystem::create_directories(params_.directory, error);
+  if (error)
+    throw InputError("~directory " + params_.directory + ": cannot create it: " + error.message());
+  checkWritableDirectory(params_.directory);
   if (params_.topicsConfig.empty()) {
     stateActionSub_ = nh.subscribe<synil::StateAction>(
         params_.stateActionTopic, params_.queueSize,
@@ -52,10 +55,28 @@ EpisodeRecorder::EpisodeRecorder(ros::NodeHandle& nh, const RecorderParams& para
         [this, topic](const topic_tools::ShapeShifter::ConstPtr& m) { onExtra(topic, m); }));
   ros::NodeHandle serviceNh(nh);
   serviceNh.setCallbackQueue(&serviceQueue_);
-  startService_ =
-      serviceNh.advertiseService("recorder/start_episode", &EpisodeRecorder::onStart, this);
-  stopService_ =
-      serviceNh.advertiseService("recorder/stop_episode", &EpisodeRecorder::onStop, this);
+  advertiseServices(serviceNh);
+  // On the service thread: a restarted master gets the services again between two calls.
+  masterWatch_ = std::make_unique<MasterWatch>(
+      serviceNh, "recorder",
+      MasterWatch::Handlers{[this] {
+                              std::lock_guard<std::mutex> lock(mutex_);
+                              if (!recording_) return;
+                              ++outagesInEpisode_;
+                              ROS_WARN(
+                                  "recorder: episode %u goes on recording to %s over the "
+                                  "connection already made",
+                                  episodeId_, writer_.activePath().c_str());
+                            },
+                            [this, serviceNh](double) mutable {
+                              advertiseServices(serviceNh);
+                              std::lock_guard<std::mutex> lock(mutex_);
+                              if (recording_)
+                                ROS_WARN(
+                                    "recorder: services advertised again; episode %u "
+                                    "continues in the same bag (%ld steps so far)",
+                                    episodeId_, steps_);
+                            }});
   serviceSpinner_ = std::make_unique<ros::AsyncSpinner>(1, &serviceQueue_);
   serviceSpinner_->start();
   updater_.setHardwareID("synil_recorder");
@@ -66,6 +87,15 @@ EpisodeRecorder::EpisodeRecorder(ros::NodeHandle& nh, const RecorderParams& para
            params_.compression == BagCompression::kLz4 ? "lz4" : "uncompressed",
            params_.topicsConfig.empty() ? params_.stateActionTopic.c_str()
                                         : ("paired topics from " + params_.topicsConfig).c_str());
+}
+
+void EpisodeRecorder::advertiseServices(ros::NodeHandle& serviceNh) {
+  startService_.shutdown();
+  stopService_.shutdown();
+  startService_ =
+      serviceNh.advertiseService("recorder/start_episode", &EpisodeRecorder::onStart, this);
+  stopService_ =
+      serviceNh.advertiseService("recorder/stop_episode", &EpisodeRecorder::onStop, this);
 }
 
 bool EpisodeRecorder::onStart(synil::StartEpisode::Request& req,
@@ -93,6 +123,15 @@ bool EpisodeRecorder::onStart(synil::StartEpisode::Request& req,
     ROS_ERROR("recorder: %s", text);
     return true;
   }
+  if (!reserve_.hold()) {
+    res.message = "refusing to start: no room on " + params_.directory + " for the " +
+                  std::to_string(mib(params_.reserveBytes)) +
+                  " MiB reserve that lets a bag be closed when the disk fills";
+    lastProblem_ = res.message;
+    ROS_ERROR("recorder: %s", res.message.c_str());
+    return true;
+  }
+  haveEarly_ = false;
   const uint32_t id = episodeId_ + 1;
   char stamp[32];
   const std::time_t now = std::time(nullptr);
@@ -132,6 +171,9 @@ bool EpisodeRecorder::onStart(synil::StartEpisode::Request& req,
   droppedPerTopic_.clear();
   messagesPerTopic_.clear();
   finalState_.clear();
+  stalls_ = StreamGapDetector(params_.stallSeconds);
+  rejectedInEpisode_ = 0;
+  outagesInEpisode_ = 0;
   if (paired_) {
     paired_->restart(id);
     pairingAtStart_ = paired_->counts();
@@ -146,6 +188,7 @@ bool EpisodeRecorder::onStart(synil::StartEpisode::Request& req,
 
 void EpisodeRecorder::onStateAction(const synil::StateAction& msg, const ros::Time& received) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!acceptSample(msg)) return;
   lastMessage_ = ros::WallTime::now();
   haveLastSeen_ = true;
   lastSeenSource_ = msg.episode_id;
@@ -180,15 +223,65 @@ void EpisodeRecorder::onStateAction(const synil::StateAction& msg, const ros::Ti
                       topic.c_str());
   }
   nextStep_ = static_cast<long>(msg.step) + 1;
+  const double stall = stalls_.observe(ros::WallTime::now().toSec());
+  if (stall > 0.0) {
+    ++stallsTotal_;
+    stalledSecondsTotal_ += stall;
+    ROS_WARN(
+        "recorder: episode %u: nothing arrived on %s for %.2f s before step %u (a stall: "
+        "counted; steps are missing only if their numbers are)",
+        episodeId_, topic.c_str(), stall, msg.step);
+  }
+  const double free = freeBytes(params_.directory);
+  if (free >= 0.0 && free < params_.stopFreeBytes) {
+    char text[256];
+    std::snprintf(text, sizeof(text),
+                  "the disk is nearly full (%.2f MiB free on %s, below "
+                  "~stop_free_bytes %.2f MiB)",
+                  mib(free), params_.directory.c_str(), mib(params_.stopFreeBytes));
+    closeEarly(text, false);
+    return;
+  }
   try {
     writer_.write(msg, received.isZero() ? ros::Time::now() : received);
     ++steps_;
     ++messagesPerTopic_[topic];
   } catch (const std::exception& e) {
-    ++droppedPerTopic_[topic];
-    ++totalDropped_;
-    lastProblem_ = e.what();
+    closeEarly(std::string("writing the bag failed: ") + e.what(), true);
   }
+}
+
+void EpisodeRecorder::closeEarly(const std::string& reason, bool bagDamaged) {
+  reserve_.release();  // room for the index and the metadata
+  const uint32_t episode = episodeId_;
+  std::string closeError;
+  if (!bagDamaged) {
+    try {
+      earlyBag_ = finish(false, "incomplete: " + reason);
+      earlyKept_ = true;
+      ROS_ERROR(
+          "recorder: episode %u closed early: %s; %s holds its %ld steps and is marked "
+          "incomplete; the recorder refuses new episodes until there is room again",
+          episode, reason.c_str(), earlyBag_.c_str(), steps_);
+    } catch (const std::exception& e) {
+      closeError = std::string(", and closing the bag failed too: ") + e.what();
+      bagDamaged = true;
+    }
+  }
+  if (bagDamaged) {
+    // A failed write leaves rosbag's chunk half written: closing it would index records that
+    // are not there. What reached the disk is recovered by a reindex, as after a crash.
+    recording_ = false;
+    earlyKept_ = false;
+    earlyBag_ = writer_.abandon();
+    ROS_ERROR(
+        "recorder: episode %u: %s%s; what was written stays in %s, unindexed: recover it "
+        "with synil_convert --reindex %s",
+        episode, reason.c_str(), closeError.c_str(), earlyBag_.c_str(), earlyBag_.c_str());
+  }
+  haveEarly_ = true;
+  earlyReason_ = reason;
+  lastProblem_ = "episode " + std::to_string(episode) + " closed early: " + reason;
 }
 
 void EpisodeRecorder::onExtra(const std::string& topic,
@@ -228,30 +321,7 @@ void EpisodeRecorder::waitForEndStep(long endStep) {
   }
 }
 
-long EpisodeRecorder::droppedSoFar() {
-  if (!paired_) {
-    long dropped = 0;
-    for (const auto& kv : droppedPerTopic_) dropped += kv.second;
-    return dropped;
-  }
-  const PairingCounts now = paired_->counts();
-  const TopicsConfig& c = paired_->config();
-  auto bad = [](const InputCounts& counts) { return counts.missing + counts.stale; };
-  std::vector<std::string> inputs;
-  for (size_t i = 0; i < c.stateTopics(); ++i) {
-    inputs.push_back(c.stateTopic(i).topic);
-    droppedPerTopic_[inputs.back()] = bad(now.stateStream(i)) - bad(pairingAtStart_.stateStream(i));
-  }
-  inputs.push_back(c.action.topic);
-  droppedPerTopic_[c.action.topic] = bad(now.action) - bad(pairingAtStart_.action);
-  long dropped = now.skipped - pairingAtStart_.skipped;     // a tick with several bad inputs: once
-  dropped += paired_->withoutPose() - withoutPoseAtStart_;  // ticks without a state.tf pose
-  for (const auto& kv : droppedPerTopic_)
-    if (std::find(inputs.begin(), inputs.end(), kv.first) == inputs.end()) dropped += kv.second;
-  return dropped;
-}
-
-std::string EpisodeRecorder::finish(bool taskSuccess, bool interrupted) {
+std::string EpisodeRecorder::finish(bool taskSuccess, const std::string& mark) {
   const long dropped = droppedSoFar();
   if (paired_) totalDropped_ += dropped;
   metadata_.task_success = taskSuccess;
@@ -259,7 +329,7 @@ std::string EpisodeRecorder::finish(bool taskSuccess, bool interrupted) {
   metadata_.dropped = static_cast<uint32_t>(dropped);
   metadata_.stop_time = ros::Time::now();
   metadata_.final_state = finalState_;
-  if (interrupted) metadata_.task += metadata_.task.empty() ? "interrupted" : " (interrupted)";
+  if (!mark.empty()) metadata_.task += metadata_.task.empty() ? mark : " (" + mark + ")";
   recording_ = false;
   haveLastStopped_ = sourceLocked_;
   lastStoppedSource_ = sourceEpisode_;
@@ -276,6 +346,17 @@ bool EpisodeRecorder::onStop(synil::StopEpisode::Request& req, synil::StopEpisod
   std::lock_guard<std::mutex> lock(mutex_);
   res.success = false;
   res.kept = false;
+  if (!recording_ && haveEarly_) {
+    haveEarly_ = false;
+    res.kept = earlyKept_;
+    res.bag_path = earlyBag_;
+    res.steps = static_cast<uint32_t>(steps_);
+    res.dropped = static_cast<uint32_t>(droppedSoFar());
+    res.message = "episode " + std::to_string(episodeId_) + " was closed early (" + earlyReason_ +
+                  "): " + std::to_string(steps_) + " steps in " + earlyBag_ +
+                  (earlyKept_ ? "" : ", unindexed: recover it with synil_convert --reindex");
+    return true;
+  }
   if (!recording_) {
     res.message = "no episode is recording";
     return true;
@@ -302,10 +383,13 @@ bool EpisodeRecorder::onStop(synil::StopEpisode::Request& req, synil::StopEpisod
       res.message = "episode " + std::to_string(episodeId_) + " discarded" +
                     (req.discard ? "" : ": " + std::to_string(dropped) + " step(s) dropped");
     } else {
-      res.bag_path = finish(req.task_success, false);
+      res.bag_path = finish(req.task_success, "");
       res.kept = true;
       res.message = "episode " + std::to_string(episodeId_) + ": " + std::to_string(steps_) +
-                    " steps, " + std::to_string(dropped) + " dropped, " + res.bag_path;
+                    " steps, " + std::to_string(dropped) + " dropped, " +
+                    std::to_string(stalls_.stalls().count) + " stall(s), " +
+                    std::to_string(rejectedInEpisode_) + " malformed message(s) refused, " +
+                    std::to_string(outagesInEpisode_) + " master outage(s), " + res.bag_path;
     }
     res.success = true;
   } catch (const std::exception& e) {
@@ -319,48 +403,11 @@ void EpisodeRecorder::closeOnShutdown() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!recording_) return;
   try {
-    const std::string path = finish(false, true);
+    const std::string path = finish(false, "interrupted");
     ROS_WARN("recorder: shutdown during episode %u: closed %s (%ld steps)", episodeId_,
              path.c_str(), steps_);
   } catch (const std::exception& e) {
     ROS_ERROR("recorder: could not close the bag on shutdown: %s", e.what());
-  }
-}
-
-void EpisodeRecorder::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (totalDropped_ > 0)
-    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%ld messages dropped", totalDropped_);
-  else if (!lastProblem_.empty())
-    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, lastProblem_);
-  else
-    status.summary(diagnostic_msgs::DiagnosticStatus::OK, recording_ ? "recording" : "idle");
-  status.add("recording", recording_);
-  status.add("episode_id", episodeId_);
-  status.add("steps", steps_);
-  status.add("episodes_kept", episodesKept_);
-  status.add("episodes_discarded", episodesDiscarded_);
-  status.add("dropped_total", totalDropped_);
-  for (const auto& kv : droppedPerTopic_) status.add("dropped " + kv.first, kv.second);
-  for (const auto& kv : messagesPerTopic_) status.add("messages " + kv.first, kv.second);
-  status.add("messages_outside_episodes", outsideEpisode_);
-  status.add("free_disk_gib", freeBytes(params_.directory) / 1073741824.0);
-  status.add("last_bag", lastBag_);
-  if (paired_) {
-    const PairingCounts c = paired_->counts();
-    status.add("paired_ticks", c.ticks);
-    status.add("paired_skipped", c.skipped);
-    status.add("state_missing", c.state.missing);  // the first state topic
-    status.add("state_stale", c.state.stale);
-    const TopicsConfig& config = paired_->config();
-    for (size_t i = 0; i < config.stateTopics(); ++i) {
-      status.add("missing " + config.stateTopic(i).topic, c.stateStream(i).missing);
-      status.add("stale " + config.stateTopic(i).topic, c.stateStream(i).stale);
-    }
-    status.add("action_missing", c.action.missing);
-    status.add("action_stale", c.action.stale);
-    status.add("conversion_errors", paired_->conversionErrors());
-    status.add("tf_unavailable", paired_->withoutPose());
   }
 }
 

@@ -23,6 +23,11 @@ RecorderParams readRecorderParams(const ros::NodeHandle& pnh) {
   readParam(pnh, "end_step_timeout", p->endStepTimeout, &problem);
   readParam(pnh, "queue_size", p->queueSize, &problem);
   readParam(pnh, "chunk_kb", p->chunkKb, &problem);
+  readParam(pnh, "stall_seconds", p->stallSeconds, &problem);
+  readParam(pnh, "stop_free_bytes", p->stopFreeBytes, &problem);
+  readParam(pnh, "reserve_bytes", p->reserveBytes, &problem);
+  readParam(pnh, "state_dim", p->stateDim, &problem);
+  readParam(pnh, "action_dim", p->actionDim, &problem);
   try {
     p->compression = parseBagCompression(compression);
   } catch (const InputError&) {
@@ -42,6 +47,14 @@ RecorderParams readRecorderParams(const ros::NodeHandle& pnh) {
     problem = "~queue_size must be >= 1";
   else if (p->chunkKb < 1 || p->chunkKb > 1024 * 1024)
     problem = "~chunk_kb must be in [1, 1048576] (KiB)";
+  else if (!(p->stallSeconds > 0.0))
+    problem = "~stall_seconds must be > 0";
+  else if (!(p->stopFreeBytes >= 0.0))
+    problem = "~stop_free_bytes must be >= 0";
+  else if (!(p->reserveBytes >= 0.0))
+    problem = "~reserve_bytes must be >= 0";
+  else if (p->stateDim < -1 || p->stateDim == 0 || p->actionDim < -1)
+    problem = "~state_dim must be -1 (from the first message) or >= 1, ~action_dim -1 or >= 0";
   if (!problem.empty()) throw InputError(problem);
   return params;
 }

@@ -25,14 +25,23 @@ RewardServiceNode::RewardServiceNode(ros::NodeHandle& nh, const RewardServicePar
   setRewardInferenceThreads(params.threads);
   stateDim_ = model_.stats().stateDim;
   actionDim_ = model_.stats().actionDim;
-  service_ = nh.advertiseService("annotate_transitions", &RewardServiceNode::onAnnotate, this);
-  batchService_ =
-      nh.advertiseService("annotate_transitions_batch", &RewardServiceNode::onAnnotateBatch, this);
+  advertiseServices(nh);
+  masterWatch_ = std::make_unique<MasterWatch>(
+      nh, "reward_service",
+      MasterWatch::Handlers{nullptr, [this, nh](double) mutable { advertiseServices(nh); }});
   updater_.setHardwareID("synil_reward_service");
   updater_.add("reward service", this, &RewardServiceNode::diagnose);
   timer_ = nh.createSteadyTimer(ros::WallDuration(1.0),
                                 [this](const ros::SteadyTimerEvent&) { updater_.force_update(); });
   ROS_INFO("reward_service: %s (state %d, action %d)", path_.c_str(), stateDim_, actionDim_);
+}
+
+void RewardServiceNode::advertiseServices(ros::NodeHandle& nh) {
+  service_.shutdown();
+  batchService_.shutdown();
+  service_ = nh.advertiseService("annotate_transitions", &RewardServiceNode::onAnnotate, this);
+  batchService_ =
+      nh.advertiseService("annotate_transitions_batch", &RewardServiceNode::onAnnotateBatch, this);
 }
 
 // Names the first problem of the request, or returns "".

@@ -16,9 +16,11 @@
 #include "synil/SynergyScore.h"
 #include "synil/core/errors.h"
 #include "synil/core/running_stats.h"
+#include "synil/core/stream_gaps.h"
 #include "synil/core/streaming_scorer.h"
 #include "synil/io/score_reference_io.h"
 #include "synil/io/stats_io.h"
+#include "synil/ros/master_watch.h"
 
 namespace synil {
 namespace {
@@ -40,7 +42,7 @@ std::string tunedParamsProblem(const ScoringParams& p, int stateDim, int actionD
 class ScoringNode::Impl {
  public:
   Impl(ros::NodeHandle& nh, const ScoringParams& params, FatalHandler onFatal)
-      : params_(params), onFatal_(std::move(onFatal)) {
+      : params_(params), onFatal_(std::move(onFatal)), stalls_(params.stallSeconds) {
     setUpView();
     if (!params_.referencePath.empty()) {
       reference_ = loadScoreReference(params_.referencePath);  // InputError: fatal in main
@@ -72,6 +74,7 @@ class ScoringNode::Impl {
     updater_.setHardwareID("synil_scoring");
     updater_.add("synergy scoring", this, &Impl::diagnose);
     diagnosticsTimer_ = nh.createSteadyTimer(ros::WallDuration(1.0), &Impl::onDiagnostics, this);
+    masterWatch_ = std::make_unique<MasterWatch>(nh, "scoring", MasterWatch::Handlers{});
     markerTimer_ = nh.createSteadyTimer(ros::WallDuration(1.0 / params_.markerRate),
                                         &Impl::publishTrail, this);
     ROS_INFO("scoring: horizon %d, stride %d, eta %g, statistics %s", params_.synergy.horizon,
@@ -176,7 +179,18 @@ class ScoringNode::Impl {
                           msg->episode_id, msg->step);
         return;
       }
-    if (!haveEpisode_ || msg->episode_id != episode_) {
+    const double stall = stalls_.observe(ros::WallTime::now().toSec());
+    if (stall > 0.0)
+      ROS_WARN("scoring: no input for %.2f s before episode %u, step %u (a stall, counted)", stall,
+               msg->episode_id, msg->step);
+    const bool sameEpisode = haveEpisode_ && msg->episode_id == episode_;
+    if (sameEpisode && msg->step > nextStep_) {
+      missingSteps_ += static_cast<long>(msg->step) - static_cast<long>(nextStep_);
+      ROS_WARN_THROTTLE(2.0, "scoring: %u step(s) missing before step %u of episode %u",
+                        msg->step - nextStep_, msg->step, msg->episode_id);
+    }
+    nextStep_ = msg->step + 1;
+    if (!sameEpisode) {
       scorer_->reset();
       trail_.clear();
       history_.clear();
@@ -301,6 +315,10 @@ class ScoringNode::Impl {
     status.add("invalid_windows", invalidWindows_);
     status.add("dropped_wrong_dimensions", droppedWrongDims_);
     status.add("dropped_non_finite", droppedNonFinite_);
+    status.add("missing_steps", missingSteps_);
+    status.add("stalls", stalls_.stalls().count);
+    status.add("stalled_seconds", stalls_.stalls().totalSeconds);
+    status.add("master_outages", masterWatch_->outages());
     status.add("episodes", episodes_);
     status.add("reference", feedback_.hasReference ? reference_.path : "none");
     if (feedback_.hasReference) {
@@ -324,8 +342,10 @@ class ScoringNode::Impl {
   std::unique_ptr<RunningStats> running_;
   std::vector<double> sample_, normalized_;
   std::deque<TrailPoint> trail_;
-  uint32_t episode_ = 0;
+  uint32_t episode_ = 0, nextStep_ = 0;
   bool haveEpisode_ = false;
+  long missingSteps_ = 0;  // step numbers skipped within an episode
+  StreamGapDetector stalls_;
   ScoreReferenceFile reference_;
   FeedbackView view_;
   FeedbackState feedback_;
@@ -338,6 +358,7 @@ class ScoringNode::Impl {
   ros::Subscriber sub_;
   ros::SteadyTimer diagnosticsTimer_, markerTimer_;
   diagnostic_updater::Updater updater_;
+  std::unique_ptr<MasterWatch> masterWatch_;
 };
 
 ScoringNode::ScoringNode(ros::NodeHandle& nh, const ScoringParams& params, FatalHandler onFatal)

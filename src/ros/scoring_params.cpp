@@ -22,6 +22,7 @@ ScoringParams readScoringParams(const ros::NodeHandle& pnh) {
   readParam(pnh, "score_max", p->scoreMax, &problem);
   readParam(pnh, "trail_length", p->trailLength, &problem);
   readParam(pnh, "marker_rate", p->markerRate, &problem);
+  readParam(pnh, "stall_seconds", p->stallSeconds, &problem);
   readParam(pnh, "frame_id", p->frameId, &problem);
   readParam(pnh, "reference", p->referencePath, &problem);
   readParam(pnh, "grade_low_percent", p->grades.lowPercent, &problem);
@@ -53,6 +54,8 @@ ScoringParams readScoringParams(const ros::NodeHandle& pnh) {
     problem = "~trail_length must be >= 2";
   } else if (!(p->markerRate > 0.0)) {
     problem = "~marker_rate must be > 0";
+  } else if (!(p->stallSeconds > 0.0)) {
+    problem = "~stall_seconds must be > 0";
   } else if (p->eefIndices.size() != 0 && p->eefIndices.size() != 3) {
     problem = "~eef_indices must list 3 state indices (x, y, z) or be empty";
   }

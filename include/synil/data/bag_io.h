@@ -70,6 +70,9 @@ class SynilBagWriter {
   std::string close(const synil::EpisodeMetadata& metadata);
   // Closes and deletes BASE.bag.active.
   void discard();
+  // Gives up a bag that could not be closed (e.g. a full disk): closes what it can, ignoring
+  // errors, and leaves BASE.bag.active for synil_convert --reindex. Returns that path.
+  std::string abandon();
 
  private:
   std::unique_ptr<rosbag::Bag> bag_;

@@ -3,7 +3,7 @@
 // Subscribes arm/command (synil/ArmCommand); publishes arm/observation (synil/ArmObservation),
 // arm/state_action (synil/StateAction: the observation a command was applied to, and the command),
 // joint_states, arm/can_marker, /clock when /use_sim_time is true, and /diagnostics; serves
-// arm/reset (ResetArm). lockstep mode steps once per command; realtime mode steps at 20 Hz,
+// arm/reset (ResetArm). lockstep mode steps once per command; realtime mode steps at ~rate (20 Hz),
 // holding the last command and, after ~command_timeout without one, holding position.
 #pragma once
 
@@ -15,6 +15,7 @@
 
 #include "synil/ArmCommand.h"
 #include "synil/ResetArm.h"
+#include "synil/ros/master_watch.h"
 #include "synil/sim/arm_task.h"
 #include "synil/sim/command_check.h"
 
@@ -29,6 +30,9 @@ struct ArmBridgeParams {
   OutOfRangePolicy outOfRange = OutOfRangePolicy::kReject;
   double commandTimeout = 0.5;
   int initialSeed = 0;
+  // ~rate: realtime steps per wall second. The task's control rate (20 Hz) runs the simulation
+  // at wall-clock speed; a higher rate runs it faster (a soak test's load), a lower one slower.
+  double rateHz = kControlHz;
   bool publishClock = false;  // /use_sim_time
 };
 
@@ -70,6 +74,7 @@ class ArmBridgeNode {
   ros::Subscriber commandSub_;
   ros::ServiceServer resetService_;
   ros::SteadyTimer timer_, diagnosticsTimer_;
+  std::unique_ptr<MasterWatch> masterWatch_;
   diagnostic_updater::Updater updater_;
 };
 

@@ -15,7 +15,11 @@
 #include "synil/StartEpisode.h"
 #include "synil/StateAction.h"
 #include "synil/StopEpisode.h"
+#include "synil/core/disk_space.h"
+#include "synil/core/sample_check.h"
+#include "synil/core/stream_gaps.h"
 #include "synil/data/bag_io.h"
+#include "synil/ros/master_watch.h"
 #include "synil/ros/paired_source.h"
 
 namespace synil {
@@ -33,6 +37,18 @@ struct RecorderParams {
   int queueSize = 5000;
   // rosbag chunk threshold [KiB]: what a crash (kill -9) can lose is at most the chunk in progress.
   int chunkKb = 768;
+  // A pause of the stream longer than this [s] during an episode is counted as a stall (no step
+  // is missing: the source froze, e.g. SIGSTOP or a busy machine).
+  double stallSeconds = 0.5;
+  // During an episode: below this many free bytes the bag is closed early, whole and marked
+  // incomplete, before the disk is full.
+  double stopFreeBytes = 64.0 * 1024.0 * 1024.0;
+  // Held as a file in the directory while an episode records and deleted before an early close,
+  // so that a disk filled by someone else still has room for the bag's index and metadata.
+  double reserveBytes = 4.0 * 1024.0 * 1024.0;
+  // Values per state and action; -1: taken from the first message. Messages of another size
+  // (or with NaN/Inf) are dropped and counted, never written.
+  int stateDim = -1, actionDim = -1;
 };
 
 // Reads the recorder's private parameters once; throws InputError naming the first bad one.
@@ -50,7 +66,14 @@ class EpisodeRecorder {
   void onStateAction(const synil::StateAction& msg, const ros::Time& received);
   void onExtra(const std::string& topic, const topic_tools::ShapeShifter::ConstPtr& msg);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
-  std::string finish(bool taskSuccess, bool interrupted);  // closes with metadata; caller locks
+  // Closes with metadata; `mark` (e.g. "interrupted") is appended to the task. Caller locks.
+  std::string finish(bool taskSuccess, const std::string& mark);
+  // The episode ends before StopEpisode: the disk is nearly full (the bag is closed whole) or a
+  // write failed (`bagDamaged`: the bag is left unindexed for a reindex). Caller locks.
+  void closeEarly(const std::string& reason, bool bagDamaged);
+  // False for a message of the wrong size or with a non-finite value (counted and logged).
+  bool acceptSample(const synil::StateAction& msg);
+  void advertiseServices(ros::NodeHandle& serviceNh);
   // Dropped messages of the episode so far; with paired input, the ticks skipped for a stale or
   // missing input since the episode started (per input topic).
   long droppedSoFar();
@@ -73,6 +96,7 @@ class EpisodeRecorder {
   // Declared in this order so that the thread stops first, then the services, then the queue.
   ros::CallbackQueue serviceQueue_;
   ros::ServiceServer startService_, stopService_;
+  std::unique_ptr<MasterWatch> masterWatch_;  // on serviceQueue_: after the spinner stops
   std::unique_ptr<ros::AsyncSpinner> serviceSpinner_;
 
   // The episode being recorded.
@@ -101,6 +125,17 @@ class EpisodeRecorder {
       false;  // the latest source episode seen on the stream, in or out of episodes
   uint32_t lastSeenSource_ = 0;
   std::string lastBag_, lastProblem_;
+  // Checks of the stream and the disk.
+  SampleCheck sampleCheck_;
+  long rejectedInEpisode_ = 0;
+  StreamGapDetector stalls_;  // of the episode being recorded
+  long stallsTotal_ = 0;
+  double stalledSecondsTotal_ = 0.0;
+  long outagesInEpisode_ = 0;
+  DiskReserve reserve_;
+  // An episode closed early, until its StopEpisode (or the next StartEpisode) reports it.
+  bool haveEarly_ = false, earlyKept_ = false;
+  std::string earlyBag_, earlyReason_;
 };
 
 }  // namespace synil

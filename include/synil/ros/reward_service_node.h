@@ -9,12 +9,14 @@
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "synil/AnnotateTransitions.h"
 #include "synil/AnnotateTransitionsBatch.h"
 #include "synil/learning/reward_model.h"
+#include "synil/ros/master_watch.h"
 
 namespace synil {
 
@@ -38,6 +40,7 @@ class RewardServiceNode {
   bool onAnnotateBatch(AnnotateTransitionsBatch::Request& req,
                        AnnotateTransitionsBatch::Response& res);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void advertiseServices(ros::NodeHandle& nh);  // again after a master restart
 
   RewardModel model_;
   std::string path_;
@@ -46,6 +49,7 @@ class RewardServiceNode {
   ros::ServiceServer service_, batchService_;
   ros::SteadyTimer timer_;
   diagnostic_updater::Updater updater_;
+  std::unique_ptr<MasterWatch> masterWatch_;
 };
 
 }  // namespace synil

@@ -31,6 +31,7 @@ struct ScoringParams {
   double scoreMin = -0.6, scoreMax = 0.0;  // colour scale of the trail (red .. green)
   int trailLength = 2000;
   double markerRate = 10.0;
+  double stallSeconds = 0.5;  // a longer pause of the input is counted as a stall
   std::string frameId = "world";
   // ~reference: a synil_score output CSV (with its .meta.yaml); "" for none (xi alone).
   std::string referencePath;

@@ -1,0 +1,81 @@
+#!/usr/bin/python3
+"""Fault: a second publisher floods arm/state_action with malformed messages (a state of the
+wrong size, an empty one, NaN and Inf values) in the middle of an episode. Expected outcome
+'counted_dropped_and_still_scoring': the recorder and the scoring node count and drop every
+malformed message they receive, none reaches the bag (whole, only the bridge's steps), the
+scoring node goes on scoring, and a later episode records normally."""
+import math
+import os
+import time
+import unittest
+
+import rostest
+
+from fault_common import FaultGraph, graph, recorded_episode
+
+FLOOD_MESSAGES = 1500  # of each kind: 3 wrong-size ones (two shapes) and NaN/Inf ones
+
+
+class Flood(unittest.TestCase):
+    def test_counted_dropped_and_still_scoring(self):
+        from synil.msg import StateAction
+        g = FaultGraph("flood")
+        try:
+            bags = os.path.join(g.top, "bags")
+            g.start_bridge()
+            recorder = g.start_recorder(bags)
+            scoring = g.start_scoring()
+            g.wait_services("/recorder/start_episode", "/arm/reset")
+            g.wait_stream()
+            state_dim, action_dim = g.dims
+            pub = g.rospy.Publisher("/arm/state_action", StateAction, queue_size=10000)
+            graph.wait_for(lambda: pub.get_num_connections() >= 3, 10.0,
+                           "the flood publisher reaching the recorder and the scoring node")
+            source = g.begin_episode(seed=1)
+            time.sleep(0.5)
+            sent = {"wrong_size": 0, "non_finite": 0}
+            for i in range(FLOOD_MESSAGES):
+                for kind in ("short", "empty", "nan", "inf"):
+                    m = StateAction(episode_id=source, step=10**6 + i)
+                    m.state = {"short": [0.0] * (state_dim - 1), "empty": []}.get(
+                        kind, [0.0] * state_dim)
+                    m.action = [0.0] * action_dim
+                    if kind == "nan":
+                        m.state[0] = math.nan
+                    elif kind == "inf":
+                        m.action[-1] = math.inf
+                    pub.publish(m)
+                    sent["non_finite" if kind in ("nan", "inf") else "wrong_size"] += 1
+                if i % 50 == 0:
+                    time.sleep(0.01)
+            time.sleep(1.0)
+            res = g.end_episode(source)
+            self.assertTrue(res.success and res.kept, res.message)
+            self.assertEqual(graph.bag_problems(res.bag_path), [])
+            steps, metadata = graph.read_bag(res.bag_path)
+            self.assertEqual(metadata.dropped, 0)
+            self.assertLess(max(steps), 10**6)
+            refused = int(res.message.split(" malformed message(s) refused")[0].rsplit(", ", 1)[1])
+            self.assertGreater(refused, 0, res.message)
+            self.assertLessEqual(refused, sum(sent.values()))
+            for key, kind in (("rejected_wrong_size", "wrong_size"),
+                              ("rejected_non_finite", "non_finite")):
+                n = g.diagnostic("recorder:", key)
+                self.assertGreater(n, 0, key)
+                self.assertLessEqual(n, sent[kind], key)
+            self.assertGreater(g.diagnostic("scoring:", "dropped_wrong_dimensions"), 0)
+            self.assertGreater(g.diagnostic("scoring:", "dropped_non_finite"), 0)
+            windows = g.diagnostic("scoring:", "windows_published")
+            graph.wait_for(lambda: float(g.diagnostics.values("scoring:")["windows_published"])
+                           > windows + 50, 5.0, "the scoring node scoring after the flood")
+            later = recorded_episode(g, seed=2, seconds=1.0)
+            self.assertTrue(later.success and later.kept, later.message)
+            self.assertIn(" 0 malformed message(s) refused", later.message)
+            self.assertEqual(graph.bag_problems(later.bag_path), [])
+            self.assertTrue(scoring.running() and recorder.running())
+        finally:
+            g.close()
+
+
+if __name__ == "__main__":
+    rostest.rosrun("synil", "fault_flood", Flood)
