@@ -12,16 +12,13 @@ last the headline: synil on both cores (the Q update beside V + actor) against P
 best thread count, and as a fraction of the 2-core floor (2 x the 1-thread SGEMM rate at the
 step's shapes / the step's FLOPs).
 """
-import argparse
 import copy
-import os
-import re
-import subprocess
-import sys
 import time
 
 import torch
 from torch import nn
+
+import bench_learner
 
 STATE_DIM, ACTION_DIM, HIDDEN, BATCH = 23, 7, 256, 256
 TRANSITIONS = 20000
@@ -95,55 +92,24 @@ def pytorch_steps_per_second(threads, steps, warmup):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--synil-bin", help="path of synil_bench_iql")
-    parser.add_argument("--pytorch-only", type=int, metavar="THREADS",
-                        help=argparse.SUPPRESS)  # internal: one PyTorch measurement
-    parser.add_argument("--threads", default="1,2")
-    parser.add_argument("--steps", type=int, default=300)
-    parser.add_argument("--warmup", type=int, default=30)
-    args = parser.parse_args()
+    args = bench_learner.parse_args(__doc__, "synil_bench_iql")
     if args.pytorch_only:
         print(pytorch_steps_per_second(args.pytorch_only, args.steps, args.warmup))
         return
-    if not args.synil_bin:
-        parser.error("--synil-bin is required")
-    threads = [int(t) for t in args.threads.split(",")]
-
-    out = subprocess.run([args.synil_bin, "--threads", args.threads, "--steps", str(args.steps),
-                          "--warmup", str(args.warmup)], check=True, capture_output=True,
-                         text=True).stdout
-    results = dict((m.group(1), float(m.group(2)))
-                   for m in re.finditer(r"^RESULT (\S+) (\S+)$", out, re.MULTILINE))
+    results = bench_learner.synil_results(args)
     print(f"IQL gradient step: batch {BATCH}, obs {STATE_DIM}, act {ACTION_DIM}, "
           f"2 x {HIDDEN} ReLU; torch {torch.__version__}; {args.steps} timed steps")
-    print(f"{'threads':>7} {'synil steps/s':>14} {'PyTorch steps/s':>16} {'ratio':>6}")
-    pytorch = {}
-    for n in threads:
-        ours = results[f"synil_steps_per_s_threads_{n}"]
-        # A fresh interpreter per thread count, with OpenBLAS's own pool limited like synil
-        # limits it (OPENBLAS_NUM_THREADS must be set before torch loads).
-        env = dict(os.environ, OPENBLAS_NUM_THREADS=str(n), OMP_NUM_THREADS=str(n))
-        theirs = float(subprocess.run(
-            [sys.executable, __file__, "--pytorch-only", str(n), "--steps", str(args.steps),
-             "--warmup", str(args.warmup)], check=True, capture_output=True, text=True,
-            env=env).stdout.strip().splitlines()[-1])
-        pytorch[n] = theirs
-        print(f"{n:>7} {ours:>14.1f} {theirs:>16.1f} {ours / theirs:>6.2f}")
+    _, pytorch = bench_learner.thread_table(args, results, __file__)
     parallel = results["synil_steps_per_s_parallel"]
     print(f"synil with the Q update beside V + actor (2 threads, 1 intra-op each): "
           f"{parallel:.1f} steps/s")
     print(f"synil actor inference (Policy::act): p50 {results['inference_p50_us']:.1f} us, "
           f"p99 {results['inference_p99_us']:.1f} us per action")
-    floor = results["floor_steps_per_s_2_cores"]
-    print(f"step {results['step_gflop']:.3f} GFLOP; SGEMM {results['sgemm_gflops_1_thread']:.1f} "
-          f"GFLOP/s on 1 thread; 2-core floor {floor:.1f} steps/s")
+    floor = bench_learner.floor_line(results, "step")
     best = max(pytorch, key=pytorch.get)
     print(f"IQL on 2 cores: synil {parallel:.1f} steps/s = {parallel / pytorch[best]:.2f}x PyTorch "
           f"at its best ({best} thread(s), {pytorch[best]:.1f} steps/s) = "
           f"{parallel / floor:.2f} of the 2-core floor")
-
 
 if __name__ == "__main__":
     main()

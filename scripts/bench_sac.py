@@ -13,17 +13,14 @@ Prints steps/s of each per thread count and the synil/PyTorch ratio; last the he
 at its best thread count against PyTorch at its best, and as a fraction of the 2-core floor
 (2 x the 1-thread SGEMM rate at the hidden layers' shape / the update's FLOPs).
 """
-import argparse
 import copy
 import math
-import os
-import re
-import subprocess
-import sys
 import time
 
 import torch
 from torch import nn
+
+import bench_learner
 
 STATE_DIM, ACTION_DIM, HIDDEN, BATCH = 11, 3, 256, 256
 BATCHES = 64
@@ -109,49 +106,19 @@ def pytorch_steps_per_second(threads, steps, warmup):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--synil-bin", help="path of synil_bench_sac")
-    parser.add_argument("--pytorch-only", type=int, metavar="THREADS",
-                        help=argparse.SUPPRESS)  # internal: one PyTorch measurement
-    parser.add_argument("--threads", default="1,2")
-    parser.add_argument("--steps", type=int, default=300)
-    parser.add_argument("--warmup", type=int, default=30)
-    args = parser.parse_args()
+    args = bench_learner.parse_args(__doc__, "synil_bench_sac")
     if args.pytorch_only:
         print(pytorch_steps_per_second(args.pytorch_only, args.steps, args.warmup))
         return
-    if not args.synil_bin:
-        parser.error("--synil-bin is required")
-    threads = [int(t) for t in args.threads.split(",")]
-
-    out = subprocess.run([args.synil_bin, "--threads", args.threads, "--steps", str(args.steps),
-                          "--warmup", str(args.warmup)], check=True, capture_output=True,
-                         text=True).stdout
-    results = dict((m.group(1), float(m.group(2)))
-                   for m in re.finditer(r"^RESULT (\S+) (\S+)$", out, re.MULTILINE))
+    results = bench_learner.synil_results(args)
     print(f"SAC update: batch {BATCH}, obs {STATE_DIM}, act {ACTION_DIM}, 2 x {HIDDEN} ReLU; "
           f"torch {torch.__version__}; {args.steps} timed steps")
-    print(f"{'threads':>7} {'synil steps/s':>14} {'PyTorch steps/s':>16} {'ratio':>6}")
-    ours, pytorch = {}, {}
-    for n in threads:
-        ours[n] = results[f"synil_steps_per_s_threads_{n}"]
-        # A fresh interpreter per thread count, OpenBLAS's pool limited as synil limits it.
-        env = dict(os.environ, OPENBLAS_NUM_THREADS=str(n), OMP_NUM_THREADS=str(n))
-        pytorch[n] = float(subprocess.run(
-            [sys.executable, __file__, "--pytorch-only", str(n), "--steps", str(args.steps),
-             "--warmup", str(args.warmup)], check=True, capture_output=True, text=True,
-            env=env).stdout.strip().splitlines()[-1])
-        print(f"{n:>7} {ours[n]:>14.1f} {pytorch[n]:>16.1f} {ours[n] / pytorch[n]:>6.2f}")
-    floor = results["floor_steps_per_s_2_cores"]
-    print(f"update {results['step_gflop']:.3f} GFLOP; SGEMM "
-          f"{results['sgemm_gflops_1_thread']:.1f} GFLOP/s on 1 thread; 2-core floor "
-          f"{floor:.1f} steps/s")
+    ours, pytorch = bench_learner.thread_table(args, results, __file__)
+    floor = bench_learner.floor_line(results, "update")
     mine, best = max(ours, key=ours.get), max(pytorch, key=pytorch.get)
     print(f"SAC on 2 cores: synil {ours[mine]:.1f} steps/s ({mine} thread(s)) = "
           f"{ours[mine] / pytorch[best]:.2f}x PyTorch at its best ({best} thread(s), "
           f"{pytorch[best]:.1f} steps/s) = {ours[mine] / floor:.2f} of the 2-core floor")
-
 
 if __name__ == "__main__":
     main()

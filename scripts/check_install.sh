@@ -29,18 +29,8 @@ passed=0
 failed=0
 tmp=$(mktemp -d /tmp/synil_install_check_XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
-check() {  # check NAME COMMAND...
-  local name=$1
-  shift
-  if "$@" > "$tmp/$name.log" 2>&1; then
-    passed=$((passed + 1))
-    echo "install check ok: $name"
-  else
-    failed=$((failed + 1))
-    echo "install check FAILED: $name (log tail below)"
-    tail -n 15 "$tmp/$name.log"
-  fi
-}
+# shellcheck source=install_check_lib.sh
+source "$root/scripts/install_check_lib.sh"
 give_up() {
   echo "error: $1"
   echo "$passed passed, $((failed + 1)) failed"
@@ -85,7 +75,8 @@ if ! unshare --mount --propagation private true 2> "$tmp/unshare.log"; then
   cat "$tmp/unshare.log"
   give_up "unshare --mount failed: hiding the source tree needs root and util-linux's unshare"
 fi
-cp "$root/scripts/installed_checks.sh" "$root/test/data/tiny_pipeline.yaml" \
+cp "$root/scripts/installed_checks.sh" "$root/scripts/install_check_lib.sh" \
+  "$root/test/data/tiny_pipeline.yaml" \
   "$root/test/data/tiny_d4rl.yaml" "$tmp/"
 mv "$tmp/tiny_pipeline.yaml" "$tmp/tiny.yaml"
 hide="$root"

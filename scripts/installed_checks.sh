@@ -17,18 +17,8 @@ tmp=$SYNIL_CHECK_TMP
 IFS=: read -r -a hide <<< "$SYNIL_HIDE"
 passed=0
 failed=0
-check() {  # check NAME COMMAND...
-  local name=$1
-  shift
-  if "$@" > "$tmp/$name.log" 2>&1; then
-    passed=$((passed + 1))
-    echo "install check ok: $name"
-  else
-    failed=$((failed + 1))
-    echo "install check FAILED: $name (log tail below)"
-    tail -n 15 "$tmp/$name.log"
-  fi
-}
+# shellcheck source=install_check_lib.sh
+source "$(dirname "$0")/install_check_lib.sh"
 
 # Hide, then put the staged prefix in place.
 for dir in "${hide[@]}"; do

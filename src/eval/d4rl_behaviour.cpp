@@ -251,19 +251,8 @@ void saveLinearPolicy(const std::string& path, const LinearPolicySnapshot& s) {
 }
 
 LinearPolicySnapshot loadLinearPolicy(const std::string& path, const std::string& expected_robot) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the policy");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    throw InputError(path + ": not JSON: " + e.what());
-  }
-  auto field = [&](const char* name) -> const nlohmann::json& {
-    if (!j.is_object() || !j.contains(name))
-      throw InputError(path + ": missing field '" + name + "'");
-    return j.at(name);
-  };
+  const nlohmann::json j = readJsonFile(path, "policy");
+  auto field = [&](const char* name) -> const nlohmann::json& { return jsonField(j, path, name); };
   LinearPolicySnapshot s;
   try {
     if (field("format").get<std::string>() != "synil_linear_policy")

@@ -44,17 +44,6 @@ std::vector<double> toVector(const torch::Tensor& t) {
   return std::vector<double>(c.data_ptr<double>(), c.data_ptr<double>() + c.numel());
 }
 
-void polyak(torch::nn::Module& target, const torch::nn::Module& source, double rate) {
-  torch::NoGradGuard noGrad;
-  const auto from = source.parameters();
-  auto to = target.parameters();
-  for (size_t i = 0; i < to.size(); ++i) to[i].mul_(1.0 - rate).add_(from[i], rate);
-}
-
-torch::nn::Sequential cloneNet(const torch::nn::Sequential& net) {
-  return std::dynamic_pointer_cast<torch::nn::SequentialImpl>(net->clone());
-}
-
 }  // namespace
 
 bool iqlUseParallelUpdates() {
@@ -243,8 +232,8 @@ struct IqlLearner::Impl {
       else if (deferValueStep)
         valueOpt->step();
       if (critics) {
-        polyak(*q1Target, *q1, config.polyak);
-        polyak(*q2Target, *q2, config.polyak);
+        detail::polyak(*q1Target, *q1, config.polyak);
+        detail::polyak(*q2Target, *q2, config.polyak);
       }
       ++steps;
     }
@@ -326,8 +315,8 @@ IqlLearner::IqlLearner(const Transitions& data, const NormalizationStats& stats,
     m.q1 = detail::makeMlp(ds + da, h, 1);
     m.q2 = detail::makeMlp(ds + da, h, 1);
     for (auto* net : {&m.value, &m.q1, &m.q2}) (*net)->to(m.device);
-    m.q1Target = cloneNet(m.q1);
-    m.q2Target = cloneNet(m.q2);
+    m.q1Target = detail::cloneNet(m.q1);
+    m.q2Target = detail::cloneNet(m.q2);
     for (auto& p : m.q1Target->parameters()) p.set_requires_grad(false);
     for (auto& p : m.q2Target->parameters()) p.set_requires_grad(false);
     m.valueOpt = std::make_unique<torch::optim::Adam>(m.value->parameters(),

@@ -19,17 +19,6 @@ constexpr double kPi = 3.14159265358979323846;
 const double kHalfLogTwoPi = 0.5 * std::log(2.0 * kPi);
 const double kLogTwo = std::log(2.0);
 
-void polyak(torch::nn::Module& target, const torch::nn::Module& source, double rate) {
-  torch::NoGradGuard noGrad;
-  const auto from = source.parameters();
-  auto to = target.parameters();
-  for (size_t i = 0; i < to.size(); ++i) to[i].mul_(1.0 - rate).add_(from[i], rate);
-}
-
-torch::nn::Sequential cloneNet(const torch::nn::Sequential& net) {
-  return std::dynamic_pointer_cast<torch::nn::SequentialImpl>(net->clone());
-}
-
 // log N(u; mean, exp(logStd)) - sum log(1 - tanh(u)^2), per row (SpinningUp's stable form of
 // the tanh correction: log(1 - tanh(u)^2) = 2 (log 2 - u - softplus(-2u))).
 torch::Tensor tanhLogProb(const torch::Tensor& mean, const torch::Tensor& logStd,
@@ -167,8 +156,8 @@ struct SacLearner::Impl {
     qOpt->zero_grad();
     criticLoss.backward();
     qOpt->step();
-    polyak(*q1Target, *q1, config.polyak);
-    polyak(*q2Target, *q2, config.polyak);
+    detail::polyak(*q1Target, *q1, config.polyak);
+    detail::polyak(*q2Target, *q2, config.polyak);
     ++updates;
     return out;
   }
@@ -235,8 +224,8 @@ SacLearner::SacLearner(int observationDim, int actionDim, const SacConfig& confi
   m.actor = detail::makeMlp(m.ds, h, 2 * m.da);
   m.q1 = detail::makeMlp(m.ds + m.da, h, 1);
   m.q2 = detail::makeMlp(m.ds + m.da, h, 1);
-  m.q1Target = cloneNet(m.q1);
-  m.q2Target = cloneNet(m.q2);
+  m.q1Target = detail::cloneNet(m.q1);
+  m.q2Target = detail::cloneNet(m.q2);
   for (auto* net : {&m.q1Target, &m.q2Target})
     for (auto& p : (*net)->parameters()) p.set_requires_grad(false);
   const double initialLogAlpha = config.autoTemperature ? 0.0 : std::log(config.fixedAlpha);

@@ -8,6 +8,7 @@
 #include "synil/core/errors.h"
 #include "synil/core/portable_random.h"
 #include "synil/core/version.h"
+#include "synil/io/json_io.h"
 #include "synil/learning/sac.h"
 
 namespace synil {
@@ -108,19 +109,8 @@ void saveSacSnapshot(const std::string& path, const SacSnapshot& s) {
 }
 
 SacSnapshot loadSacSnapshot(const std::string& path, const std::string& expected_robot) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the SAC policy");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    throw InputError(path + ": not JSON: " + e.what());
-  }
-  auto field = [&](const char* name) -> const nlohmann::json& {
-    if (!j.is_object() || !j.contains(name))
-      throw InputError(path + ": missing field '" + name + "'");
-    return j.at(name);
-  };
+  const nlohmann::json j = readJsonFile(path, "SAC policy");
+  auto field = [&](const char* name) -> const nlohmann::json& { return jsonField(j, path, name); };
   SacSnapshot s;
   try {
     if (field("format").get<std::string>() != kSnapshotFormat)

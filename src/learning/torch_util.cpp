@@ -142,5 +142,16 @@ void readModule(torch::serialize::InputArchive& archive, const std::string& key,
   }
 }
 
+void polyak(torch::nn::Module& target, const torch::nn::Module& source, double rate) {
+  torch::NoGradGuard noGrad;
+  const auto from = source.parameters();
+  auto to = target.parameters();
+  for (size_t i = 0; i < to.size(); ++i) to[i].mul_(1.0 - rate).add_(from[i], rate);
+}
+
+torch::nn::Sequential cloneNet(const torch::nn::Sequential& net) {
+  return std::dynamic_pointer_cast<torch::nn::SequentialImpl>(net->clone());
+}
+
 }  // namespace detail
 }  // namespace synil

@@ -39,6 +39,12 @@ void openArchive(torch::serialize::InputArchive& archive, const std::string& pat
 // Writes via PATH.partial and a rename, so a crash never leaves a half-written artefact.
 void saveArchive(torch::serialize::OutputArchive& archive, const std::string& path);
 
+// target <- (1 - rate) target + rate source, parameter by parameter (the critics' target
+// networks of IQL and SAC).
+void polyak(torch::nn::Module& target, const torch::nn::Module& source, double rate);
+// A deep copy of a network (a target network's start).
+torch::nn::Sequential cloneNet(const torch::nn::Sequential& net);
+
 // Module weights in and out of a sub-archive named `key`.
 void writeModule(torch::serialize::OutputArchive& archive, const std::string& key,
                  const torch::nn::Module& module);

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include <torch/torch.h>
-#include "synil/cli/command_line.h"
+#include "learner_bench.h"
 #include "synil/cli/run_tool.h"
 #include "synil/core/normalizer.h"
 #include "synil/learning/iql.h"
@@ -102,53 +102,20 @@ double stepFlops() {
          actor + backward(kStateDim, kActionDim);
 }
 
-// FLOP/s of torch::mm on one thread at the hidden layers' shape (batch x h times h x h).
-double sgemmRate() {
-  torch::set_num_threads(1);
-  const torch::Tensor x = torch::randn({kBatch, kHidden}), w = torch::randn({kHidden, kHidden});
-  torch::Tensor y = torch::empty({kBatch, kHidden});
-  for (int i = 0; i < 50; ++i) torch::mm_out(y, x, w);
-  double best = 0.0;
-  for (int round = 0; round < 5; ++round) {  // the best round: the least disturbed by others
-    constexpr int kCalls = 200;
-    const auto start = std::chrono::steady_clock::now();
-    for (int i = 0; i < kCalls; ++i) torch::mm_out(y, x, w);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    best = std::max(best, kCalls * 2.0 * kBatch * kHidden * kHidden / seconds);
-  }
-  return best;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   return synil::runTool(
       [&]() -> int {
-        std::vector<int> threads = {1, 2};
-        long steps = 300, warmup = 30;
-        synil::CommandLine args(argc, argv, kUsage);
-        while (args.next()) {
-          if (args.is("--threads")) {
-            threads.clear();
-            std::stringstream list(args.value());
-            for (std::string item; std::getline(list, item, ',');)
-              threads.push_back(std::stoi(item));
-          } else if (args.is("--steps")) {
-            steps = std::stol(args.value());
-          } else if (args.is("--warmup")) {
-            warmup = std::stol(args.value());
-          } else {
-            args.unknown();
-          }
-        }
+        const synil::LearnerBenchArgs a = synil::parseLearnerBenchArgs(argc, argv, kUsage);
+        const long steps = a.steps, warmup = a.warmup;
         std::mt19937_64 rng(kSeed);
         const synil::Dataset data = randomDataset(rng);
         const synil::NormalizationStats stats = synil::computeStats(data);
         const synil::Transitions t = synil::buildTransitions(
             data,
             synil::episodeRewards(data, synil::RewardSource{synil::RewardKind::kSparse, ""}, ""));
-        for (int n : threads) {
+        for (int n : a.threads) {
           const double rate = stepsPerSecond(t, stats, n, false, steps, warmup);
           std::printf("synil IQL step, %d thread(s): %.1f steps/s (%.2f ms/step)\n", n, rate,
                       1000.0 / rate);
@@ -161,12 +128,7 @@ int main(int argc, char** argv) {
             "ms/step)\n",
             parallel, 1000.0 / parallel);
         std::printf("RESULT synil_steps_per_s_parallel %.3f\n", parallel);
-        const double flops = stepFlops(), rate = sgemmRate();
-        std::printf("step %.3f GFLOP; SGEMM %.1f GFLOP/s on 1 thread; 2-core floor %.1f steps/s\n",
-                    flops / 1e9, rate / 1e9, 2 * rate / flops);
-        std::printf("RESULT step_gflop %.4f\nRESULT sgemm_gflops_1_thread %.3f\n", flops / 1e9,
-                    rate / 1e9);
-        std::printf("RESULT floor_steps_per_s_2_cores %.3f\n", 2 * rate / flops);
+        synil::printFloor("step", stepFlops(), synil::sgemmRate(kBatch, kHidden));
         std::printf("parallel_updates: auto would choose %s now\n",
                     synil::iqlUseParallelUpdates() ? "true" : "false");
         synil::IqlConfig config;

@@ -84,6 +84,23 @@ class FaultGraph:
     def start_scoring(self):
         return self.start("scoring", "scoring", {"stats": "online", "horizon": 20, "stride": 1})
 
+    def start_live(self, scoring=False, **recorder_params):
+        """The bridge, the recorder (bags in TOP/bags) and, with `scoring`, the scoring node, up
+        and connected. Returns (bags directory, recorder, scoring node or None)."""
+        bags = os.path.join(self.top, "bags")
+        self.bridge = self.start_bridge()
+        recorder = self.start_recorder(bags, **recorder_params)
+        scorer = self.start_scoring() if scoring else None
+        self.wait_services("/recorder/start_episode", "/arm/reset")
+        self.wait_stream()
+        return bags, recorder, scorer
+
+    def wait_scoring_goes_on(self, after):
+        """Until the scoring node has published 50 more windows (after `after`)."""
+        windows = self.diagnostic("scoring:", "windows_published")
+        graph.wait_for(lambda: float(self.diagnostics.values("scoring:")["windows_published"])
+                       > windows + 50, 5.0, "the scoring node scoring after " + after)
+
     def wait_services(self, *services, timeout=30.0):
         for s in services:
             graph.wait_for(lambda s=s: self.master.service_uri(s), timeout, "service " + s)

@@ -3,7 +3,6 @@
 'gap_counted_and_recording_goes_on': the recorder and the scoring node each count a stall of
 about 2 s, the episode's bag is whole (no step is missing: the bridge froze, it did not skip),
 the scoring node goes on scoring, and a later episode records normally."""
-import os
 import signal
 import time
 import unittest
@@ -19,17 +18,12 @@ class BridgeStall(unittest.TestCase):
     def test_gap_counted_and_recording_goes_on(self):
         g = FaultGraph("bridge_stall")
         try:
-            bags = os.path.join(g.top, "bags")
-            bridge = g.start_bridge()
-            recorder = g.start_recorder(bags)
-            scoring = g.start_scoring()
-            g.wait_services("/recorder/start_episode", "/arm/reset")
-            g.wait_stream()
+            _, recorder, scoring = g.start_live(scoring=True)
             source = g.begin_episode(seed=1)
             time.sleep(1.0)
-            bridge.signal(signal.SIGSTOP)
+            g.bridge.signal(signal.SIGSTOP)
             time.sleep(STALL_S)
-            bridge.signal(signal.SIGCONT)
+            g.bridge.signal(signal.SIGCONT)
             time.sleep(1.5)
             res = g.end_episode(source)
             self.assertTrue(res.success and res.kept, res.message)
@@ -42,9 +36,7 @@ class BridgeStall(unittest.TestCase):
             graph.wait_for(lambda: g.diagnostics.values("scoring:").get("stalls") == "1", 5.0,
                            "the scoring node's diagnostics counting the stall")
             self.assertGreater(g.diagnostic("scoring:", "stalled_seconds"), 0.8 * STALL_S)
-            windows = g.diagnostic("scoring:", "windows_published")
-            graph.wait_for(lambda: float(g.diagnostics.values("scoring:")["windows_published"])
-                           > windows + 50, 5.0, "the scoring node scoring after the stall")
+            g.wait_scoring_goes_on(after="the stall")
             later = recorded_episode(g, seed=2, seconds=1.0)
             self.assertTrue(later.success and later.kept, later.message)
             self.assertIn("0 stall(s)", later.message)

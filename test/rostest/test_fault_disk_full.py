@@ -39,11 +39,8 @@ class DiskFull(unittest.TestCase):
         try:
             bags = os.path.join(g.top, "bags")
             mount_tmpfs(bags, "16m")
-            g.start_bridge()
-            recorder = g.start_recorder(bags, min_free_bytes=8 * MIB, stop_free_bytes=2 * MIB,
-                                        reserve_bytes=1 * MIB, chunk_kb=64)
-            g.wait_services("/recorder/start_episode", "/arm/reset")
-            g.wait_stream()
+            _, recorder, _ = g.start_live(min_free_bytes=8 * MIB, stop_free_bytes=2 * MIB,
+                                          reserve_bytes=1 * MIB, chunk_kb=64)
             source = g.begin_episode(seed=1)
             time.sleep(1.0)
             filler = os.path.join(bags, "filler")

@@ -5,7 +5,6 @@ wrong size, an empty one, NaN and Inf values) in the middle of an episode. Expec
 malformed message they receive, none reaches the bag (whole, only the bridge's steps), the
 scoring node goes on scoring, and a later episode records normally."""
 import math
-import os
 import time
 import unittest
 
@@ -21,12 +20,7 @@ class Flood(unittest.TestCase):
         from synil.msg import StateAction
         g = FaultGraph("flood")
         try:
-            bags = os.path.join(g.top, "bags")
-            g.start_bridge()
-            recorder = g.start_recorder(bags)
-            scoring = g.start_scoring()
-            g.wait_services("/recorder/start_episode", "/arm/reset")
-            g.wait_stream()
+            _, recorder, scoring = g.start_live(scoring=True)
             state_dim, action_dim = g.dims
             pub = g.rospy.Publisher("/arm/state_action", StateAction, queue_size=10000)
             graph.wait_for(lambda: pub.get_num_connections() >= 3, 10.0,
@@ -65,9 +59,7 @@ class Flood(unittest.TestCase):
                 self.assertLessEqual(n, sent[kind], key)
             self.assertGreater(g.diagnostic("scoring:", "dropped_wrong_dimensions"), 0)
             self.assertGreater(g.diagnostic("scoring:", "dropped_non_finite"), 0)
-            windows = g.diagnostic("scoring:", "windows_published")
-            graph.wait_for(lambda: float(g.diagnostics.values("scoring:")["windows_published"])
-                           > windows + 50, 5.0, "the scoring node scoring after the flood")
+            g.wait_scoring_goes_on(after="the flood")
             later = recorded_episode(g, seed=2, seconds=1.0)
             self.assertTrue(later.success and later.kept, later.message)
             self.assertIn(" 0 malformed message(s) refused", later.message)

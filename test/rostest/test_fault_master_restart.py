@@ -4,7 +4,6 @@
 the connection already made, says so in its log, advertises its services to the new master, and
 the episode closes whole (steps 0..T-1, nothing dropped) with the steps of the outage in it; a
 later episode records normally."""
-import os
 import time
 import unittest
 
@@ -19,11 +18,7 @@ class MasterRestart(unittest.TestCase):
     def test_episode_goes_on_in_the_same_bag(self):
         g = FaultGraph("master_restart")
         try:
-            bags = os.path.join(g.top, "bags")
-            g.start_bridge()
-            recorder = g.start_recorder(bags)
-            g.wait_services("/recorder/start_episode", "/arm/reset")
-            g.wait_stream()
+            _, recorder, _ = g.start_live()
             source = g.begin_episode(seed=1)
             time.sleep(1.0)
             g.master.kill()
