@@ -1,0 +1,47 @@
+"""scripts/method_gaps.py: its Welch interval agrees with SciPy's Welch t-test on the same
+numbers (the interval's edge at 0 is where the two-sided p-value is 0.05), and it reads both
+result layouts."""
+import json
+import os
+import sys
+
+import numpy as np
+import pytest
+from scipy import stats
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import method_gaps  # noqa: E402
+
+
+@pytest.mark.parametrize("a,b", [([90.1, 81.0, 86.3], [50.2, 58.0, 51.4]),
+                                 ([3.1, 5.9, 2.7], [12.9, 12.6, 12.8]),
+                                 ([1.0, 2.0, 3.0, 4.0], [2.5, 2.0])])
+def test_welch_matches_scipy(a, b):
+    d, h = method_gaps.welch(a, b)
+    assert d == pytest.approx(np.mean(a) - np.mean(b), abs=1e-12)
+    t = stats.ttest_ind(a, b, equal_var=False)
+    # The half-width h is t_crit * se; the statistic is d / se, so |d| / h = |t| / t_crit, and
+    # the interval touches 0 exactly when p = 0.05.
+    se = d / t.statistic
+    assert h / abs(se) == pytest.approx(stats.t.ppf(0.975, _df(a, b)), rel=1e-9)
+    # SciPy's p-value from the same statistic and degrees of freedom.
+    assert 2 * stats.t.sf(abs(t.statistic), _df(a, b)) == pytest.approx(t.pvalue, rel=1e-9)
+
+
+def _df(a, b):
+    va, vb = np.var(a, ddof=1) / len(a), np.var(b, ddof=1) / len(b)
+    return (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1))
+
+
+def test_reads_the_arm_and_the_d4rl_layouts(tmp_path):
+    (tmp_path / "arm" / "eval").mkdir(parents=True)
+    for k, s in enumerate([0.5, 0.4, 0.3]):
+        (tmp_path / "arm" / "eval" / f"bc_seed{k}.json").write_text(json.dumps({"success_mean": s}))
+    d = tmp_path / "d4rl" / "eval" / "hopper-medium"
+    d.mkdir(parents=True)
+    for k, s in enumerate([80.0, 90.0]):
+        (d / f"synil_seed{k}.json").write_text(json.dumps({"normalized_mean": s}))
+    arm = method_gaps.per_seed_scores(str(tmp_path / "arm"))
+    assert arm[""]["bc"] == pytest.approx([50.0, 40.0, 30.0])
+    d4rl = method_gaps.per_seed_scores(str(tmp_path / "d4rl"))
+    assert d4rl["hopper-medium"]["synil"] == [80.0, 90.0]
