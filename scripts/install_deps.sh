@@ -11,7 +11,7 @@ PACKAGES=(
   python3-std-msgs python3-sensor-msgs python3-geometry-msgs python3-diagnostic-msgs
   libboost-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libhdf5-dev libtorch-dev libgloo-dev libmujoco-dev
   libqhull-dev libopenblas0-pthread libblas-dev libgtest-dev libgmock-dev googletest libbenchmark-dev
-  python3-numpy python3-sklearn python3-matplotlib python3-h5py python3-torch
+  python3-numpy python3-scipy python3-sklearn python3-matplotlib python3-h5py python3-torch
   clang-14 libfuzzer-14-dev
   libtf2-dev libtf2-msgs-dev python3-tf2-msgs
   pybind11-dev python3-pytest python3-psutil
