@@ -153,6 +153,16 @@ class FaultGraph:
             shutil.rmtree(self.top, ignore_errors=True)
 
 
+def assert_kept_whole(test, res):
+    """The StopEpisode response `res` kept a bag that is whole, nothing dropped; returns the bag's
+    (steps, metadata)."""
+    test.assertTrue(res.success and res.kept, res.message)
+    test.assertEqual(graph.bag_problems(res.bag_path), [])
+    steps, metadata = graph.read_bag(res.bag_path)
+    test.assertEqual(metadata.dropped, 0, res.bag_path)
+    return steps, metadata
+
+
 def recorded_episode(g, seed, seconds):
     """A normal episode of `seconds`: the StopEpisode response."""
     source = g.begin_episode(seed)

@@ -9,7 +9,7 @@ import unittest
 
 import rostest
 
-from fault_common import FaultGraph, graph, recorded_episode
+from fault_common import FaultGraph, assert_kept_whole, graph, recorded_episode
 
 STALL_S = 2.0
 
@@ -26,10 +26,8 @@ class BridgeStall(unittest.TestCase):
             g.bridge.signal(signal.SIGCONT)
             time.sleep(1.5)
             res = g.end_episode(source)
-            self.assertTrue(res.success and res.kept, res.message)
+            assert_kept_whole(self, res)
             self.assertIn("1 stall(s)", res.message)
-            self.assertEqual(graph.bag_problems(res.bag_path), [])
-            self.assertEqual(graph.read_bag(res.bag_path)[1].dropped, 0)
             graph.wait_for(lambda: g.diagnostics.values("recorder:").get("stalls") == "1", 5.0,
                            "the recorder's diagnostics counting the stall")
             self.assertGreater(g.diagnostic("recorder:", "stalled_seconds"), 0.8 * STALL_S)
@@ -38,9 +36,8 @@ class BridgeStall(unittest.TestCase):
             self.assertGreater(g.diagnostic("scoring:", "stalled_seconds"), 0.8 * STALL_S)
             g.wait_scoring_goes_on(after="the stall")
             later = recorded_episode(g, seed=2, seconds=1.0)
-            self.assertTrue(later.success and later.kept, later.message)
+            assert_kept_whole(self, later)
             self.assertIn("0 stall(s)", later.message)
-            self.assertEqual(graph.bag_problems(later.bag_path), [])
             self.assertIn("a stall: counted", recorder.output())
             self.assertTrue(scoring.running() and recorder.running())
         finally:

@@ -12,7 +12,8 @@ import unittest
 
 import rostest
 
-from fault_common import FaultGraph, enter_mount_namespace, graph, mount_tmpfs, recorded_episode
+from fault_common import (FaultGraph, assert_kept_whole, enter_mount_namespace, graph,
+                          mount_tmpfs, recorded_episode)
 
 MIB = 1024.0 * 1024.0
 
@@ -64,9 +65,7 @@ class DiskFull(unittest.TestCase):
             # Room again: a later episode records normally.
             os.remove(filler)
             later = recorded_episode(g, seed=3, seconds=1.0)
-            self.assertTrue(later.success and later.kept, later.message)
-            self.assertEqual(graph.bag_problems(later.bag_path), [])
-            self.assertEqual(graph.read_bag(later.bag_path)[1].task, "arm_can")
+            self.assertEqual(assert_kept_whole(self, later)[1].task, "arm_can")
             # What was written before is still there.
             self.assertTrue(os.path.exists(res.bag_path))
             self.assertTrue(recorder.running())

@@ -10,7 +10,7 @@ import unittest
 
 import rostest
 
-from fault_common import FaultGraph, graph, recorded_episode
+from fault_common import FaultGraph, assert_kept_whole, graph, recorded_episode
 
 FLOOD_MESSAGES = 1500  # of each kind: 3 wrong-size ones (two shapes) and NaN/Inf ones
 
@@ -44,10 +44,7 @@ class Flood(unittest.TestCase):
                     time.sleep(0.01)
             time.sleep(1.0)
             res = g.end_episode(source)
-            self.assertTrue(res.success and res.kept, res.message)
-            self.assertEqual(graph.bag_problems(res.bag_path), [])
-            steps, metadata = graph.read_bag(res.bag_path)
-            self.assertEqual(metadata.dropped, 0)
+            steps, _ = assert_kept_whole(self, res)
             self.assertLess(max(steps), 10**6)
             refused = int(res.message.split(" malformed message(s) refused")[0].rsplit(", ", 1)[1])
             self.assertGreater(refused, 0, res.message)
@@ -61,9 +58,8 @@ class Flood(unittest.TestCase):
             self.assertGreater(g.diagnostic("scoring:", "dropped_non_finite"), 0)
             g.wait_scoring_goes_on(after="the flood")
             later = recorded_episode(g, seed=2, seconds=1.0)
-            self.assertTrue(later.success and later.kept, later.message)
+            assert_kept_whole(self, later)
             self.assertIn(" 0 malformed message(s) refused", later.message)
-            self.assertEqual(graph.bag_problems(later.bag_path), [])
             self.assertTrue(scoring.running() and recorder.running())
         finally:
             g.close()

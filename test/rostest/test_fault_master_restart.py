@@ -9,7 +9,7 @@ import unittest
 
 import rostest
 
-from fault_common import FaultGraph, graph, recorded_episode
+from fault_common import FaultGraph, assert_kept_whole, recorded_episode
 
 OUTAGE_S = 3.0
 
@@ -32,10 +32,7 @@ class MasterRestart(unittest.TestCase):
                             timeout=15.0)
             time.sleep(0.5)
             res = g.end_episode(source)
-            self.assertTrue(res.success and res.kept, res.message)
-            self.assertEqual(graph.bag_problems(res.bag_path), [])
-            steps, metadata = graph.read_bag(res.bag_path)
-            self.assertEqual(metadata.dropped, 0)
+            steps, metadata = assert_kept_whole(self, res)
             self.assertEqual(steps[0], 0)
             self.assertGreater(len(steps), at_kill + during)  # the outage is in the bag
             self.assertNotIn("interrupted", metadata.task)
@@ -45,8 +42,7 @@ class MasterRestart(unittest.TestCase):
             self.assertIn("services advertised again; episode 1 continues in the same bag", log)
             # A later episode, after the restart, records normally.
             later = recorded_episode(g, seed=2, seconds=1.0)
-            self.assertTrue(later.success and later.kept, later.message)
-            self.assertEqual(graph.bag_problems(later.bag_path), [])
+            assert_kept_whole(self, later)
             self.assertIn("0 master outage(s)", later.message)
             self.assertTrue(recorder.running())
         finally:
