@@ -197,7 +197,7 @@ class Driver:
             self.reward_calls.append((self.now(), ok, time.monotonic() - began))
 
 
-def sample_row(driver, master, pids, processes, bag_dir):
+def sample_row(driver, processes, bag_dir):
     import psutil
     row = collections.OrderedDict(t_s=round(driver.now(), 1))
     for name in PROCESSES:
@@ -274,7 +274,7 @@ def run(args):
             if launch.poll() is not None:
                 driver.problems.append("roslaunch ended early (exit %s)" % launch.returncode)
                 break
-            row = sample_row(driver, master, pids, processes, bag_dir)
+            row = sample_row(driver, processes, bag_dir)
             samples.append(row)
             report.write_csv(os.path.join(out, "soak.csv"), samples)
             print("[soak %5.1f/%g min] RSS MiB %s | p99 ms %s | %d episodes, recorder dropped %s"

@@ -144,6 +144,23 @@ void checkD4rlMethods(const std::vector<std::string>& ids, const std::string& wh
   checkMethodIds(ids, known, where);
 }
 
+void selectD4rlDatasets(PipelineProfile& profile, const std::vector<std::string>& kinds,
+                        const std::string& where) {
+  if (profile.benchmark != Benchmark::kD4rl)
+    throw InputError(where + ": " + profile.path + " is not a D4RL profile");
+  std::vector<std::string>& datasets = profile.d4rl.datasets;
+  std::string listed;
+  for (const std::string& d : datasets) listed += (listed.empty() ? "" : ", ") + d;
+  for (const std::string& kind : kinds)
+    if (std::find(datasets.begin(), datasets.end(), kind) == datasets.end())
+      throw InputError(where + ": '" + kind + "' is not among " + profile.path + "'s datasets (" +
+                       listed + ")");
+  std::vector<std::string> kept;
+  for (const std::string& d : datasets)
+    if (std::find(kinds.begin(), kinds.end(), d) != kinds.end()) kept.push_back(d);
+  datasets = kept;
+}
+
 PipelineProfile loadPipelineProfile(const std::string& path) {
   PipelineProfile p;
   p.path = path;

@@ -35,6 +35,7 @@ const char* kUsage =
     R"(usage: synil_pipeline [--profile quick|paper|d4rl-quick|d4rl-paper|d4rl-sac-quick|FILE.yaml] [--run-id ID]
                       [--results DIR]
                       [--jobs N] [--force] [--task can|square] [--methods ID,ID,..]
+                      [--datasets KIND,KIND,..]
 
 Reproduces the paper's Robomimic table (BC / SynIL / IQL with sparse reward) on the built-in
 arm task, from nothing:
@@ -87,6 +88,9 @@ its bag); completed stages are kept.
                 synil,iql_sparse,bc for the paper's three methods (default: every row); on a
                 D4RL profile: synil, bc, iql_true, synil_offset_none, synil_shuffled,
                 iql_time, iql_survival
+  --datasets L  D4RL profiles only: only these of the profile's datasets (e.g. medium-expert),
+                so a long profile can run one dataset per session; the default run id gets
+                their names as a suffix (d4rl_quick_100k_medium-expert)
   -h, --help    this text
 
 exit status: 0 all stages succeeded, 1 a stage failed (its log is named), 2 bad input,
@@ -95,7 +99,8 @@ exit status: 0 all stages succeeded, 1 a stage failed (its log is named), 2 bad 
 
 struct Options {
   std::string profile = "quick", runId, results, task;
-  std::vector<std::string> methods;  // empty: the profile's
+  std::vector<std::string> methods;   // empty: the profile's
+  std::vector<std::string> datasets;  // empty: the profile's (D4RL only)
   int jobs = 0;
   bool force = false;
 };
@@ -118,6 +123,8 @@ Options parseOptions(int argc, char** argv) {
         throw synil::InputError("--task: '" + o.task + "' is not can or square");
     } else if (args.is("--methods")) {
       o.methods = synil::commaList(args.value());  // checked once the profile's benchmark is known
+    } else if (args.is("--datasets")) {
+      o.datasets = synil::commaList(args.value());  // checked against the profile's
     } else if (args.is("--jobs")) {
       const std::string& value = args.value();
       char* end = nullptr;
@@ -193,13 +200,16 @@ int run(const Options& o) {
     (d4rl ? synil::checkD4rlMethods : synil::checkPipelineMethods)(o.methods, "--methods");
     profile.methods = o.methods;
   }
+  if (!o.datasets.empty()) synil::selectD4rlDatasets(profile, o.datasets, "--datasets");
+
+  std::string suffix;
+  if (profile.task != "can") suffix = "_" + profile.task;
+  if (!o.datasets.empty())
+    for (const std::string& kind : profile.d4rl.datasets) suffix += "_" + kind;
 
   synil::PipelineLayout layout;
   const std::string results = o.results.empty() ? defaultResultsDir() : o.results;
-  const std::string runId = !o.runId.empty() ? o.runId
-                            : profile.task == "can"
-                                ? fs::path(path).stem().string()
-                                : fs::path(path).stem().string() + "_" + profile.task;
+  const std::string runId = !o.runId.empty() ? o.runId : fs::path(path).stem().string() + suffix;
   layout.runDir = fs::absolute(fs::path(results) / runId).string();
   layout.binDir = fs::canonical("/proc/self/exe").parent_path().string();
   layout.sourceDir = synil::shareDir();

@@ -201,5 +201,32 @@ TEST(D4rlPlan, SacQuickProfileRebuildsFromBundlesAndNamesAMissingOne) {
             std::string::npos);
 }
 
+TEST(D4rlPlan, DatasetsCanBeSelectedOneAtATimeAndAnUnknownOneIsNamed) {
+  PipelineProfile p = loadPipelineProfile(kSrc + "/config/d4rl_quick_100k.yaml");
+  ASSERT_EQ(p.d4rl.datasets, (std::vector<std::string>{"medium-replay", "medium-expert"}));
+  const size_t rows = p.methods.size() * p.seeds.size() * 2u;  // train + eval per seed
+  const size_t both = planD4rlPipeline(p, layout()).size();
+  EXPECT_EQ(both, 1u + 2u * (3u + rows) + 2u);  // hopper's ARS + two datasets + plot + table
+  selectD4rlDatasets(p, {"medium-expert"}, "--datasets");
+  EXPECT_EQ(p.d4rl.datasets, std::vector<std::string>{"medium-expert"});
+  const auto tasks = planD4rlPipeline(p, layout());
+  EXPECT_EQ(tasks.size(), 1u + 1u * (3u + rows) + 2u);
+  for (const PipelineTask& t : tasks)
+    EXPECT_EQ(t.id.find("medium-replay"), std::string::npos) << t.id;
+  // Both, given in another order, keep the profile's order.
+  PipelineProfile q = loadPipelineProfile(kSrc + "/config/d4rl_quick_100k.yaml");
+  selectD4rlDatasets(q, {"medium-expert", "medium-replay"}, "--datasets");
+  EXPECT_EQ(q.d4rl.datasets, (std::vector<std::string>{"medium-replay", "medium-expert"}));
+  const std::string unknown =
+      synil_test::inputErrorOf([&] { selectD4rlDatasets(q, {"expert"}, "--datasets"); });
+  EXPECT_NE(unknown.find("--datasets: 'expert' is not among"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("(medium-replay, medium-expert)"), std::string::npos) << unknown;
+  PipelineProfile arm = loadPipelineProfile(kSrc + "/config/quick.yaml");
+  EXPECT_NE(synil_test::inputErrorOf([&] {
+              selectD4rlDatasets(arm, {"medium"}, "--datasets");
+            }).find("is not a D4RL profile"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace synil

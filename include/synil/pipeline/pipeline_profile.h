@@ -77,5 +77,10 @@ std::vector<Row> rowsNamed(const std::vector<Row>& all, const std::vector<std::s
 }
 // The same check for the D4RL plan's rows (d4rl_plan.h's d4rlMethods()).
 void checkD4rlMethods(const std::vector<std::string>& ids, const std::string& where);
+// Narrows a D4RL profile's d4rl.datasets to `kinds` (kept in the profile's order), so a long
+// profile can be run one dataset at a time; InputError naming `where` and the kind if the profile
+// is not a D4RL one or a kind is not among its datasets.
+void selectD4rlDatasets(PipelineProfile& profile, const std::vector<std::string>& kinds,
+                        const std::string& where);
 
 }  // namespace synil
