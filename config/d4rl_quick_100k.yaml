@@ -1,8 +1,10 @@
 # The budget question of issue 30 (README) on D4RL: hopper-medium-replay and
 # hopper-medium-expert, the paper's rows (BC, SynIL with the D4RL default offset shift_nonnegative,
-# IQL with the true reward), at 100 000 policy steps instead of 5 000; everything else is
-# config/d4rl_quick.yaml's. Not run yet: about 2 h on 2 cores.
+# IQL with the true reward), at 100 000 policy steps instead of 5 000, with a learning curve on
+# the robot every 10 000 steps; everything else is config/d4rl_quick.yaml's. About 2 h on 2 cores;
+# one dataset at a time (about 1 h each) with --datasets:
 #   make demo ARGS="--profile config/d4rl_quick_100k.yaml"
+#   make demo ARGS="--profile config/d4rl_quick_100k.yaml --datasets medium-replay"
 synergy:
   horizon: 200
   stride: 100
@@ -31,7 +33,7 @@ policy:
   polyak: 0.005
   log_std_min: -5.0
   log_std_max: 2.0
-  eval_every: 0        # no learning curves on the robots (synil_train_policy's are the arm's)
+  eval_every: 10000    # a learning-curve point (pipeline.curve_episodes episodes on the robot)
   checkpoint_every: 0
   threads: 1           # one core per stage; the pipeline runs two stages side by side
   parallel_updates: false
@@ -45,6 +47,7 @@ pipeline:
   benchmark: d4rl
   seeds: [0, 1, 2]
   eval_episodes: 10
+  curve_episodes: 10   # episodes per learning-curve point (evaluation group 900)
   jobs: 2
 
 d4rl:

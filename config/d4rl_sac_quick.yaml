@@ -32,7 +32,7 @@ policy:
   polyak: 0.005
   log_std_min: -5.0
   log_std_max: 2.0
-  eval_every: 0        # no learning curves on the robots (synil_train_policy's are the arm's)
+  eval_every: 0        # no learning curves at 5 000 steps (config/d4rl_quick_100k.yaml has them)
   checkpoint_every: 0
   threads: 1           # one core per stage; the pipeline runs two stages side by side
   parallel_updates: false

@@ -6,6 +6,7 @@
 
 #include "synil/core/errors.h"
 #include "synil/eval/policy_rollout.h"
+#include "synil/io/json_io.h"
 
 namespace synil {
 
@@ -53,6 +54,27 @@ double normalizedScore(double totalReward, double randomReturn, double expertRet
                      std::to_string(randomReturn) + ", expert " + std::to_string(expertReturn));
   }
   return 100.0 * (totalReward - randomReturn) / (expertReturn - randomReturn);
+}
+
+ReferenceReturns readReferenceReturns(const std::string& path, LocomotionRobot robot) {
+  const nlohmann::json ref = readJsonFile(path, "reference returns");
+  ReferenceReturns r;
+  try {
+    const std::string named = jsonField(ref, path, "robot").get<std::string>();
+    if (named != locomotionSpec(robot).name)
+      throw InputError(path + ": reference returns of robot '" + named + "', not '" +
+                       locomotionSpec(robot).name + "'");
+    r.randomReturn = jsonField(ref, path, "random_return").get<double>();
+    r.expertReturn = jsonField(ref, path, "expert_return").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  try {
+    normalizedScore(0.0, r.randomReturn, r.expertReturn);  // checks the pair
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  return r;
 }
 
 }  // namespace synil

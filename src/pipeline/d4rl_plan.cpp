@@ -80,49 +80,13 @@ std::string d4rlDatasetName(const std::string& robot, const std::string& kind) {
   return robot + "-" + kind;
 }
 
-const D4rlPaperRow* d4rlPaperRow(const std::string& robot, const std::string& kind) {
-  // The paper's tables "Correlation coefficients between the synergy-based and true rewards in
-  // D4RL" and "Performance of each algorithm in D4RL" (normalised return, 10 episodes).
-  struct Entry {
-    const char* robot;
-    const char* kind;
-    D4rlPaperRow row;
-  };
-  static const std::vector<Entry> rows{
-      {"half_cheetah",
-       "medium",
-       {"halfcheetah-medium-v2", 0.9482, "42.7 ± 0.3", "45.4 ± 0.2", "47.4 ± 0.2"}},
-      {"hopper", "medium", {"hopper-medium-v2", 0.9526, "54.4 ± 1.7", "46.6 ± 3.8", "54.4 ± 3.5"}},
-      {"walker2d",
-       "medium",
-       {"walker2d-medium-v2", 0.5809, "71.7 ± 6.3", "72.0 ± 5.4", "80.0 ± 4.9"}},
-      {"half_cheetah",
-       "medium-replay",
-       {"halfcheetah-medium-replay-v2", 0.8039, "37.1 ± 2.4", "40.6 ± 1.4", "44.3 ± 0.5"}},
-      {"hopper",
-       "medium-replay",
-       {"hopper-medium-replay-v2", 0.5314, "14.4 ± 2.4", "99.9 ± 0.5", "66.5 ± 8.1"}},
-      {"walker2d",
-       "medium-replay",
-       {"walker2d-medium-replay-v2", 0.8263, "15.5 ± 6.4", "74.5 ± 3.0", "69.5 ± 7.9"}},
-      {"half_cheetah",
-       "medium-expert",
-       {"halfcheetah-medium-expert-v2", 0.9959, "60.9 ± 5.0", "90.9 ± 1.3", "87.0 ± 3.1"}},
-      {"hopper",
-       "medium-expert",
-       {"hopper-medium-expert-v2", 0.8718, "51.4 ± 1.8", "80.9 ± 8.0", "2.2 ± 0.0"}},
-      {"walker2d",
-       "medium-expert",
-       {"walker2d-medium-expert-v2", 0.8655, "80.0 ± 5.8", "108.9 ± 0.3", "110.7 ± 0.5"}},
-  };
-  for (const Entry& e : rows)
-    if (robot == e.robot && kind == e.kind) return &e.row;
-  return nullptr;
-}
-
 std::string D4rlPaths::policy(const std::string& name, const std::string& method,
                               uint64_t seed) const {
   return run + "/policies/" + name + "/" + method + "_seed" + std::to_string(seed) + ".pt";
+}
+std::string D4rlPaths::curve(const std::string& name, const std::string& method,
+                             uint64_t seed) const {
+  return run + "/curves/" + name + "/" + method + "_seed" + std::to_string(seed) + ".csv";
 }
 std::string D4rlPaths::evaluation(const std::string& name, const std::string& method,
                                   uint64_t seed) const {
@@ -232,7 +196,7 @@ std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
     tasks.push_back(make);
   }
 
-  std::vector<std::string> tableDeps, plotDeps;
+  std::vector<std::string> tableDeps, plotDeps, trainIds;
   for (const std::string& robot : d.robots) {
     for (const std::string& kind : d.datasets) {
       const std::string name = d4rlDatasetName(robot, kind);
@@ -353,8 +317,23 @@ std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
           train.estimatedSeconds = pol.steps /
                                    (m.algo == "bc" ? kBcStepsPerSecond : kIqlStepsPerSecond) *
                                    widthFactor(pol.hidden);
-          train.prepare = [policy] { fs::create_directories(fs::path(policy).parent_path()); };
+          if (pol.evalEvery > 0) {  // a learning curve on the robot itself
+            const std::string curve = paths.curve(name, m.id, seed);
+            train.command.insert(
+                train.command.end(),
+                {"--curve", curve, "--curve-episodes", std::to_string(profile.curveEpisodes),
+                 "--task", robot, "--reference", paths.reference(robot)});
+            train.outputs.push_back(curve);
+            train.keyText += " curve " + std::to_string(profile.curveEpisodes);
+            train.estimatedSeconds += static_cast<double>(pol.steps / pol.evalEvery) *
+                                      profile.curveEpisodes * kSecondsPerEvaluationEpisode;
+          }
+          train.prepare = [policy, dir = fs::path(paths.curve(name, m.id, seed)).parent_path()] {
+            fs::create_directories(fs::path(policy).parent_path());
+            fs::create_directories(dir);
+          };
           tasks.push_back(train);
+          trainIds.push_back(train.id);
 
           PipelineTask evaluate;
           evaluate.id = "eval_" + suffix;
@@ -400,6 +379,19 @@ std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
   tasks.push_back(plot);
 
   std::vector<std::string> tableDepsAll = tableDeps;
+  if (profile.learning.policy.evalEvery > 0) {
+    PipelineTask curves;
+    curves.id = "plot_curves";
+    curves.description = "learning curves (normalised score vs steps) per dataset";
+    curves.command = {layout.python, layout.sourceDir + "/scripts/plot_learning_curves.py",
+                      layout.runDir};
+    curves.outputs = {layout.runDir + "/learning_curves.png"};
+    curves.deps = trainIds;
+    curves.acceptsNotApplicableDeps = true;  // no SynIL row where a dataset has no window
+    curves.estimatedSeconds = 5.0;
+    tasks.push_back(curves);
+    tableDepsAll.push_back(curves.id);
+  }
   tableDepsAll.insert(tableDepsAll.end(), plotDeps.begin(), plotDeps.end());
   tableDepsAll.push_back(plot.id);
   PipelineTask table = tableTask(tasks, tableDepsAll, profile, layout, writeTable);

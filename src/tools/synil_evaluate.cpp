@@ -46,25 +46,10 @@ int evaluateLocomotion(const std::string& taskName, const std::string& model,
   } catch (const std::invalid_argument& e) {
     throw synil::InputError(std::string("--task: ") + e.what() + ", can or square");
   }
-  bool normalise = false;
-  double randomReturn = 0, expertReturn = 0;
-  if (!referencePath.empty()) {
-    std::ifstream in(referencePath);
-    if (!in) throw synil::InputError(referencePath + ": cannot open the reference returns");
-    nlohmann::json ref;
-    try {
-      in >> ref;
-      if (ref.at("robot").get<std::string>() != synil::locomotionSpec(robot).name)
-        throw synil::InputError(referencePath + ": reference returns of robot '" +
-                                ref.at("robot").get<std::string>() + "', not '" + taskName + "'");
-      randomReturn = ref.at("random_return").get<double>();
-      expertReturn = ref.at("expert_return").get<double>();
-    } catch (const nlohmann::json::exception& e) {
-      throw synil::InputError(referencePath + ": " + e.what());
-    }
-    synil::normalizedScore(0.0, randomReturn, expertReturn);  // checks the pair
-    normalise = true;
-  }
+  const bool normalise = !referencePath.empty();
+  synil::ReferenceReturns reference;
+  if (normalise) reference = synil::readReferenceReturns(referencePath, robot);
+  const double randomReturn = reference.randomReturn, expertReturn = reference.expertReturn;
   synil::Policy policy = synil::Policy::load(policyPath);
   synil::LocomotionTask task =
       model.empty() ? synil::LocomotionTask(robot) : synil::LocomotionTask(robot, model);
@@ -72,9 +57,7 @@ int evaluateLocomotion(const std::string& taskName, const std::string& model,
   std::vector<double> scores;
   for (uint32_t g : seeds) {
     groups.push_back(synil::evaluatePolicy(task, policy, g, episodes));
-    scores.push_back(
-        normalise ? synil::normalizedScore(groups.back().meanReturn, randomReturn, expertReturn)
-                  : 0.0);
+    scores.push_back(normalise ? reference.normalized(groups.back().meanReturn) : 0.0);
     std::fprintf(stderr, "seed %u: return %.1f, mean length %.1f, %.1f s\n", g,
                  groups.back().meanReturn, groups.back().meanLength, groups.back().wallSeconds);
   }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "learning_curve.h"
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
 #include "synil/core/errors.h"
@@ -17,7 +18,6 @@
 #include "synil/core/package_paths.h"
 #include "synil/data/dataset_io.h"
 #include "synil/data/training_input.h"
-#include "synil/eval/policy_rollout.h"
 #include "synil/learning/iql.h"
 #include "synil/learning/learning_config.h"
 #include "synil/learning/reward_normalization.h"
@@ -29,15 +29,13 @@ namespace {
 using synil::kExitBadInput;
 using synil::kExitInternal;
 using synil::kExitOk;
-// Learning-curve rollouts use their own scenes, disjoint from synil_evaluate's groups 0, 1, 2.
-constexpr uint32_t kCurveEvaluationGroup = 900;
-
 const char* kUsage =
     R"(usage: synil_train_policy --input PATH --algo iql|bc --reward SOURCE --config FILE
                           --seed N --out policy.pt [--export-torchscript FILE.pt]
                           [--format auto|csv|bags|bag|robomimic|d4rl] [--stats-in stats.yaml]
                           [--curve FILE.csv [--curve-episodes 10] [--model FILE.xml]
-                          [--task can|square]]
+                          [--task can|square|hopper|half_cheetah|walker2d]
+                          [--reference reference_returns.json]]
                           [--reward-normalization none|return_range|standardize]
                           [--reward-offset none|shift_nonnegative]
                           [--weights-out FILE.csv] [--tiers better[,okay,worse]] [--quiet]
@@ -78,17 +76,21 @@ or BC (the same actor with beta = 0, every weight 1).
   --tiers LIST            train only on the episodes whose operator tier (dataset metadata,
                           e.g. synil bags) is in LIST; normalisation statistics stay those of
                           the whole input (or --stats-in)
-  --curve FILE.csv        every policy.eval_every steps, roll the current policy out on the arm
-                          task (--curve-episodes scenes of evaluation group 900, never a
-                          demonstration or synil_evaluate seed) and append step, success rate,
-                          mean length, the IQL weight diagnostics (advantage mean/std, share
+  --curve FILE.csv        every policy.eval_every steps, roll the current policy out on --task
+                          (--curve-episodes scenes of evaluation group 900, never a
+                          demonstration or synil_evaluate seed) and append step, success rate
+                          (arm) or normalised score and return (robot), mean length, the IQL
+                          weight diagnostics (advantage mean/std, share
                           of weights in [0.9, 1.1], share clipped, effective sample size / n,
                           mean |Q|, mean |V|; empty for bc) and, last, the seconds the
                           rollouts took (a learning curve)
   --weights-out FILE.csv  (iql) advantage and weight of each transition of the final
                           diagnostic batch (up to 4096 evenly spaced transitions)
-  --task can|square       the built-in task of the --curve rollouts (default can)
-  --model FILE.xml        the task's MJCF for --curve (default: config/mujoco/arm_<task>.xml)
+  --task T                the --curve rollouts' task: the arm's can (default) or square, or a
+                          D4RL robot hopper, half_cheetah, walker2d (docs/d4rl.md)
+  --reference FILE.json   (robot) synil_make_d4rl's reference returns, for the curve's
+                          normalised score 100 (R - R_random) / (R_expert - R_random)
+  --model FILE.xml        the task's MJCF for --curve (default: the task's own)
   --quiet                 no progress line
   -h, --help              this text
 %s
@@ -104,7 +106,7 @@ struct Options {
   std::string rewardNormalization;  // empty: the profile's
   std::string rewardOffset;         // empty: the profile's
   std::vector<std::string> tiers;   // empty: every episode
-  std::string model, task = "can";
+  std::string model, task = "can", reference;
   int curveEpisodes = 10;
   synil::DatasetLoadOptions load;
   uint64_t seed = 0;
@@ -142,6 +144,8 @@ Options parseOptions(int argc, char** argv) {
       o.model = args.value();
     else if (args.is("--task"))
       o.task = args.value();
+    else if (args.is("--reference"))
+      o.reference = args.value();
     else if (args.is("--weights-out"))
       o.weightsOut = args.value();
     else if (args.is("--reward-offset")) {
@@ -172,6 +176,7 @@ Options parseOptions(int argc, char** argv) {
   synil::requireOption(o.config, "--config");
   synil::requireOption(o.out, "--out");
   if (!o.seedGiven) throw synil::InputError("--seed is required (see --help)");
+  if (!o.curve.empty()) synil::checkCurveTask(o.task, o.reference);
   if (o.algo != "iql" && o.algo != "bc")
     throw synil::InputError("--algo: '" + o.algo + "' is not iql or bc");
   if (o.algo == "iql" && o.reward.empty())
@@ -280,27 +285,14 @@ int run(const Options& o) {
   synil::IqlTrainOptions train;
   train.progress = !o.quiet && leader;
   if (leader) train.checkpointPath = o.out + ".ckpt";
-  std::unique_ptr<synil::ArmTask> task;
-  std::ofstream curve;
+  std::unique_ptr<synil::LearningCurve> curve;
   if (!o.curve.empty() && config.policy.evalEvery <= 0)
     throw synil::InputError(o.config + ": policy.eval_every must be > 0 for --curve");
   if (!o.curve.empty() && leader) {
-    task = synil::makeTask(o.task, o.model.empty() ? synil::defaultTaskModelPath(o.task) : o.model);
-    curve.open(o.curve);
-    if (!curve) throw synil::InputError(o.curve + ": cannot write the learning curve");
-    // eval_seconds stays the last column (the pipeline's table sums it).
-    curve << "step,success_rate,mean_length,episodes," << synil::awrDiagnosticsCsvHeader()
-          << ",eval_seconds\n";
+    curve = std::make_unique<synil::LearningCurve>(o.curve, o.task, o.model, o.reference,
+                                                   o.curveEpisodes);
     train.evaluate = [&](long step, synil::Policy& current, const synil::AwrDiagnostics* d) {
-      const synil::EvaluationGroup g = synil::evaluatePolicy(*task, current, kCurveEvaluationGroup,
-                                                             o.curveEpisodes, synil::kHorizon);
-      curve << step << ',' << g.successRate << ',' << g.meanLength << ',' << o.curveEpisodes << ','
-            << (d ? synil::awrDiagnosticsCsv(*d) : std::string(",,,,,,")) << ',' << g.wallSeconds
-            << '\n'
-            << std::flush;
-      char text[64];
-      std::snprintf(text, sizeof text, "success %.2f", g.successRate);
-      return std::string(text);
+      return curve->point(step, current, d);
     };
   }
   const auto history = learner.train(train);

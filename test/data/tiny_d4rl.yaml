@@ -25,7 +25,7 @@ policy:
   polyak: 0.005
   log_std_min: -5.0
   log_std_max: 2.0
-  eval_every: 0
+  eval_every: 25       # two learning-curve points per run, one episode each
   checkpoint_every: 0
   threads: 1
   parallel_updates: false
@@ -34,6 +34,7 @@ pipeline:
   benchmark: d4rl
   seeds: [0, 1]
   eval_episodes: 2
+  curve_episodes: 1
   jobs: 2
 
 d4rl:

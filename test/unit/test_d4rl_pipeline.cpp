@@ -121,6 +121,18 @@ TEST_F(D4rlPipelineTest, PoliciesAndScoresFollowTheirInputs) {
         EXPECT_NEAR(e["normalized_mean"].get<double>(), 100.0 * (r - random) / (expert - random),
                     1e-6)
             << id;
+        // Its learning curve on the robot: a point every eval_every steps, the same formula.
+        const auto rows = synil_test::readCsv(run() + "/curves/" + d + "/" + id + ".csv");
+        ASSERT_EQ(rows.size(), 2u) << id;
+        for (size_t k = 0; k < rows.size(); ++k) {
+          EXPECT_EQ(std::stol(rows[k].at("step")), 25 * static_cast<long>(k + 1)) << id;
+          EXPECT_EQ(rows[k].at("episodes"), "1");
+          const double ret = std::stod(rows[k].at("mean_return"));
+          EXPECT_NEAR(std::stod(rows[k].at("normalized_score")),
+                      100.0 * (ret - random) / (expert - random), 1e-6)
+              << id;
+          EXPECT_EQ(std::stod(rows[k].at("mean_length")), 1000.0);  // half_cheetah never falls
+        }
       }
   }
 }
@@ -143,8 +155,9 @@ TEST_F(D4rlPipelineTest, RerunSkipsEveryStage) {
   const synil_test::RunResult again = pipeline();
   ASSERT_EQ(again.exitCode, 0) << again.out << again.err;
   // 1 make + 2 datasets x (score, reward, correlation, 7 methods x 2 seeds x train + eval) +
-  // plot + table; the table is an in-process step and always runs.
-  EXPECT_NE(again.out.find("1 ran, 64 skipped, 0 failed"), std::string::npos) << again.out;
+  // the two plots + table; the table is an in-process step and always runs.
+  EXPECT_NE(again.out.find("1 ran, 65 skipped, 0 failed"), std::string::npos) << again.out;
+  EXPECT_TRUE(fs::exists(run() + "/learning_curves.png"));
 }
 
 }  // namespace

@@ -113,7 +113,9 @@ TEST(D4rlPlan, ADatasetWithoutWindowsMakesTheRewardStageNotApplicable) {
   EXPECT_THROW(reward->notApplicable(), std::runtime_error);
   // The summaries run whatever is not applicable; nothing else is a summary.
   for (const PipelineTask& t : tasks)
-    EXPECT_EQ(t.acceptsNotApplicableDeps, t.id == "table" || t.id == "plot_correlation") << t.id;
+    EXPECT_EQ(t.acceptsNotApplicableDeps,
+              t.id == "table" || t.id == "plot_correlation" || t.id == "plot_curves")
+        << t.id;
 }
 
 TEST(D4rlPlan, PaperProfileHasD4rlsSizesAndThePapersHyperparameters) {
@@ -122,7 +124,8 @@ TEST(D4rlPlan, PaperProfileHasD4rlsSizesAndThePapersHyperparameters) {
   EXPECT_EQ(p.d4rl.transitions, 1000000);
   EXPECT_EQ(p.learning.policy.steps, 1000000);
   EXPECT_EQ(p.learning.reward.hidden, 512);
-  EXPECT_EQ(planD4rlPipeline(p, layout()).size(), 3u + 9u * (3u + 42u) + 2u);
+  // + plot_curves: the paper profile has learning curves (policy.eval_every 5000).
+  EXPECT_EQ(planD4rlPipeline(p, layout()).size(), 3u + 9u * (3u + 42u) + 3u);
   EXPECT_EQ(p.learning.policy.rewardOffset, RewardOffset::kShiftNonNegative);
 }
 
@@ -206,11 +209,12 @@ TEST(D4rlPlan, DatasetsCanBeSelectedOneAtATimeAndAnUnknownOneIsNamed) {
   ASSERT_EQ(p.d4rl.datasets, (std::vector<std::string>{"medium-replay", "medium-expert"}));
   const size_t rows = p.methods.size() * p.seeds.size() * 2u;  // train + eval per seed
   const size_t both = planD4rlPipeline(p, layout()).size();
-  EXPECT_EQ(both, 1u + 2u * (3u + rows) + 2u);  // hopper's ARS + two datasets + plot + table
+  // hopper's ARS + two datasets + the two plots (correlation, curves) + table
+  EXPECT_EQ(both, 1u + 2u * (3u + rows) + 3u);
   selectD4rlDatasets(p, {"medium-expert"}, "--datasets");
   EXPECT_EQ(p.d4rl.datasets, std::vector<std::string>{"medium-expert"});
   const auto tasks = planD4rlPipeline(p, layout());
-  EXPECT_EQ(tasks.size(), 1u + 1u * (3u + rows) + 2u);
+  EXPECT_EQ(tasks.size(), 1u + 1u * (3u + rows) + 3u);
   for (const PipelineTask& t : tasks)
     EXPECT_EQ(t.id.find("medium-replay"), std::string::npos) << t.id;
   // Both, given in another order, keep the profile's order.
@@ -226,6 +230,42 @@ TEST(D4rlPlan, DatasetsCanBeSelectedOneAtATimeAndAnUnknownOneIsNamed) {
               selectD4rlDatasets(arm, {"medium"}, "--datasets");
             }).find("is not a D4RL profile"),
             std::string::npos);
+}
+
+// policy.eval_every > 0 on a D4RL profile: every training run writes a learning curve on its own
+// robot, normalised by the run's reference returns, and plot_curves waits for all of them.
+TEST(D4rlPlan, LearningCurvesOnTheRobotWhenEvalEveryIsSet) {
+  const PipelineProfile p = loadPipelineProfile(kSrc + "/config/d4rl_quick_100k.yaml");
+  ASSERT_EQ(p.learning.policy.evalEvery, 10000);
+  const auto tasks = planD4rlPipeline(p, layout());
+  const D4rlPaths paths(layout());
+  std::vector<std::string> trainIds;
+  const PipelineTask* plot = nullptr;
+  for (const PipelineTask& t : tasks) {
+    if (t.id == "plot_curves") plot = &t;
+    if (t.id.rfind("train_", 0) != 0) continue;
+    trainIds.push_back(t.id);
+    const auto at = std::find(t.command.begin(), t.command.end(), "--curve");
+    ASSERT_NE(at, t.command.end()) << t.id;
+    EXPECT_TRUE(has(t.outputs, *(at + 1))) << t.id;
+    EXPECT_NE((at + 1)->find("/curves/hopper-medium"), std::string::npos) << *(at + 1);
+    const auto task = std::find(t.command.begin(), t.command.end(), "--task");
+    ASSERT_NE(task, t.command.end()) << t.id;
+    EXPECT_EQ(*(task + 1), "hopper");
+    const auto ref = std::find(t.command.begin(), t.command.end(), "--reference");
+    ASSERT_NE(ref, t.command.end()) << t.id;
+    EXPECT_EQ(*(ref + 1), paths.reference("hopper"));
+    EXPECT_TRUE(has(t.command, "--curve-episodes")) << t.id;
+  }
+  ASSERT_NE(plot, nullptr);
+  EXPECT_EQ(plot->deps, trainIds);
+  EXPECT_TRUE(plot->acceptsNotApplicableDeps);
+  // The 5 000-step profile has none.
+  for (const PipelineTask& t :
+       planD4rlPipeline(loadPipelineProfile(kSrc + "/config/d4rl_quick.yaml"), layout())) {
+    EXPECT_NE(t.id, "plot_curves");
+    EXPECT_FALSE(has(t.command, "--curve")) << t.id;
+  }
 }
 
 }  // namespace

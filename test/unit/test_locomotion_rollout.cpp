@@ -54,6 +54,37 @@ TEST(LocomotionRollout, NormalizedScore) {
   EXPECT_THROW(normalizedScore(1.0, NAN, 5.0), InputError);
 }
 
+TEST(LocomotionRollout, ReferenceReturnsAreReadAndCheckedByName) {
+  synil_test::TempDir dir;
+  const std::string path = dir.file("reference_returns.json");
+  synil_test::writeFile(path,
+                        R"({"robot": "hopper", "random_return": -20, "expert_return": 3180})");
+  const ReferenceReturns r = readReferenceReturns(path, LocomotionRobot::kHopper);
+  EXPECT_DOUBLE_EQ(r.randomReturn, -20.0);
+  EXPECT_DOUBLE_EQ(r.expertReturn, 3180.0);
+  EXPECT_DOUBLE_EQ(r.normalized(1580.0), 50.0);
+  auto errorOf = [&](const std::string& text, LocomotionRobot robot) {
+    synil_test::writeFile(path, text);
+    return synil_test::inputErrorOf([&] { readReferenceReturns(path, robot); });
+  };
+  const std::string good = R"({"robot": "hopper", "random_return": -20, "expert_return": 3180})";
+  EXPECT_NE(errorOf(good, LocomotionRobot::kWalker2d).find("of robot 'hopper', not 'walker2d'"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"robot": "hopper", "random_return": 5, "expert_return": 5})",
+                    LocomotionRobot::kHopper)
+                .find(path + ": reference returns: need finite random < expert"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"robot": "hopper", "random_return": 5})", LocomotionRobot::kHopper)
+                .find("missing field 'expert_return'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("not json", LocomotionRobot::kHopper).find(path + ": not JSON"),
+            std::string::npos);
+  EXPECT_NE(synil_test::inputErrorOf([&] {
+              readReferenceReturns(dir.file("none.json"), LocomotionRobot::kHopper);
+            }).find("cannot open the reference returns"),
+            std::string::npos);
+}
+
 TEST(LocomotionRollout, SynilEvaluateTaskReportsReturnAndNormalisedScore) {
   const std::string dir = synil_test::freshTempDir("synil_eval_loco");
   Policy policy = constantPolicy(17, {0.3f, -0.2f, 0.1f, 0.0f, 0.2f, -0.1f});

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "synil/learning/policy.h"
@@ -35,5 +36,16 @@ LocomotionEvaluationGroup evaluatePolicy(LocomotionTask& task, Policy& policy, u
 // D4RL's normalised score 100 (R - R_random) / (R_expert - R_random); InputError if the
 // reference returns are not finite or not R_expert > R_random.
 double normalizedScore(double totalReward, double randomReturn, double expertReturn);
+
+// synil_make_d4rl's reference_returns.json for `robot`: InputError naming the file if it cannot
+// be read, is another robot's, or its pair is not finite random < expert.
+struct ReferenceReturns {
+  double randomReturn = 0.0;
+  double expertReturn = 0.0;
+  double normalized(double totalReward) const {
+    return normalizedScore(totalReward, randomReturn, expertReturn);
+  }
+};
+ReferenceReturns readReferenceReturns(const std::string& path, LocomotionRobot robot);
 
 }  // namespace synil

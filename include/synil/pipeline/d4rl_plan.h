@@ -64,6 +64,8 @@ struct D4rlPaths {
   std::string reportDir(const std::string& name) const { return run + "/report/" + name; }
   std::string policy(const std::string& name, const std::string& method, uint64_t seed) const;
   std::string evaluation(const std::string& name, const std::string& method, uint64_t seed) const;
+  // The learning curve of a training run (policy.eval_every > 0).
+  std::string curve(const std::string& name, const std::string& method, uint64_t seed) const;
 };
 
 // The windows marked valid in a synil_score output (its 'valid' column); std::runtime_error

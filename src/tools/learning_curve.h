@@ -1,0 +1,104 @@
+// synil_train_policy's --curve: every policy.eval_every steps the current policy is rolled out on
+// the arm task (success rate) or on a D4RL locomotion robot (return and, given the run's
+// reference returns, D4RL's normalised score), one CSV row per point. The rollouts use their own
+// scenes (evaluation group 900), never a demonstration's or synil_evaluate's (groups 0, 1, 2).
+#pragma once
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "synil/core/errors.h"
+#include "synil/core/package_paths.h"
+#include "synil/eval/locomotion_rollout.h"
+#include "synil/eval/policy_rollout.h"
+#include "synil/learning/awr_diagnostics.h"
+#include "synil/sim/arm_task.h"
+#include "synil/sim/locomotion_task.h"
+
+namespace synil {
+
+constexpr uint32_t kCurveEvaluationGroup = 900;
+
+// Whether `task` names a locomotion robot; InputError unless it is one or the arm's can / square,
+// or when reference returns are given for the arm. Called at start, before any data is read.
+inline bool checkCurveTask(const std::string& task, const std::string& reference) {
+  try {
+    locomotionRobotFromName(task);
+    return true;
+  } catch (const std::invalid_argument&) {
+  }
+  if (task != "can" && task != "square")
+    throw InputError("--task: '" + task + "' is not can, square, hopper, half_cheetah or walker2d");
+  if (!reference.empty())
+    throw InputError("--reference: only for a locomotion --task (" + task + " is the arm's)");
+  return false;
+}
+
+class LearningCurve {
+ public:
+  // task: can | square (model: its MJCF, empty for config/mujoco/arm_<task>.xml) or hopper |
+  // half_cheetah | walker2d (model: empty for the robot's own); reference: a locomotion robot's
+  // reference_returns.json, empty for no normalised score. InputError naming what is wrong.
+  LearningCurve(const std::string& path, const std::string& task, const std::string& model,
+                const std::string& reference, int episodes)
+      : path_(path), episodes_(episodes) {
+    if (checkCurveTask(task, reference)) {
+      const LocomotionRobot robot = locomotionRobotFromName(task);
+      robot_ = std::make_unique<LocomotionTask>(model.empty() ? LocomotionTask(robot)
+                                                              : LocomotionTask(robot, model));
+      if (!reference.empty()) reference_ = readReferenceReturns(reference, robot);
+    } else {
+      arm_ = makeTask(task, model.empty() ? defaultTaskModelPath(task) : model);
+    }
+    out_.open(path);
+    if (!out_) throw InputError(path + ": cannot write the learning curve");
+    out_.precision(10);  // a reader recomputes the score from the return
+    // eval_seconds stays the last column (the pipeline's table sums it).
+    out_ << (arm_ ? "step,success_rate,mean_length,episodes,"
+                  : "step,normalized_score,mean_return,mean_length,episodes,")
+         << awrDiagnosticsCsvHeader() << ",eval_seconds\n";
+  }
+
+  // One point: the rollouts, a row (flushed, so a killed run keeps its curve so far) and the
+  // text for the progress line. `d` is null for BC (its diagnostic columns stay empty).
+  std::string point(long step, Policy& current, const AwrDiagnostics* d) {
+    const std::string diagnostics = d ? awrDiagnosticsCsv(*d) : std::string(",,,,,,");
+    char text[96];
+    if (arm_) {
+      const EvaluationGroup g =
+          evaluatePolicy(*arm_, current, kCurveEvaluationGroup, episodes_, kHorizon);
+      out_ << step << ',' << g.successRate << ',' << g.meanLength << ',' << episodes_ << ','
+           << diagnostics << ',' << g.wallSeconds << '\n';
+      std::snprintf(text, sizeof text, "success %.2f", g.successRate);
+    } else {
+      const LocomotionEvaluationGroup g =
+          evaluatePolicy(*robot_, current, kCurveEvaluationGroup, episodes_);
+      out_ << step << ',';
+      if (reference_) out_ << reference_->normalized(g.meanReturn);  // empty without references
+      out_ << ',' << g.meanReturn << ',' << g.meanLength << ',' << episodes_ << ',' << diagnostics
+           << ',' << g.wallSeconds << '\n';
+      if (reference_)
+        std::snprintf(text, sizeof text, "return %.1f, normalised %.1f", g.meanReturn,
+                      reference_->normalized(g.meanReturn));
+      else
+        std::snprintf(text, sizeof text, "return %.1f", g.meanReturn);
+    }
+    out_.flush();
+    if (!out_) throw std::runtime_error(path_ + ": writing the learning curve failed");
+    return text;
+  }
+
+ private:
+  std::string path_;
+  int episodes_;
+  std::unique_ptr<ArmTask> arm_;
+  std::unique_ptr<LocomotionTask> robot_;
+  std::optional<ReferenceReturns> reference_;
+  std::ofstream out_;
+};
+
+}  // namespace synil
