@@ -70,9 +70,13 @@ void writeD4rlTable(const PipelineProfile& profile, const PipelineLayout& layout
      << " evaluation episodes per seed (the same starts for every method)\n"
      << "- " << utcNow() << "; " << machineDescription() << "\n\n";
 
-  md << "## Behaviour data (synil_make_d4rl: ARS, linear policies)\n\n"
-     << "| robot | random return | medium return | expert return | expert / D4RL expert | "
-        "ARS env steps | ARS wall s |\n|---|---|---|---|---|---|---|\n";
+  // The bundle columns are the SAC run's steps and the rebuild's seconds, not a training's.
+  const bool sac = d.behaviour == "sac_bundle";
+  md << (sac ? "## Behaviour data (synil_make_d4rl --from-bundle: SAC snapshots, sampled actions)"
+             : "## Behaviour data (synil_make_d4rl: ARS, linear policies)")
+     << "\n\n| robot | random return | medium return | expert return | expert / D4RL expert | "
+     << (sac ? "SAC env steps | rebuild wall s" : "ARS env steps | ARS wall s")
+     << " |\n|---|---|---|---|---|---|---|\n";
   for (const std::string& robot : d.robots) {
     const std::string path = paths.reference(robot);
     const nlohmann::json ref = readJson(path, "synil_make_d4rl reference_returns.json");
