@@ -64,33 +64,24 @@ def compare(paths, labels):
     by = [({r["dataset"]: r for r in corr}, {r["dataset"]: r for r in ret}) for corr, ret in runs]
     paper_corr = "paper (D4RL v2 dataset)"
 
-    out = []
-    corr_columns = [("windows", "windows"), ("SSRR Pearson", "SSRR r"), ("ξ", "ξ r"),
-                    ("SSRR fit R² (held-out)", "fit R²")]
-    head = ["dataset"] + [f"{short} {label}" for _, short in corr_columns for label in labels]
-    out.append("| " + " | ".join(head + ["paper"]) + " |")
-    out.append("|" + "---|" * (len(head) + 1))
-    for d in datasets:
-        cells = [d]
-        for name, _ in corr_columns:
-            for path, (corr, _) in zip(paths, by):
-                cells.append(column(path, corr[d], name))
-        paper = column(paths[0], by[0][0][d], paper_corr).split(" ")[0]
-        out.append("| " + " | ".join(cells + [paper]) + " |")
+    def side_by_side(which, columns, paper_name, paper_of):
+        """One table: a column per (table column, run), the paper's value last."""
+        head = ["dataset"] + [f"{short} {label}" for _, short in columns for label in labels]
+        lines = ["| " + " | ".join(head + [paper_name]) + " |", "|" + "---|" * (len(head) + 1)]
+        for d in datasets:
+            cells = [d] + [column(path, tables[which][d], name)
+                           for name, _ in columns for path, tables in zip(paths, by)]
+            lines.append("| " + " | ".join(cells + [paper_of(by[0][which][d])]) + " |")
+        return lines
+
+    out = side_by_side(0, [("windows", "windows"), ("SSRR Pearson", "SSRR r"), ("ξ", "ξ r"),
+                           ("SSRR fit R² (held-out)", "fit R²")], "paper",
+                       lambda row: column(paths[0], row, paper_corr).split(" ")[0])
     out.append("")
-    ret_columns = [("BC", "BC"), ("SynIL", "SynIL"), ("IQL (true reward)", "IQL-true")]
-    head = ["dataset"] + [f"{short} {label}" for _, short in ret_columns for label in labels]
-    out.append("| " + " | ".join(head + ["paper BC / SynIL / IQL-true"]) + " |")
-    out.append("|" + "---|" * (len(head) + 1))
-    for d in datasets:
-        cells = [d]
-        for name, _ in ret_columns:
-            for path, (_, ret) in zip(paths, by):
-                cells.append(column(path, ret[d], name))
-        r0 = by[0][1][d]
-        paper = " / ".join(mean_part(column(paths[0], r0, f"paper {m}"))
-                           for m in ("BC", "SynIL", "IQL (true reward)"))
-        out.append("| " + " | ".join(cells + [paper]) + " |")
+    out += side_by_side(1, [("BC", "BC"), ("SynIL", "SynIL"), ("IQL (true reward)", "IQL-true")],
+                        "paper BC / SynIL / IQL-true",
+                        lambda row: " / ".join(mean_part(column(paths[0], row, f"paper {m}"))
+                                               for m in ("BC", "SynIL", "IQL (true reward)")))
     return "\n".join(out)
 
 
