@@ -328,9 +328,10 @@ std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
             train.estimatedSeconds += static_cast<double>(pol.steps / pol.evalEvery) *
                                       profile.curveEpisodes * kSecondsPerEvaluationEpisode;
           }
-          train.prepare = [policy, dir = fs::path(paths.curve(name, m.id, seed)).parent_path()] {
+          train.prepare = [policy, curves = pol.evalEvery > 0,
+                           dir = fs::path(paths.curve(name, m.id, seed)).parent_path()] {
             fs::create_directories(fs::path(policy).parent_path());
-            fs::create_directories(dir);
+            if (curves) fs::create_directories(dir);
           };
           tasks.push_back(train);
           trainIds.push_back(train.id);
@@ -380,15 +381,9 @@ std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
 
   std::vector<std::string> tableDepsAll = tableDeps;
   if (profile.learning.policy.evalEvery > 0) {
-    PipelineTask curves;
-    curves.id = "plot_curves";
-    curves.description = "learning curves (normalised score vs steps) per dataset";
-    curves.command = {layout.python, layout.sourceDir + "/scripts/plot_learning_curves.py",
-                      layout.runDir};
-    curves.outputs = {layout.runDir + "/learning_curves.png"};
-    curves.deps = trainIds;
+    PipelineTask curves = learningCurvesTask(
+        layout, trainIds, "learning curves (normalised score vs steps) per dataset");
     curves.acceptsNotApplicableDeps = true;  // no SynIL row where a dataset has no window
-    curves.estimatedSeconds = 5.0;
     tasks.push_back(curves);
     tableDepsAll.push_back(curves.id);
   }

@@ -407,15 +407,7 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile, const Pip
   reportPlots.estimatedSeconds = 3.0;
   tasks.push_back(reportPlots);
 
-  PipelineTask curves;
-  curves.id = "plot_curves";
-  curves.description = "learning curves (success vs steps)";
-  curves.command = {layout.python, layout.sourceDir + "/scripts/plot_learning_curves.py",
-                    layout.runDir};
-  curves.outputs = {layout.runDir + "/learning_curves.png"};
-  curves.deps = trainIds;
-  curves.estimatedSeconds = 3.0;
-  tasks.push_back(curves);
+  tasks.push_back(learningCurvesTask(layout, trainIds, "learning curves (success vs steps)"));
 
   PipelineTask weights;
   weights.id = "plot_weights";

@@ -65,6 +65,19 @@ std::string CodeKey::operator()(const std::vector<std::string>& command,
   return text;
 }
 
+PipelineTask learningCurvesTask(const PipelineLayout& layout, std::vector<std::string> trainIds,
+                                const std::string& description) {
+  PipelineTask curves;
+  curves.id = "plot_curves";
+  curves.description = description;
+  curves.command = {layout.python, layout.sourceDir + "/scripts/plot_learning_curves.py",
+                    layout.runDir};
+  curves.outputs = {layout.runDir + "/learning_curves.png"};
+  curves.deps = std::move(trainIds);
+  curves.estimatedSeconds = 5.0;
+  return curves;
+}
+
 PipelineTask tableTask(const std::vector<PipelineTask>& earlier, std::vector<std::string> deps,
                        const PipelineProfile& profile, const PipelineLayout& layout,
                        const ResultsTableWriter& writeTable) {
