@@ -6,7 +6,12 @@ results directory: eval/<method>_seed<k>.json (the arm: success_mean, in %) or
 eval/<dataset>/<method>_seed<k>.json (D4RL: normalized_mean). With 3 seeds an interval is wide;
 it says whether the seeds alone could explain the gap.
 
-usage: scripts/method_gaps.py RESULTS_DIR [--method synil] [--against bc,synil_shuffled,...]
+Several results directories are read as one when they are runs on the same data (for example
+control rows run later into their own directory with --run-id and --datasets); a method given
+by two of them on the same dataset is an error.
+
+usage: scripts/method_gaps.py RESULTS_DIR [RESULTS_DIR ...] [--method synil]
+                              [--against bc,synil_shuffled,...]
 """
 import argparse
 import collections
@@ -43,6 +48,22 @@ def per_seed_scores(results):
     return out
 
 
+def merged_scores(dirs):
+    """per_seed_scores of every directory in `dirs`, as one; exits naming both directories when
+    two give the same method on the same dataset."""
+    out = collections.defaultdict(dict)
+    source = {}
+    for results in dirs:
+        for dataset, methods in per_seed_scores(results).items():
+            for method, seeds in methods.items():
+                if (dataset, method) in source:
+                    sys.exit("%s and %s: both have %s on %s; give each row once" % (
+                        source[(dataset, method)], results, method, dataset or "the arm"))
+                source[(dataset, method)] = results
+                out[dataset][method] = seeds
+    return out
+
+
 def welch(a, b, level=0.95):
     """(mean(a) - mean(b), half-width of the Welch t interval); half-width inf with < 2 each."""
     na, nb = len(a), len(b)
@@ -60,13 +81,13 @@ def welch(a, b, level=0.95):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("results")
+    p.add_argument("results", nargs="+", help="results directories (runs on the same data)")
     p.add_argument("--method", default="synil")
     p.add_argument("--against", default="bc,synil_shuffled,iql_time,iql_survival")
     args = p.parse_args()
-    scores = per_seed_scores(args.results)
+    scores = merged_scores(args.results)
     if not scores:
-        sys.exit("%s: no eval/*_seed*.json" % args.results)
+        sys.exit("%s: no eval/*_seed*.json" % ", ".join(args.results))
     others = args.against.split(",")
     print("| dataset | %s | %s |" % (args.method, " | ".join(
         "− %s [95 %%]" % o for o in others)))

@@ -45,3 +45,30 @@ def test_reads_the_arm_and_the_d4rl_layouts(tmp_path):
     assert arm[""]["bc"] == pytest.approx([50.0, 40.0, 30.0])
     d4rl = method_gaps.per_seed_scores(str(tmp_path / "d4rl"))
     assert d4rl["hopper-medium"]["synil"] == [80.0, 90.0]
+
+
+def _d4rl_run(root, rows):
+    """A D4RL results directory with eval/<dataset>/<method>_seed<k>.json for `rows`."""
+    for (dataset, method), scores in rows.items():
+        d = root / "eval" / dataset
+        d.mkdir(parents=True, exist_ok=True)
+        for k, s in enumerate(scores):
+            (d / f"{method}_seed{k}.json").write_text(json.dumps({"normalized_mean": s}))
+    return str(root)
+
+
+def test_merges_runs_and_names_a_row_given_twice(tmp_path):
+    main = _d4rl_run(tmp_path / "main", {("hopper-medium-replay", "synil"): [30.0, 40.0],
+                                         ("hopper-medium-replay", "bc"): [9.0, 10.0],
+                                         ("hopper-medium-expert", "bc"): [50.0, 55.0]})
+    controls = _d4rl_run(tmp_path / "controls",
+                         {("hopper-medium-replay", "iql_survival"): [20.0, 24.0, 22.0]})
+    merged = method_gaps.merged_scores([main, controls])
+    assert merged["hopper-medium-replay"] == {"synil": [30.0, 40.0], "bc": [9.0, 10.0],
+                                              "iql_survival": [20.0, 24.0, 22.0]}
+    assert merged["hopper-medium-expert"] == {"bc": [50.0, 55.0]}
+    again = _d4rl_run(tmp_path / "again", {("hopper-medium-replay", "bc"): [1.0, 2.0]})
+    with pytest.raises(SystemExit) as e:
+        method_gaps.merged_scores([main, again])
+    assert "both have bc on hopper-medium-replay" in str(e.value)
+    assert str(tmp_path / "again") in str(e.value)
