@@ -49,12 +49,15 @@ def per_seed_scores(results):
 
 
 def merged_scores(dirs):
-    """per_seed_scores of every directory in `dirs`, as one; exits naming both directories when
-    two give the same method on the same dataset."""
+    """per_seed_scores of every directory in `dirs`, as one; exits naming the directory that has
+    no eval file, or both directories when two give the same method on the same dataset."""
     out = collections.defaultdict(dict)
     source = {}
     for results in dirs:
-        for dataset, methods in per_seed_scores(results).items():
+        scores = per_seed_scores(results)
+        if not scores:
+            sys.exit("%s: no eval/*_seed*.json" % results)
+        for dataset, methods in scores.items():
             for method, seeds in methods.items():
                 if (dataset, method) in source:
                     sys.exit("%s and %s: both have %s on %s; give each row once" % (
@@ -86,8 +89,6 @@ def main():
     p.add_argument("--against", default="bc,synil_shuffled,iql_time,iql_survival")
     args = p.parse_args()
     scores = merged_scores(args.results)
-    if not scores:
-        sys.exit("%s: no eval/*_seed*.json" % ", ".join(args.results))
     others = args.against.split(",")
     print("| dataset | %s | %s |" % (args.method, " | ".join(
         "− %s [95 %%]" % o for o in others)))

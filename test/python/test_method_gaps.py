@@ -72,3 +72,7 @@ def test_merges_runs_and_names_a_row_given_twice(tmp_path):
         method_gaps.merged_scores([main, again])
     assert "both have bc on hopper-medium-replay" in str(e.value)
     assert str(tmp_path / "again") in str(e.value)
+    (tmp_path / "typo").mkdir()
+    with pytest.raises(SystemExit) as e:
+        method_gaps.merged_scores([main, str(tmp_path / "typo")])
+    assert str(tmp_path / "typo") + ": no eval" in str(e.value)
