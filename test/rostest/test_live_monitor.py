@@ -13,6 +13,7 @@ import sys
 import tempfile
 import time
 import unittest
+import xmlrpc.client
 
 import rosgraph
 import rostest
@@ -46,6 +47,23 @@ def subscribers(topic):
     return []
 
 
+def connected_subscribers(node, topic):
+    """Outbound connections of `node` on `topic`, from its own bus info: a subscriber the master
+    lists may not be connected yet, and what it misses before then is lost."""
+    uri = rosgraph.Master("/test_live_monitor").lookupNode(node)
+    code, _, info = xmlrpc.client.ServerProxy(uri).getBusInfo("/test_live_monitor")
+    if code != 1:
+        return 0
+    return sum(1 for c in info if c[2] == "o" and c[4] == topic)
+
+
+def wait_for(condition, seconds):
+    deadline = time.monotonic() + seconds
+    while not condition() and time.monotonic() < deadline:
+        time.sleep(0.2)
+    return condition()
+
+
 class LiveMonitorTest(unittest.TestCase):
     def test_help(self):
         out = subprocess.run([sys.executable, MONITOR, "--help"], capture_output=True, text=True)
@@ -65,12 +83,15 @@ class LiveMonitorTest(unittest.TestCase):
                 subprocess.Popen([sys.executable, MONITOR, "--once", "--timeout", "90"],
                                  stdout=outs[1], stderr=errs[1]),
             ]
-            deadline = time.monotonic() + 60
-            while len(subscribers("/synergy_score")) < 2 and time.monotonic() < deadline:
-                time.sleep(0.2)
-            self.assertEqual(len(subscribers("/synergy_score")), 2, "monitors not subscribed")
-            time.sleep(1.0)  # the subscriptions connect to the scoring node
-            subprocess.run(["rosbag", "play", "--quiet", BAG], check=True)
+            self.assertTrue(wait_for(lambda: len(subscribers("/synergy_score")) == 2, 60),
+                            "monitors not subscribed")
+            self.assertTrue(wait_for(
+                lambda: connected_subscribers("/scoring", "/synergy_score") >= 2, 60),
+                "monitors not connected to the scoring node")
+            # The player waits until the scoring node is connected: samples played before then
+            # are lost and the monitor would wait for windows that never come.
+            subprocess.run(["rosbag", "play", "--quiet", "--wait-for-subscribers", BAG,
+                            "--topics", "/arm/state_action"], check=True, timeout=120)
             for m in monitors:
                 self.assertEqual(m.wait(timeout=120), 0)
             for f in outs + errs:
