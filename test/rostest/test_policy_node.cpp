@@ -5,6 +5,7 @@
 #include <ros/package.h>
 #include <ros/ros.h>
 
+#include "synil/ArmCommand.h"
 #include "synil/ArmObservation.h"
 #include "synil/ResetArm.h"
 #include "synil/eval/policy_rollout.h"
@@ -21,7 +22,15 @@ TEST(PolicyNode, RosPathEqualsInProcessEvaluator) {
       "arm/observation", 100, [&](const synil::ArmObservation::ConstPtr& o) { latest = o; });
   auto reset = nh.serviceClient<synil::ResetArm>("arm/reset");
   ASSERT_TRUE(reset.waitForExistence(ros::Duration(20.0)));
-  ros::WallDuration(1.0).sleep();  // let the policy node connect to the bridge
+  // The policy node advertises arm/command once its policy is loaded, and subscribes to the
+  // bridge right after: an observation it misses would stall the lockstep bridge.
+  auto commands = nh.subscribe<synil::ArmCommand>("arm/command", 10,
+                                                  [&](const synil::ArmCommand::ConstPtr&) {});
+  const ros::WallTime upDeadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (ros::ok() && ros::WallTime::now() < upDeadline && commands.getNumPublishers() == 0)
+    ros::WallDuration(0.01).sleep();
+  ASSERT_GT(commands.getNumPublishers(), 0u) << "the policy node did not come up";
+  ros::WallDuration(1.0).sleep();  // let its arm/observation subscription connect to the bridge
 
   synil::Policy policy = synil::Policy::load(policyPath);
   synil::CanTask sim(ros::package::getPath("synil") + "/config/mujoco/arm_can.xml");
