@@ -8,6 +8,8 @@
 #   make demo ARGS="--profile config/d4rl_quick_100k.yaml --datasets medium-replay"
 #   make demo ARGS="--profile config/d4rl_quick_100k.yaml --datasets medium-replay
 #                   --methods iql_survival,synil_shuffled --run-id d4rl_quick_100k_controls"
+#   make demo ARGS="--profile config/d4rl_quick_100k.yaml --datasets medium-expert
+#                   --methods iql_survival,synil_shuffled --run-id d4rl_quick_100k_controls_me"
 synergy:
   horizon: 200
   stride: 100
