@@ -2,7 +2,7 @@
 # hopper-medium-expert, the paper's rows (BC, SynIL with the D4RL default offset shift_nonnegative,
 # IQL with the true reward), at 100 000 policy steps instead of 5 000, with a learning curve on
 # the robot every 10 000 steps; everything else is config/d4rl_quick.yaml's. 1 h 46 min on 2 shared
-# cores (2026-12-23, docs/results/2026-12-23_d4rl_quick_100k.md); one dataset at a time (about
+# cores (2026-12-23, docs/results/2026-12-23_d4rl_quick_100k/table.md); one dataset at a time (about
 # 1 h each) with --datasets; control rows into their own run directory with --methods:
 #   make demo ARGS="--profile config/d4rl_quick_100k.yaml"
 #   make demo ARGS="--profile config/d4rl_quick_100k.yaml --datasets medium-replay"

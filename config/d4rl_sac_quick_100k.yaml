@@ -4,7 +4,7 @@
 # from the committed SAC snapshot bundle data/d4rl_sac/hopper). Fixed 2026-12-23, before any
 # 100 000-step run on these data, by copying both profiles; nothing else differs. About 1 h per
 # dataset on 2 cores (medium-replay: 53 min, 2026-12-23,
-# docs/results/2026-12-23_d4rl_sac_quick_100k_medium-replay.md); one at a time with --datasets,
+# docs/results/2026-12-23_d4rl_sac_quick_100k_medium-replay/table.md); one at a time with --datasets,
 # control rows into their own run directory with --methods:
 #   make demo ARGS="--profile config/d4rl_sac_quick_100k.yaml --datasets medium-replay"
 #   make demo ARGS="--profile config/d4rl_sac_quick_100k.yaml --datasets medium-replay

@@ -1,7 +1,7 @@
 # The budget question of issue 30 (README): the quick profile's paper rows -- SynIL (offset none,
 # the arm's default), IQL-sparse and BC -- at 100 000 policy steps instead of 10 000, learning-curve
 # points every 10 000 steps; everything else is config/quick.yaml's. About 1 h on 2 cores (each
-# IQL run ~15 min on one core); results: docs/results/2026-12-23_quick_100k.md.
+# IQL run ~15 min on one core); results: docs/results/2026-12-23_quick_100k/table.md.
 #   make demo ARGS="--profile config/quick_100k.yaml"
 synergy:
   horizon: 20

@@ -4,7 +4,7 @@ docs/results/): per dataset the window correlation of the SSRR reward and of the
 xi with the true reward, the SSRR fit's held-out R^2, and the normalised returns of BC, SynIL and
 IQL with the true reward, each run's value next to the other's and the paper's.
 
-  scripts/compare_d4rl_tables.py docs/results/2026-12-22_d4rl_quick_clean_clone.md \\
+  scripts/compare_d4rl_tables.py docs/results/2026-12-22_d4rl_quick_clean_clone/table.md \\
       results/d4rl_sac_quick/table.md --labels ARS,SAC
 
 Prints two Markdown tables on stdout. A dataset missing from a run, or a column missing from a

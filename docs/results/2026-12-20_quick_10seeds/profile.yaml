@@ -1,6 +1,6 @@
 # The 2026-12-20 precision check (README, "Better-only vs worse-only BC"): the quick profile
 # with ten seeds instead of three, nothing else changed.
-#   synil_pipeline --profile docs/results/2026-12-20_quick_10seeds.yaml --methods bc,bc_better,bc_worse
+#   synil_pipeline --profile docs/results/2026-12-20_quick_10seeds/profile.yaml --methods bc,bc_better,bc_worse
 synergy:
   horizon: 20
   stride: 20

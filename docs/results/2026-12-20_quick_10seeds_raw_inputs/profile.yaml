@@ -1,7 +1,6 @@
-# The 2026-12-20 longer-training check (README, "Better-only vs worse-only BC"): the quick
-# profile with policy.steps 10000 -> 50000 and eval_every 2000 -> 10000, nothing else changed.
-#   synil_pipeline --profile docs/results/2026-12-20_quick_50k.yaml \
-#     --methods bc,bc_better,bc_worse,synil,iql_sparse
+# The second 2026-12-20 precision check (README, "Better-only vs worse-only BC"): the ten-seed
+# profile with the policy's input normalisation of the quick profile (raw observations).
+#   synil_pipeline --profile docs/results/2026-12-20_quick_10seeds_raw_inputs/profile.yaml --methods bc,bc_better,bc_worse
 synergy:
   horizon: 20
   stride: 20
@@ -16,7 +15,7 @@ reward:
   threads: 1
 
 policy:
-  steps: 50000
+  steps: 10000
   batch: 256
   hidden: 256
   lr: 3.0e-4
@@ -27,7 +26,7 @@ policy:
   polyak: 0.005
   log_std_min: -5.0
   log_std_max: 2.0
-  eval_every: 10000
+  eval_every: 2000
   checkpoint_every: 0
   threads: 1         # torch intra-op threads (and OpenBLAS's); 1 is fastest on 2 shared cores
   # Q update on a 2nd thread beside V + actor: the same result, ~1.5x faster when a run has
@@ -36,11 +35,12 @@ policy:
   # reward IQL trains on: none | return_range (IQL reference: x 1000 / episode-return range)
   # | standardize; docs/reward_scale.md
   reward_normalization: return_range
+  input_normalization: none   # the only change from 2026-12-20_quick_10seeds.yaml
 
 pipeline:
   demos_per_operator: 50   # 6 operators x 50 kept demos = 300, as Robomimic MH
   collect: recorder        # recorder: collect_mh.launch with the recorder node | in_process
-  seeds: [0, 1, 2]
+  seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
   eval_episodes: 50        # rollouts per seed, as the paper
   curve_episodes: 10       # rollouts per learning-curve point
   jobs: 2                  # stages side by side: one per core
