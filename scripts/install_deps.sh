@@ -14,7 +14,7 @@ PACKAGES=(
   python3-numpy python3-scipy python3-sklearn python3-matplotlib python3-h5py python3-torch
   clang-14 libfuzzer-14-dev
   libtf2-dev libtf2-msgs-dev python3-tf2-msgs
-  pybind11-dev python3-pytest python3-psutil
+  pybind11-dev python3-pytest python3-psutil clang-format
   dpkg-dev lintian
 )
 

@@ -14,6 +14,7 @@ import rostest
 
 from fault_common import (FaultGraph, assert_kept_whole, enter_mount_namespace, graph,
                           mount_tmpfs, recorded_episode)
+from skip_marker import skip
 
 MIB = 1024.0 * 1024.0
 
@@ -35,7 +36,7 @@ def fill(path):
 class DiskFull(unittest.TestCase):
     def test_bag_closed_whole_and_marked_incomplete(self):
         if not enter_mount_namespace():
-            self.skipTest("no private mount namespace here (unshare --mount refused)")
+            skip(self, "no private mount namespace here (unshare --mount refused)")
         g = FaultGraph("disk_full")
         try:
             bags = os.path.join(g.top, "bags")
