@@ -6,6 +6,12 @@ results directory: eval/<method>_seed<k>.json (the arm: success_mean, in %) or
 eval/<dataset>/<method>_seed<k>.json (D4RL: normalized_mean). With 3 seeds an interval is wide;
 it says whether the seeds alone could explain the gap.
 
+Many intervals read at once: one table is one family of comparisons. Each cell also gets its
+Welch t-test p-value (two-sided, the same degrees of freedom), and the family's p-values are
+Holm-adjusted (Holm 1979: step-down Bonferroni, controls the family-wise error rate). A cell is
+read as a gain (bold) or a loss (italic) only when its Holm-adjusted p is below 1 − level; a raw
+interval that excludes 0 but does not survive the correction is marked with a dagger.
+
 Several results directories are read as one when they are runs on the same data (for example
 control rows run later into their own directory with --run-id and --datasets); a method given
 by two of them on the same dataset is an error.
@@ -67,19 +73,40 @@ def merged_scores(dirs):
     return out
 
 
-def welch(a, b, level=0.95):
-    """(mean(a) - mean(b), half-width of the Welch t interval); half-width inf with < 2 each."""
+def welch_test(a, b, level=0.95):
+    """(mean(a) - mean(b), half-width of the Welch t interval, two-sided p-value); half-width inf
+    and p 1 with fewer than 2 seeds on a side; with no spread at all, p is 0 for a non-zero gap."""
     na, nb = len(a), len(b)
     ma, mb = sum(a) / na, sum(b) / nb
+    d = ma - mb
     if na < 2 or nb < 2:
-        return ma - mb, math.inf
+        return d, math.inf, 1.0
     va = sum((x - ma) ** 2 for x in a) / (na - 1)
     vb = sum((x - mb) ** 2 for x in b) / (nb - 1)
     se2 = va / na + vb / nb
     if se2 == 0.0:
-        return ma - mb, 0.0
+        return d, 0.0, (0.0 if d != 0.0 else 1.0)
     df = se2 ** 2 / ((va / na) ** 2 / (na - 1) + (vb / nb) ** 2 / (nb - 1))
-    return ma - mb, stats.t.ppf(0.5 + level / 2, df) * math.sqrt(se2)
+    se = math.sqrt(se2)
+    return d, stats.t.ppf(0.5 + level / 2, df) * se, 2.0 * stats.t.sf(abs(d) / se, df)
+
+
+def welch(a, b, level=0.95):
+    """(mean(a) - mean(b), half-width of the Welch t interval); half-width inf with < 2 each."""
+    d, h, _ = welch_test(a, b, level)
+    return d, h
+
+
+def holm(p_values):
+    """Holm's step-down adjusted p-values, in the order given."""
+    m = len(p_values)
+    order = sorted(range(m), key=lambda i: p_values[i])
+    adjusted = [1.0] * m
+    running = 0.0
+    for rank, i in enumerate(order):
+        running = max(running, min(1.0, (m - rank) * p_values[i]))
+        adjusted[i] = running
+    return adjusted
 
 
 def main():
@@ -90,27 +117,42 @@ def main():
     args = p.parse_args()
     scores = merged_scores(args.results)
     others = args.against.split(",")
-    print("| dataset | %s | %s |" % (args.method, " | ".join(
-        "− %s [95 %%]" % o for o in others)))
-    print("|---|---|%s" % ("---|" * len(others)))
+    level = 0.95
+    rows = []  # (dataset, mean, seeds, [cell or None])
     for dataset in sorted(scores):
         methods = scores[dataset]
         if args.method not in methods:
             continue
         mine = methods[args.method]
-        cells = []
-        for o in others:
-            if o not in methods:
-                cells.append("n/a")
+        cells = [welch_test(mine, methods[o], level) if o in methods else None for o in others]
+        rows.append((dataset, sum(mine) / len(mine), len(mine), cells))
+    family = [c for _, _, _, cells in rows for c in cells if c is not None]
+    adjusted = iter(holm([p for _, _, p in family]))
+    print("| dataset | %s | %s |" % (args.method, " | ".join(
+        "− %s [95 %%] (Holm p)" % o for o in others)))
+    print("|---|---|%s" % ("---|" * len(others)))
+    survived = raw = 0
+    for dataset, mean, seeds, cells in rows:
+        text = []
+        for cell in cells:
+            if cell is None:
+                text.append("n/a")
                 continue
-            d, h = welch(mine, methods[o])
-            verdict = "**" if d - h > 0 else ("*" if d + h < 0 else "")
-            cells.append("%s%+.1f [%+.1f, %+.1f]%s" % (verdict, d, d - h, d + h, verdict))
-        m = sum(mine) / len(mine)
-        print("| %s | %.1f (%d seeds) | %s |" % (dataset or "arm", m, len(mine),
-                                                 " | ".join(cells)))
-    print("\n**bold**: the interval lies above 0; *italic*: below 0.")
-
+            d, h, _ = cell
+            p_holm = next(adjusted)
+            outside = d - h > 0 or d + h < 0
+            raw += outside
+            significant = p_holm < 1.0 - level
+            survived += significant
+            mark = ("**" if d > 0 else "*") if significant else ""
+            dagger = " †" if outside and not significant else ""
+            text.append("%s%+.1f [%+.1f, %+.1f]%s (%.3f)%s" % (mark, d, d - h, d + h, mark,
+                                                               p_holm, dagger))
+        print("| %s | %.1f (%d seeds) | %s |" % (dataset or "arm", mean, seeds, " | ".join(text)))
+    print("\n%d comparisons in this table; %d raw 95 %% intervals exclude 0, %d survive Holm's "
+          "correction at %.2f. **bold**: a gain that survives; *italic*: a loss that survives; "
+          "†: the raw interval excludes 0 but the corrected test does not." % (
+              len(family), raw, survived, 1.0 - level))
 
 if __name__ == "__main__":
     main()

@@ -76,3 +76,40 @@ def test_merges_runs_and_names_a_row_given_twice(tmp_path):
     with pytest.raises(SystemExit) as e:
         method_gaps.merged_scores([main, str(tmp_path / "typo")])
     assert str(tmp_path / "typo") + ": no eval" in str(e.value)
+
+
+@pytest.mark.parametrize("a,b", [([90.1, 81.0, 86.3], [50.2, 58.0, 51.4]),
+                                 ([3.1, 5.9, 2.7], [12.9, 12.6, 12.8]),
+                                 ([1.0, 2.0, 3.0, 4.0], [2.5, 2.0])])
+def test_welch_p_value_is_scipys(a, b):
+    _, _, p = method_gaps.welch_test(a, b)
+    assert p == pytest.approx(stats.ttest_ind(a, b, equal_var=False).pvalue, rel=1e-9)
+
+
+def test_holm_on_a_hand_worked_family():
+    # Sorted 0.005, 0.01, 0.03, 0.04 times 4, 3, 2, 1 = 0.02, 0.03, 0.06, 0.04; the step-down
+    # keeps the running maximum, so the last becomes 0.06.
+    adjusted = method_gaps.holm([0.01, 0.04, 0.03, 0.005])
+    assert adjusted == pytest.approx([0.03, 0.06, 0.06, 0.02])
+    assert method_gaps.holm([0.5, 0.9]) == pytest.approx([1.0, 1.0])
+    assert method_gaps.holm([]) == []
+
+
+def test_table_reads_only_what_survives_the_correction(tmp_path, capsys, monkeypatch):
+    # One clear gain (p 0.0008) and two gaps whose raw intervals just exclude 0 (p 0.036 and
+    # 0.043): with three comparisons Holm keeps the first (x3) and drops the others (x2, x1,
+    # then the running maximum 0.072).
+    synil = [90.1, 81.0, 86.3]
+    run = _d4rl_run(tmp_path, {("d", "synil"): synil, ("d", "bc"): [50.2, 58.0, 51.4],
+                               ("d", "iql"): [74.0, 73.0, 72.2], ("d", "awr"): [75.0, 74.0, 73.2]})
+    for other in ([74.0, 73.0, 72.2], [75.0, 74.0, 73.2]):
+        assert 0.025 < method_gaps.welch_test(synil, other)[2] < 0.05
+    monkeypatch.setattr(sys, "argv", ["method_gaps.py", run, "--against", "bc,iql,awr"])
+    method_gaps.main()
+    out = capsys.readouterr().out
+    row = [line for line in out.splitlines() if line.startswith("| d |")][0]
+    bc_cell, iql_cell, awr_cell = row.strip(" |").split(" | ")[2:5]
+    assert bc_cell.startswith("**+")
+    for cell in (iql_cell, awr_cell):
+        assert "**" not in cell and cell.endswith("†"), cell
+    assert "3 comparisons in this table; 3 raw 95 % intervals exclude 0, 1 survive" in out
