@@ -6,7 +6,8 @@ Usage: scripts/check_docs.py [ROOT]      (ROOT: the repository; default: the one
 Checks, one per link and one per file under docs/results/:
   - every relative link and image resolves to a file or directory of the repository, and a
     `#anchor` names a heading of the target (GitHub's slugs) or an <a id/name> in it;
-  - no link leaves the repository (an absolute path, or ../ past the root, e.g. ../shared);
+  - no link leaves the repository (an absolute path, or ../ past the root, e.g. ../shared), and
+    no page cites ../shared or /work/shared in its text either (one check per page);
   - every file under docs/results/ is reachable by links from README.md, through any Markdown
     pages on the way (a link to a directory reaches its README.md, as GitHub shows it).
 Web links (http:, https:, mailto:) are not followed. Prints one line per problem, naming
@@ -26,6 +27,7 @@ ATX_HEADING = re.compile(r"^ {0,3}(#{1,6})\s+(.*?)\s*#*\s*$")
 FENCE = re.compile(r"^ {0,3}(`{3,}|~{3,})")
 CODE_SPAN = re.compile(r"(`+)(.+?)\1")
 WEB = re.compile(r"^[a-zA-Z][a-zA-Z0-9+.-]*:")
+SHARED = re.compile(r"(?:\.\./)+shared\b|/work/shared\b")
 
 
 def markdown_lines(text):
@@ -152,6 +154,7 @@ class Checker:
         pages += sorted(p for p in (self.root / "docs").rglob("*.md") if p.is_file())
         targets = {}
         for page in pages:
+            self.check_no_shared(page)
             for number, target in links(page):
                 resolved = self.resolve(page, number, target)
                 if resolved is None:
@@ -161,6 +164,16 @@ class Checker:
                     targets.setdefault(page, []).append(resolved)
         self.check_reachable(targets)
         return self.problems
+
+    def check_no_shared(self, page):
+        """The text outside links (links are checked on their own) never names ../shared."""
+        cited = False
+        for number, line in enumerate(page.read_text(encoding="utf-8", errors="replace").splitlines(), 1):
+            if SHARED.search(INLINE_LINK.sub("", line)):
+                self.fail(f"{self.relative(page)}:{number}", "cites ../shared (outside the repository)")
+                cited = True
+        if not cited:
+            self.passed += 1
 
     def check_reachable(self, targets):
         """Walk the links from README.md; every docs/results file must be met."""

@@ -44,8 +44,9 @@ def test_clean_tree_passes(workdir):
     code, problems, summary = run(workdir)
     assert problems == []
     # Links checked: README 2 relative + 1 web, guide 4, results README 1, table 2 = 10;
-    # results files reached: README.md, table.md, plot.png, profile.yaml = 4.
-    assert summary == "14 passed, 0 failed"
+    # pages free of ../shared: 4; results files reached: README.md, table.md, plot.png,
+    # profile.yaml = 4.
+    assert summary == "18 passed, 0 failed"
     assert code == 0
 
 
@@ -82,6 +83,15 @@ def test_link_to_shared_and_outside_is_reported(workdir):
     assert code == 1
     assert problems == ["docs/guide.md:13: link to ../shared (outside the repository): ../../shared/notes.md",
                         "docs/guide.md:13: absolute path, outside the repository: /etc/passwd"]
+
+
+def test_text_citing_shared_is_reported(workdir):
+    clean_tree(workdir)
+    write(workdir, "docs/results/run/table.md", (workdir / "docs/results/run/table.md").read_text()
+          + "\nprofile: `/work/shared/profile.yaml`\n")
+    code, problems, _ = run(workdir)
+    assert code == 1
+    assert problems == ["docs/results/run/table.md:5: cites ../shared (outside the repository)"]
 
 
 def test_link_leaving_the_repository_is_reported(workdir):
