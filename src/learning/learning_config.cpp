@@ -126,6 +126,13 @@ LearningConfig loadLearningConfig(const std::string& path) {
   if (rewardNode["validation_fraction"])
     c.reward.validationFraction = reward.get<double>(
         "validation_fraction", [](double v) { return v >= 0 && v <= 0.5; }, "in [0, 0.5]");
+  if (rewardNode["test_fraction"])
+    c.reward.testFraction = reward.get<double>(
+        "test_fraction", [](double v) { return v >= 0 && v <= 0.5; }, "in [0, 0.5]");
+  if (c.reward.validationFraction + c.reward.testFraction > 0.8)
+    throw InputError(path +
+                     ": fields 'reward.validation_fraction' + 'reward.test_fraction' must "
+                     "leave at least 0.2 of the episodes for training");
   if (rewardNode["patience"])
     c.reward.patience = reward.get<int>(
         "patience", [](int v) { return v >= 0; }, "an integer >= 0 (0: no early stopping)");

@@ -16,7 +16,7 @@ namespace {
 
 constexpr const char* kKind = "synil_reward_model";
 // 2: target scaling, output affine, fit record, early stopping, synergy.mean_std (2026-12-21).
-constexpr int kFormatVersion = 2;
+constexpr int kFormatVersion = 3;
 
 std::string metaYaml(const RewardModelInfo& info) {
   YAML::Node n;
@@ -35,18 +35,21 @@ std::string metaYaml(const RewardModelInfo& info) {
   n["synergy"]["mean_std"] = meanStdReadingName(info.synergy.meanStd);
   n["reward"]["target_scaling"] = targetScalingName(info.training.targetScaling);
   n["reward"]["validation_fraction"] = info.training.validationFraction;
+  n["reward"]["test_fraction"] = info.training.testFraction;
   n["reward"]["patience"] = info.training.patience;
   n["output"]["scale"] = info.outputScale;
   n["output"]["offset"] = info.outputOffset;
   YAML::Node fit = n["fit"];
-  fit["held_out_episodes"] = info.fit.heldOutEpisodes;
+  fit["validation_episodes"] = info.fit.validationEpisodes;
+  fit["test_episodes"] = info.fit.testEpisodes;
   fit["epochs_run"] = info.fit.epochsRun;
   fit["best_epoch"] = info.fit.bestEpoch;
   fit["steps"] = info.fit.steps;
   fit["stop"] = info.fit.stop;
   for (const auto& [name, stats] :
        {std::pair<const char*, const SsrrFitStats*>{"train", &info.fit.train},
-        {"held_out", &info.fit.heldOut}}) {
+        {"validation", &info.fit.validation},
+        {"test", &info.fit.test}}) {
     YAML::Node f = fit[name];
     f["windows"] = stats->windows;
     // NaN (no window, or a side without spread) is stored as null.
@@ -100,6 +103,7 @@ RewardModelInfo parseMeta(const std::string& text, const std::string& path) {
                          path + ": reward.target_scaling");
   info.training.validationFraction =
       meta.field<double>(reward["validation_fraction"], "reward.validation_fraction");
+  info.training.testFraction = meta.field<double>(reward["test_fraction"], "reward.test_fraction");
   info.training.patience = meta.field<int>(reward["patience"], "reward.patience");
   const YAML::Node output = meta.section("output"), fit = meta.section("fit");
   info.outputScale = meta.field<double>(output["scale"], "output.scale");
@@ -107,13 +111,16 @@ RewardModelInfo parseMeta(const std::string& text, const std::string& path) {
   if (!std::isfinite(info.outputScale) || !(info.outputScale > 0) ||
       !std::isfinite(info.outputOffset))
     throw InputError(path + ": reward model output.scale must be finite and > 0, offset finite");
-  info.fit.heldOutEpisodes = meta.field<long>(fit["held_out_episodes"], "fit.held_out_episodes");
+  info.fit.validationEpisodes =
+      meta.field<long>(fit["validation_episodes"], "fit.validation_episodes");
+  info.fit.testEpisodes = meta.field<long>(fit["test_episodes"], "fit.test_episodes");
   info.fit.epochsRun = meta.field<int>(fit["epochs_run"], "fit.epochs_run");
   info.fit.bestEpoch = meta.field<int>(fit["best_epoch"], "fit.best_epoch");
   info.fit.steps = meta.field<long>(fit["steps"], "fit.steps");
   info.fit.stop = meta.field<std::string>(fit["stop"], "fit.stop");
   for (const auto& [name, stats] : {std::pair<const char*, SsrrFitStats*>{"train", &info.fit.train},
-                                    {"held_out", &info.fit.heldOut}}) {
+                                    {"validation", &info.fit.validation},
+                                    {"test", &info.fit.test}}) {
     const YAML::Node f = fit[name];
     const std::string prefix = std::string("fit.") + name + ".";
     if (!f || !f.IsMap()) throw InputError(path + ": reward model metadata lacks '" + prefix + "'");
@@ -137,6 +144,10 @@ RewardModelInfo parseMeta(const std::string& text, const std::string& path) {
 }
 
 }  // namespace
+
+double reportedTestR2(const SsrrFit& fit) {
+  return fit.test.windows >= kMinTestWindows ? fit.test.r2 : std::nan("");
+}
 
 void RewardModel::Impl::setStats(const NormalizationStats& s) {
   stats = s;

@@ -137,6 +137,29 @@ std::vector<bool> heldOutEpisodes(const std::vector<SsrrWindow>& windows, int ep
   return heldOut;
 }
 
+EpisodeSplit splitEpisodes(const std::vector<SsrrWindow>& windows, int episodes,
+                           double validationFraction, double testFraction, uint64_t seed) {
+  EpisodeSplit split;
+  split.validation = heldOutEpisodes(windows, episodes, validationFraction, seed);
+  split.test.assign(episodes, false);
+  std::vector<bool> withWindow(episodes, false);
+  for (const SsrrWindow& w : windows)
+    if (w.episode >= 0 && w.episode < episodes) withWindow[w.episode] = true;
+  std::vector<int> remaining;
+  long total = 0;
+  for (int e = 0; e < episodes; ++e) {
+    total += withWindow[e];
+    if (withWindow[e] && !split.validation[e]) remaining.push_back(e);
+  }
+  const long count = static_cast<long>(remaining.size());
+  if (!(testFraction > 0.0) || count < 2) return split;
+  const long take = std::clamp<long>(std::lround(testFraction * total), 1, count - 1);
+  std::mt19937_64 rng(seed ^ 0x6a09e667f3bcc909ull);  // not the validation split's stream
+  for (long i = count - 1; i > 0; --i) std::swap(remaining[i], remaining[rng() % (i + 1)]);
+  for (long i = 0; i < take; ++i) split.test[remaining[i]] = true;
+  return split;
+}
+
 SsrrFitStats windowFitStats(const std::vector<double>& predicted,
                             const std::vector<double>& targets) {
   SsrrFitStats f;
@@ -190,11 +213,15 @@ SsrrResult trainSsrr(RewardModel& model, const Dataset& dataset,
 
   // Hold out whole episodes: windows of one episode overlap and share its style, so a held-out
   // window of a training episode would measure memory, not generalisation.
-  const std::vector<bool> heldOut =
-      heldOutEpisodes(allWindows, static_cast<int>(dataset.episodes.size()),
-                      config.validationFraction, options.seed);
-  std::vector<SsrrWindow> windows, validation;
-  for (const SsrrWindow& w : allWindows) (heldOut[w.episode] ? validation : windows).push_back(w);
+  const EpisodeSplit split =
+      splitEpisodes(allWindows, static_cast<int>(dataset.episodes.size()),
+                    config.validationFraction, config.testFraction, options.seed);
+  std::vector<SsrrWindow> windows, validation, test;
+  for (const SsrrWindow& w : allWindows)
+    (split.validation[w.episode] ? validation
+     : split.test[w.episode]     ? test
+                                 : windows)
+        .push_back(w);
   if (windows.empty()) throw InputError("SSRR: no training window left after the hold-out");
 
   // Target conditioning (docs/method.md §5). The network's output g is trained so that
@@ -359,10 +386,10 @@ SsrrResult trainSsrr(RewardModel& model, const Dataset& dataset,
         set.empty() ? std::vector<double>{} : windowSums(model, dataset, set, horizon), xi);
   };
   fit.train = fitOf(windows);
-  fit.heldOut = fitOf(validation);
-  long heldOutCount = 0;
-  for (bool h : heldOut) heldOutCount += h;
-  fit.heldOutEpisodes = heldOutCount;
+  fit.validation = fitOf(validation);
+  fit.test = fitOf(test);
+  fit.validationEpisodes = std::count(split.validation.begin(), split.validation.end(), true);
+  fit.testEpisodes = std::count(split.test.begin(), split.test.end(), true);
   info.fit = fit;
   result.seconds = progress.elapsedSeconds();
   return result;

@@ -90,8 +90,7 @@ std::vector<Eigen::VectorXd> episodeRewards(const Dataset& dataset, const Reward
     const RewardModel model = RewardModel::load(source.modelPath);
     model.checkCompatible(dataset, dataPath);
     for (const Episode& e : dataset.episodes) out.push_back(model.predictEpisode(e));
-    return source.kind == RewardKind::kShuffled ? shuffledAcrossSteps(out, source.shuffleSeed)
-                                                : out;
+    return out;
   }
   for (const Episode& e : dataset.episodes) {
     Eigen::VectorXd r = Eigen::VectorXd::Zero(e.steps());
@@ -107,6 +106,18 @@ std::vector<Eigen::VectorXd> episodeRewards(const Dataset& dataset, const Reward
     }
     out.push_back(r);
   }
+  return out;
+}
+
+ScaledRewards scaledRewards(const Dataset& dataset, const RewardSource& source,
+                            RewardNormalization normalization, RewardOffset offset,
+                            const std::string& dataPath) {
+  ScaledRewards out;
+  out.rewards = episodeRewards(dataset, source, dataPath);
+  out.scaling = computeRewardScaling(normalization, out.rewards, offset);
+  applyRewardScaling(out.scaling, out.rewards);
+  if (source.kind == RewardKind::kShuffled)
+    out.rewards = shuffledAcrossSteps(out.rewards, source.shuffleSeed);
   return out;
 }
 

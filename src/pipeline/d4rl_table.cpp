@@ -41,6 +41,18 @@ double optional(const nlohmann::json& json, std::initializer_list<const char*> k
   return node->is_number() ? node->get<double>() : NAN;
 }
 
+std::string cell(const char* pattern, double v);
+
+// The SSRR fit column: the test R², or what stands in for it (see the table's text).
+std::string fitCell(const nlohmann::json& correlation) {
+  const double testWindows = optional(correlation, {"fit", "test_windows"});
+  if (!(testWindows > 0))
+    return cell("%.3f", optional(correlation, {"fit", "validation_r2"})) + " (val.)";
+  if (testWindows < kMinTestWindows)
+    return "too few test windows (" + cell("%.0f", testWindows) + ")";
+  return cell("%.3f", optional(correlation, {"fit", "test_r2"}));
+}
+
 std::string cell(const char* pattern, double v) {
   if (std::isnan(v)) return "—";
   char text[32];
@@ -96,12 +108,14 @@ void writeD4rlTable(const PipelineProfile& profile, const PipelineLayout& layout
      << "Beside the SSRR reward, the raw synergy score itself (no model; the upper bound of what "
         "the regression can keep) and its parts: ln σ̄ per variable (synil's reading) and per "
         "step (the paper's literal one, docs/method.md §4). Fit R²: the SSRR window sums "
-        "against ξ on the held-out episodes (below "
+        "against ξ on the test episodes, which neither training nor early stopping saw (below "
      << cell("%.1f", kSsrrFitWarningR2)
      << ": the reward does not reproduce its own targets, and its column measures the "
-        "regression).\n\n"
+        "regression); without a test split (reward.test_fraction 0) the validation R², which "
+        "picked the stopping epoch and reads high, marked (val.); with fewer than "
+     << kMinTestWindows << " test windows, too few to mean anything: the count.\n\n"
      << "| dataset | windows | SSRR Pearson | SSRR Spearman | ξ | ln ζ | ln σ̄ | ln σ̄ per step | "
-        "SSRR fit R² (held-out) | paper (D4RL v2 dataset) |\n"
+        "SSRR fit R² (test) | paper (D4RL v2 dataset) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<std::string> noWindow;  // datasets whose every episode is shorter than H
   for (const std::string& robot : d.robots)
@@ -123,7 +137,7 @@ void writeD4rlTable(const PipelineProfile& profile, const PipelineLayout& layout
          << cell("%.4f", optional(c, {"spearman"})) << " | ";
       for (const char* part : {"xi", "ln_zeta", "ln_mean_std", "ln_mean_std_per_step"})
         md << cell("%.3f", optional(c, {"raw_score", part, "pearson"})) << " | ";
-      md << cell("%.3f", optional(c, {"fit", "held_out_r2"})) << " | " << paperCell << " |\n";
+      md << fitCell(c) << " | " << paperCell << " |\n";
     }
 
   // The paper's column order (BC, SynIL, IQL), whatever order the stages ran in.

@@ -102,7 +102,9 @@ py::dict modelInfo(const RewardModel& model) {
   d["seed"] = info.seed;
   d["trained_on"] = info.trainedOn;
   d["synil_version"] = info.synilVersion;
-  d["held_out_r2"] = info.fit.heldOut.r2;
+  d["validation_r2"] = info.fit.validation.r2;
+  d["test_r2"] = reportedTestR2(info.fit);  // NaN below kMinTestWindows test windows
+  d["test_windows"] = info.fit.test.windows;
   d["train_r2"] = info.fit.train.r2;
   return d;
 }

@@ -214,13 +214,17 @@ int main(int argc, char** argv) {
       const synil::SsrrFit& fit = reward.info().fit;
       md << "\nSSRR fit of the window sums to xi (in xi's units; " << fit.epochsRun << " epochs, "
          << fit.steps << " steps, " << fit.stop << ", kept epoch " << fit.bestEpoch << ", "
-         << fit.heldOutEpisodes
-         << " episodes held out):\n\n| windows | count | Pearson "
+         << fit.validationEpisodes << " validation and " << fit.testEpisodes
+         << " test episodes; the test R² is the fit, read only with at least "
+         << synil::kMinTestWindows
+         << " test windows):\n\n| windows | count | Pearson "
             "| Spearman | R² | xi mean | xi std | sum mean | sum std |\n"
             "|---|---|---|---|---|---|---|---|---|\n";
       for (const auto& [what, f] :
            {std::pair<const char*, const synil::SsrrFitStats*>{"train", &fit.train},
-            {"held-out", &fit.heldOut}}) {
+            {"validation", &fit.validation},
+            {"test", &fit.test}}) {
+        if (f->windows == 0) continue;  // an empty split (the header counts its episodes)
         std::snprintf(line, sizeof line,
                       "| %s | %ld | %.3f | %.3f | %.3f | %.4g | %.3g | %.4g | %.3g |\n", what,
                       f->windows, f->pearson, f->spearman, f->r2, f->targetMean, f->targetStd,

@@ -149,9 +149,13 @@ int main(int argc, char** argv) {
     // How well the model reproduces xi on these windows, and its own record of the fit.
     out["ssrr_vs_xi"] = {{"pearson", number(synil::pearsonFinite(predicted, parts[kXi]))}};
     const synil::SsrrFit& fit = reward.info().fit;
-    out["fit"] = {{"held_out_r2", number(fit.heldOut.r2)},
-                  {"held_out_pearson", number(fit.heldOut.pearson)},
-                  {"held_out_windows", fit.heldOut.windows},
+    // test_r2: null when the test split has fewer than kMinTestWindows windows.
+    out["fit"] = {{"test_r2", number(synil::reportedTestR2(fit))},
+                  {"test_pearson", number(fit.test.pearson)},
+                  {"test_windows", fit.test.windows},
+                  {"validation_r2", number(fit.validation.r2)},
+                  {"validation_pearson", number(fit.validation.pearson)},
+                  {"validation_windows", fit.validation.windows},
                   {"train_r2", number(fit.train.r2)},
                   {"epochs_run", fit.epochsRun},
                   {"steps", fit.steps},
@@ -162,10 +166,12 @@ int main(int argc, char** argv) {
                 input.c_str(), predicted.size(), horizon, stride, r, rho);
     std::printf(
         "the raw score vs the true reward (%zu valid windows): xi %.4f, ln zeta %.4f, "
-        "ln sigma %.4f, ln sigma per step %.4f (Pearson); held-out fit R2 %.4f\n",
+        "ln sigma %.4f, ln sigma per step %.4f (Pearson); fit R2 %.4f test (%ld windows), "
+        "%.4f validation\n",
         valid, synil::pearsonFinite(parts[kXi], truth), synil::pearsonFinite(parts[kLnZeta], truth),
         synil::pearsonFinite(parts[kLnMeanStd], truth),
-        synil::pearsonFinite(parts[kLnMeanStdPerStep], truth), fit.heldOut.r2);
+        synil::pearsonFinite(parts[kLnMeanStdPerStep], truth), synil::reportedTestR2(fit),
+        fit.test.windows, fit.validation.r2);
     return synil::kExitOk;
   });
 }

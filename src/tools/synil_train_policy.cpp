@@ -51,8 +51,10 @@ or BC (the same actor with beta = 0, every weight 1).
                           dataset            the dataset's own per-step rewards (D4RL)
                           constant:V         V at every step (controls: -1 a time penalty,
                                              +1 a survival bonus)
-                          shuffled:reward.pt the model's per-step rewards permuted across the
-                                             dataset, seeded by --seed (a null control)
+                          shuffled:reward.pt the model's per-step rewards, normalised with
+                                             SynIL's own factor and offset, then permuted
+                                             across the dataset, seeded by --seed (a null
+                                             control)
                           (not needed for bc)
   --config FILE           section policy: (steps, batch, hidden, lr, gamma, expectile, beta,
                           weight_clip, polyak, log_std_min/max, eval_every, checkpoint_every,
@@ -236,18 +238,15 @@ int run(const Options& o) {
   keepTiers(input.data, o.tiers, o.input);
   const synil::Dataset& data = input.data;
   const synil::NormalizationStats& stats = input.stats;
-  std::vector<Eigen::VectorXd> rewards = synil::episodeRewards(data, source, o.input);
   // BC reads no reward: nothing to normalise.
-  synil::RewardScaling scaling;
-  if (o.algo == "iql") {
-    scaling = synil::computeRewardScaling(config.policy.rewardNormalization, rewards,
-                                          config.policy.rewardOffset);
-    synil::applyRewardScaling(scaling, rewards);
-  } else {
+  if (o.algo != "iql") {
     config.policy.rewardNormalization = synil::RewardNormalization::kNone;
     config.policy.rewardOffset = synil::RewardOffset::kNone;
   }
-  const synil::Transitions transitions = synil::buildTransitions(data, rewards);
+  const synil::ScaledRewards rewards = synil::scaledRewards(
+      data, source, config.policy.rewardNormalization, config.policy.rewardOffset, o.input);
+  const synil::RewardScaling& scaling = rewards.scaling;
+  const synil::Transitions transitions = synil::buildTransitions(data, rewards.rewards);
   std::printf(
       "synil_train_policy: %s: %zu episodes, %ld transitions (%ld timeout steps without a next "
       "state dropped), state dim %d, action dim %d\n",

@@ -40,13 +40,16 @@ of H steps (stride S) is regressed onto the window's synergy score xi.
   --format F         force the input format (default: by content)
   --config FILE      sections synergy: (horizon, stride, eta[, mean_std]) and reward: (hidden,
                      epochs, batch_windows, lr, weight_decay, threads[, target_scaling,
-                     validation_fraction, patience]); see config/*.yaml
+                     validation_fraction, test_fraction, patience]); see config/*.yaml
 
-A seeded share of the episodes (reward.validation_fraction, default 0.1) is held out: the fit of
-the window sums to xi (Pearson, Spearman, R2, means and stds) is printed for the training and
-the held-out windows and stored in the model; with reward.patience > 0 training stops after that
-many epochs without a better held-out loss and keeps the best epoch. A held-out R2 below 0.8
-prints "warning: poor SSRR fit".
+The episodes are split three ways, seeded: validation (reward.validation_fraction, default 0.1)
+picks the early-stopping epoch (with reward.patience > 0 training stops after that many epochs
+without a better validation loss and keeps the best epoch), test (reward.test_fraction, default
+0) is seen by neither training nor stopping, the rest trains. The fit of the window sums to xi
+(Pearson, Spearman, R2, means and stds) is printed for each split and stored in the model. The
+quality gate is the test R2: below 0.8 prints "warning: poor SSRR fit"; with fewer than 30 test
+windows it says there are too few for an R2, and without a test split that the fit is only a
+validation score (biased upward: it chose the epoch).
   --params FILE      H, S and eta from a synil_tune output instead of the config's synergy:
                      section (needed when it says auto)
   --out FILE         the reward model: weights, normalisation statistics, dims,
@@ -180,32 +183,38 @@ int run(const Options& o) {
     std::printf("\n");
   };
   printCurve("loss by epoch", result.lossHistory);
-  printCurve("held-out loss by epoch", result.heldOutLossHistory);
+  printCurve("validation loss by epoch", result.heldOutLossHistory);
   std::printf("fit of the window sums to xi (in xi's units):\n");
   for (const auto& [what, f] :
        {std::pair<const char*, const synil::SsrrFitStats*>{"train", &fit.train},
-        {"held-out", &fit.heldOut}}) {
+        {"validation", &fit.validation},
+        {"test", &fit.test}}) {
     if (f->windows == 0) {
-      std::printf("  %-8s  no window (nothing held out)\n", what);
+      std::printf("  %-10s  no window (an empty split)\n", what);
       continue;
     }
     std::printf(
-        "  %-8s  %ld windows: Pearson %.4f  Spearman %.4f  R2 %.4f  xi mean %.5g std %.5g"
+        "  %-10s  %ld windows: Pearson %.4f  Spearman %.4f  R2 %.4f  xi mean %.5g std %.5g"
         "  sums mean %.5g std %.5g\n",
         what, f->windows, f->pearson, f->spearman, f->r2, f->targetMean, f->targetStd,
         f->predictedMean, f->predictedStd);
   }
-  if (fit.heldOut.windows == 0)
+  if (fit.test.windows == 0)
     std::printf(
-        "warning: poor SSRR fit: nothing held out (validation_fraction %g, %zu episodes "
-        "with windows), the fit is unchecked\n",
-        config.reward.validationFraction, data.episodes.size());
-  else if (!(fit.heldOut.r2 >= synil::kSsrrFitWarningR2))
+        "note: no test split (reward.test_fraction %g): the validation R2 %.3f chose the "
+        "stopping epoch and is biased upward; the fit is not checked on unseen episodes\n",
+        config.reward.testFraction, fit.validation.r2);
+  else if (fit.test.windows < synil::kMinTestWindows)
     std::printf(
-        "warning: poor SSRR fit: held-out R2 %.3f < %.1f: the reward does not reproduce "
+        "warning: the test split has %ld windows (%ld episodes), too few for its R2 to mean "
+        "anything (%ld needed); the fit is unchecked\n",
+        fit.test.windows, fit.testEpisodes, synil::kMinTestWindows);
+  else if (!(fit.test.r2 >= synil::kSsrrFitWarningR2))
+    std::printf(
+        "warning: poor SSRR fit: test R2 %.3f < %.1f: the reward does not reproduce "
         "the synergy scores, so what it is compared with measures the regression "
         "(docs/method.md §5)\n",
-        fit.heldOut.r2, synil::kSsrrFitWarningR2);
+        fit.test.r2, synil::kSsrrFitWarningR2);
   std::printf("reward model written to %s\n", o.out.c_str());
   return input.rejected > 0 ? kExitBadInput : kExitOk;
 }

@@ -3,7 +3,11 @@
 wrong size, an empty one, NaN and Inf values) in the middle of an episode. Expected outcome
 'counted_dropped_and_still_scoring': the recorder and the scoring node count and drop every
 malformed message they receive, none reaches the bag (whole, only the bridge's steps), the
-scoring node goes on scoring, and a later episode records normally."""
+scoring node goes on scoring, and a later episode records normally. The recorder's counts are
+exact: every malformed message sent is in rejected_wrong_size or rejected_non_finite and in the
+episode's "refused" count (the flood is paced to stay inside the recorder's subscriber queue, so
+that none is lost in transport; the scoring node's smaller queue may drop some, so its counts are
+only checked to be positive)."""
 import math
 import time
 import unittest
@@ -12,7 +16,10 @@ import rostest
 
 from fault_common import FaultGraph, assert_kept_whole, graph, recorded_episode
 
-FLOOD_MESSAGES = 1500  # of each kind: 3 wrong-size ones (two shapes) and NaN/Inf ones
+FLOOD_MESSAGES = 1500  # of each kind: wrong-size ones (two shapes) and NaN/Inf ones
+PACE_EVERY = 10  # rounds of four messages between pauses: at most ~4000 messages/s
+PACE_S = 0.01
+COUNT_TIMEOUT_S = 15.0
 
 
 class Flood(unittest.TestCase):
@@ -40,20 +47,23 @@ class Flood(unittest.TestCase):
                         m.action[-1] = math.inf
                     pub.publish(m)
                     sent["non_finite" if kind in ("nan", "inf") else "wrong_size"] += 1
-                if i % 50 == 0:
-                    time.sleep(0.01)
-            time.sleep(1.0)
+                if i % PACE_EVERY == 0:
+                    time.sleep(PACE_S)
+            # Every one counted by the recorder (its diagnostics come once a second).
+            for key, kind in (("rejected_wrong_size", "wrong_size"),
+                              ("rejected_non_finite", "non_finite")):
+                try:
+                    graph.wait_for(lambda key=key, kind=kind: float(
+                        g.diagnostics.values("recorder:").get(key, -1)) >= sent[kind],
+                        COUNT_TIMEOUT_S, "the recorder's %s reaching %d" % (key, sent[kind]))
+                except TimeoutError:
+                    pass  # the assertion below names the count reached
+                self.assertEqual(g.diagnostic("recorder:", key), sent[kind], key)
             res = g.end_episode(source)
             steps, _ = assert_kept_whole(self, res)
             self.assertLess(max(steps), 10**6)
             refused = int(res.message.split(" malformed message(s) refused")[0].rsplit(", ", 1)[1])
-            self.assertGreater(refused, 0, res.message)
-            self.assertLessEqual(refused, sum(sent.values()))
-            for key, kind in (("rejected_wrong_size", "wrong_size"),
-                              ("rejected_non_finite", "non_finite")):
-                n = g.diagnostic("recorder:", key)
-                self.assertGreater(n, 0, key)
-                self.assertLessEqual(n, sent[kind], key)
+            self.assertEqual(refused, sum(sent.values()), res.message)
             self.assertGreater(g.diagnostic("scoring:", "dropped_wrong_dimensions"), 0)
             self.assertGreater(g.diagnostic("scoring:", "dropped_non_finite"), 0)
             g.wait_scoring_goes_on(after="the flood")

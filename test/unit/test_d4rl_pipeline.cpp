@@ -94,8 +94,11 @@ TEST_F(D4rlPipelineTest, CorrelationMatchesH5pyAndNumpy) {
                 1e-9)
         << d;
     // The model's own fit record travels with the correlation.
-    EXPECT_GT(ours["fit"]["held_out_windows"].get<long>(), 0) << d;
-    EXPECT_TRUE(ours["fit"]["held_out_r2"].is_number()) << d;
+    EXPECT_GT(ours["fit"]["validation_windows"].get<long>(), 0) << d;
+    EXPECT_TRUE(ours["fit"]["validation_r2"].is_number()) << d;
+    EXPECT_EQ(ours["fit"]["test_windows"].get<long>(), 0)
+        << d << ": the profiles have no test split";
+    EXPECT_TRUE(ours["fit"]["test_r2"].is_null()) << d;
   }
 }
 
@@ -145,9 +148,11 @@ TEST_F(D4rlPipelineTest, TableHasEveryCellAndThePapersNumbers) {
   EXPECT_NE(table.find("90.9 ± 1.3"), std::string::npos) << table;  // the paper's SynIL cell
   EXPECT_NE(table.find("0.8039 (halfcheetah-medium-replay-v2)"), std::string::npos) << table;
   // The raw score's columns and the fit beside the SSRR reward's.
-  EXPECT_NE(table.find("| ξ | ln ζ | ln σ̄ | ln σ̄ per step | SSRR fit R² (held-out) |"),
+  EXPECT_NE(table.find("| ξ | ln ζ | ln σ̄ | ln σ̄ per step | SSRR fit R² (test) |"),
             std::string::npos)
       << table;
+  // This profile has no test split: the fit cells say theirs is the validation score.
+  EXPECT_NE(table.find(" (val.) |"), std::string::npos) << table;
 }
 
 TEST_F(D4rlPipelineTest, RerunSkipsEveryStage) {

@@ -146,10 +146,14 @@ TEST_F(RewardModelTest, SaveLoadGivesIdenticalOutputsAndMetadata) {
   info.fit.bestEpoch = 21;
   info.fit.steps = 1234;
   info.fit.stop = "plateau";
-  info.fit.heldOutEpisodes = 2;
-  info.fit.heldOut.windows = 17;
-  info.fit.heldOut.r2 = 0.875;
-  info.fit.heldOut.pearson = 0.9375;
+  info.training.testFraction = 0.15;
+  info.fit.validationEpisodes = 2;
+  info.fit.validation.windows = 17;
+  info.fit.validation.r2 = 0.875;
+  info.fit.validation.pearson = 0.9375;
+  info.fit.testEpisodes = 3;
+  info.fit.test.windows = 31;
+  info.fit.test.r2 = 0.625;
   info.fit.train.windows = 100;
   info.fit.train.targetStd = 0.0123;
   synil::RewardModel model(synil::computeStats(data), info);
@@ -181,11 +185,16 @@ TEST_F(RewardModelTest, SaveLoadGivesIdenticalOutputsAndMetadata) {
   EXPECT_EQ(fit.bestEpoch, 21);
   EXPECT_EQ(fit.steps, 1234);
   EXPECT_EQ(fit.stop, "plateau");
-  EXPECT_EQ(fit.heldOutEpisodes, 2);
-  EXPECT_EQ(fit.heldOut.windows, 17);
-  EXPECT_EQ(fit.heldOut.r2, 0.875);
-  EXPECT_EQ(fit.heldOut.pearson, 0.9375);
-  EXPECT_TRUE(std::isnan(fit.heldOut.spearman));  // unset: stored as null, read back as NaN
+  EXPECT_EQ(loaded.info().training.testFraction, 0.15);
+  EXPECT_EQ(fit.validationEpisodes, 2);
+  EXPECT_EQ(fit.validation.windows, 17);
+  EXPECT_EQ(fit.validation.r2, 0.875);
+  EXPECT_EQ(fit.validation.pearson, 0.9375);
+  EXPECT_TRUE(std::isnan(fit.validation.spearman));  // unset: stored as null, read back as NaN
+  EXPECT_EQ(fit.testEpisodes, 3);
+  EXPECT_EQ(fit.test.windows, 31);
+  EXPECT_EQ(fit.test.r2, 0.625);
+  EXPECT_EQ(synil::reportedTestR2(fit), 0.625);
   EXPECT_EQ(fit.train.windows, 100);
   EXPECT_EQ(fit.train.targetStd, 0.0123);
   EXPECT_EQ(loaded.info().synilVersion, synil::synilVersionString());
@@ -267,6 +276,10 @@ TEST(LearningConfig, BadValuesNameFileAndField) {
   expectError("epochs: 1000", "epochs: many", "reward.epochs");
   expectError("patience: 20", "patience: -1", "reward.patience");
   expectError("validation_fraction: 0.1", "validation_fraction: 0.7", "reward.validation_fraction");
+  expectError("validation_fraction: 0.1", "validation_fraction: 0.1\n  test_fraction: -0.1",
+              "reward.test_fraction");
+  expectError("validation_fraction: 0.1", "validation_fraction: 0.5\n  test_fraction: 0.4",
+              "reward.test_fraction");
   expectError("target_scaling: standardize", "target_scaling: minmax", "reward.target_scaling");
   expectError("  eta: 0.05\n", "  eta: 0.05\n  mean_std: per_column\n", "synergy.mean_std");
   expectError("gamma: 0.99", "gamma: 1.5", "policy.gamma");

@@ -10,12 +10,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "synil/core/errors.h"
+#include "synil/core/normalizer.h"
 #include "synil/learning/awr_diagnostics.h"
 #include "synil/learning/iql.h"
 #include "synil/learning/learning_config.h"
+#include "synil/learning/reward_model.h"
 #include "synil/learning/reward_normalization.h"
+#include "synil/learning/transitions.h"
 #include "test_util.h"
 
 namespace synil {
@@ -374,6 +378,66 @@ TEST(RewardSources, ShuffledIsASeededPermutationAndConstantsAreConstant) {
 }
 
 // ---- transitions, diagnostics of a learner, input epsilon, format ---------------------------
+
+// The shuffled control against its treatment: the same reward model, normalisation and offset;
+// only the order differs. Its factor is SynIL's (computed before the permutation), which a
+// factor read from the permuted returns would not be.
+TEST(RewardSources, ShuffledControlSharesSynilsScaleAndOffset) {
+  TempDir dir;
+  Dataset data;
+  data.stateDim = 2;
+  data.actionDim = 1;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (int i = 0; i < 6; ++i) {
+    Episode e;
+    e.name = "ep" + std::to_string(i);
+    e.states = RowMatrix(20 + 7 * i, 2);
+    e.actions = RowMatrix(20 + 7 * i, 1);
+    for (long k = 0; k < e.states.size(); ++k) e.states.data()[k] = uniform(rng);
+    for (long k = 0; k < e.actions.size(); ++k) e.actions.data()[k] = uniform(rng);
+    data.episodes.push_back(e);
+  }
+  RewardModelInfo info;
+  info.training.hidden = 16;
+  info.synergy = {10, 5, 0.05};
+  RewardModel(computeStats(data), info).save(dir.file("reward.pt"));
+  RewardSource synergy = parseRewardSource("synergy:" + dir.file("reward.pt"));
+  RewardSource shuffled = parseRewardSource("shuffled:" + dir.file("reward.pt"));
+  shuffled.shuffleSeed = 3;
+  for (RewardOffset offset : {RewardOffset::kNone, RewardOffset::kShiftNonNegative}) {
+    const ScaledRewards a =
+        scaledRewards(data, synergy, RewardNormalization::kReturnRange, offset, "d");
+    const ScaledRewards b =
+        scaledRewards(data, shuffled, RewardNormalization::kReturnRange, offset, "d");
+    EXPECT_EQ(a.scaling.scale, b.scaling.scale);
+    EXPECT_EQ(a.scaling.offset, b.scaling.offset);
+    // By hand: the factor maps SynIL's own episode-return span to 1000.
+    const std::vector<Eigen::VectorXd> raw = episodeRewards(data, synergy, "d");
+    double lo = 1e300, hi = -1e300;
+    for (const Eigen::VectorXd& r : raw) lo = std::min(lo, r.sum()), hi = std::max(hi, r.sum());
+    EXPECT_NEAR(a.scaling.scale, kReturnRangeTarget / (hi - lo), 1e-9 * a.scaling.scale);
+    // The same values, in another order; permuting first would have given another factor.
+    std::vector<double> va, vb;
+    bool moved = false;
+    for (size_t e = 0; e < a.rewards.size(); ++e) {
+      ASSERT_EQ(a.rewards[e].size(), b.rewards[e].size());
+      for (long t = 0; t < a.rewards[e].size(); ++t) {
+        va.push_back(a.rewards[e][t]);
+        vb.push_back(b.rewards[e][t]);
+        moved = moved || a.rewards[e][t] != b.rewards[e][t];
+      }
+    }
+    EXPECT_TRUE(moved);
+    std::sort(va.begin(), va.end());
+    std::sort(vb.begin(), vb.end());
+    EXPECT_EQ(va, vb);
+    const RewardScaling permutedFirst = computeRewardScaling(RewardNormalization::kReturnRange,
+                                                             shuffledAcrossSteps(raw, 3), offset);
+    EXPECT_GT(std::abs(permutedFirst.scale - a.scaling.scale), 1e-6 * a.scaling.scale)
+        << "the control would then not share SynIL's factor; this case cannot tell";
+  }
+}
 
 TEST(Transitions, TimeoutWithoutFinalStateDropsItsLastTransition) {
   Dataset d;

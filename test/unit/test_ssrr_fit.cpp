@@ -145,10 +145,10 @@ class SsrrFitTest : public testing::Test {
     std::vector<double> sums, xi;
     heldOutSums(model, data, targets.windows, horizon, heldOut, sums, xi);
     ASSERT_GT(sums.size(), 5u);
-    EXPECT_EQ(static_cast<long>(sums.size()), result.fit.heldOut.windows);
+    EXPECT_EQ(static_cast<long>(sums.size()), result.fit.validation.windows);
     EXPECT_GE(referencePearson(sums, xi), kMinPearson)
         << "epochs " << result.fit.epochsRun << " (" << result.fit.stop << ")";
-    EXPECT_NEAR(result.fit.heldOut.pearson, referencePearson(sums, xi), 1e-9);
+    EXPECT_NEAR(result.fit.validation.pearson, referencePearson(sums, xi), 1e-9);
     EXPECT_LE(result.fit.epochsRun, config.epochs);
 
     // Episodes the model never saw, made the same way.
@@ -306,6 +306,74 @@ TEST(HeldOutEpisodes, ASeededShareOfTheEpisodesWithWindows) {
   EXPECT_EQ(tiny[0] + tiny[1] + tiny[2], 1);  // at least one when a fraction is asked for
   const std::vector<bool> zero = synil::heldOutEpisodes(windows, 30, 0.0, 1);
   for (bool h : zero) EXPECT_FALSE(h);
+}
+
+TEST(SplitEpisodes, ThreeDisjointSeededSplitsAndTheValidationOneUnmoved) {
+  std::vector<synil::SsrrWindow> windows;
+  for (int e = 0; e < 40; ++e)
+    if (e != 7) windows.push_back({e, 0, 0.0});  // episode 7 has no window
+  const synil::EpisodeSplit a = synil::splitEpisodes(windows, 40, 0.1, 0.2, 1),
+                            again = synil::splitEpisodes(windows, 40, 0.1, 0.2, 1),
+                            other = synil::splitEpisodes(windows, 40, 0.1, 0.2, 2);
+  EXPECT_EQ(a.validation, synil::heldOutEpisodes(windows, 40, 0.1, 1))
+      << "adding a test split must not move the validation split";
+  int validation = 0, test = 0;
+  for (int e = 0; e < 40; ++e) {
+    EXPECT_FALSE(a.validation[e] && a.test[e]) << "episode " << e << " in two splits";
+    validation += a.validation[e];
+    test += a.test[e];
+  }
+  EXPECT_EQ(validation, 4);  // round(0.1 x 39)
+  EXPECT_EQ(test, 8);        // round(0.2 x 39), of the 35 left
+  EXPECT_FALSE(a.test[7]);
+  EXPECT_EQ(a.test, again.test);
+  EXPECT_NE(a.test, other.test);
+  for (bool t : synil::splitEpisodes(windows, 40, 0.1, 0.0, 1).test) EXPECT_FALSE(t);
+  // Two episodes with windows, one validation: the last one trains, no test episode.
+  const synil::EpisodeSplit two = synil::splitEpisodes({{0, 0, 0.0}, {1, 0, 0.0}}, 2, 0.5, 0.5, 1);
+  EXPECT_EQ(two.validation[0] + two.validation[1], 1);
+  EXPECT_EQ(two.test[0] + two.test[1], 0);
+}
+
+// The test split is seen by neither the gradient nor early stopping: its fit is the model's
+// window sums on exactly those episodes, recomputed here, and the validation split is the one
+// it would be without a test split.
+TEST(SplitEpisodes, TrainerReportsTheTestFitOnTheTestEpisodesOnly) {
+  const synil::Dataset data = smoothDataset(30, 60, 5);
+  const Targets targets = synergyScaleTargets(data, 10, 5);
+  synil::SsrrConfig config;
+  config.hidden = 16;
+  config.epochs = 30;
+  config.validationFraction = 0.1;
+  config.testFraction = 0.2;
+  config.patience = 5;
+  synil::RewardModel model = makeModel(data, config, 3);
+  const synil::SsrrResult result =
+      synil::trainSsrr(model, data, targets.windows, 10, config, {3, false});
+  const synil::EpisodeSplit split =
+      synil::splitEpisodes(targets.windows, static_cast<int>(data.episodes.size()), 0.1, 0.2, 3);
+  std::vector<double> sums, xi;
+  heldOutSums(model, data, targets.windows, 10, split.test, sums, xi);
+  ASSERT_GT(sums.size(), 0u);
+  EXPECT_EQ(result.fit.test.windows, static_cast<long>(sums.size()));
+  EXPECT_EQ(result.fit.testEpisodes, 6);  // round(0.2 x 30)
+  EXPECT_EQ(result.fit.validationEpisodes, 3);
+  double mean = 0.0, sse = 0.0, sst = 0.0;
+  for (double v : xi) mean += v / xi.size();
+  for (size_t i = 0; i < xi.size(); ++i) {
+    sse += (xi[i] - sums[i]) * (xi[i] - sums[i]);
+    sst += (xi[i] - mean) * (xi[i] - mean);
+  }
+  EXPECT_NEAR(result.fit.test.r2, 1.0 - sse / sst, 1e-9);
+  EXPECT_NEAR(result.fit.test.pearson, referencePearson(sums, xi), 1e-9);
+  EXPECT_EQ(result.fit.train.windows + result.fit.validation.windows + result.fit.test.windows,
+            static_cast<long>(targets.windows.size()));
+  // Below kMinTestWindows windows the test R² is not reported as a number.
+  synil::SsrrFit few = result.fit;
+  few.test.windows = synil::kMinTestWindows - 1;
+  EXPECT_TRUE(std::isnan(synil::reportedTestR2(few)));
+  few.test.windows = synil::kMinTestWindows;
+  EXPECT_EQ(synil::reportedTestR2(few), few.test.r2);
 }
 
 TEST(WindowFitStats, MatchesAHandComputation) {

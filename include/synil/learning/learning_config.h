@@ -25,6 +25,10 @@ struct SsrrConfig {
   // Share of the episodes (not windows) held out, seeded, for the fit diagnostics and early
   // stopping; 0 trains on every episode and reports the fit on the training windows only.
   double validationFraction = 0.1;
+  // Share of the episodes (seeded, disjoint from the validation ones) kept for the test split:
+  // seen by neither the gradient nor early stopping, it gives the reported fit. 0: no test split
+  // (the fit is then only the validation score).
+  double testFraction = 0.0;
   // Early stopping: stop after this many epochs without a better held-out loss and keep the best
   // epoch's weights; `epochs` is then the cap. 0 = train every epoch (the paper's fixed budget).
   int patience = 0;

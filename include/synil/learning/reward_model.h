@@ -26,19 +26,27 @@ struct SsrrFitStats {
   double predictedMean = std::nan(""), predictedStd = std::nan("");
 };
 
-// The regression's record (docs/method.md §5): the fit on the training and the held-out windows
-// and how the convergence rule ended.
+// The regression's record (docs/method.md §5): the fit on three splits of the episodes and how
+// the convergence rule ended. Training fits the train windows; the validation windows pick the
+// early-stopping epoch, so their R² is a validation score, biased upward; the test windows are
+// seen by neither, and their R² is the reported fit and the quality gate. windows == 0: that
+// split is empty.
 struct SsrrFit {
-  SsrrFitStats train, heldOut;  // heldOut.windows == 0: nothing was held out
-  long heldOutEpisodes = 0;
+  SsrrFitStats train, validation, test;
+  long validationEpisodes = 0, testEpisodes = 0;
   int epochsRun = 0;                  // epochs trained
   int bestEpoch = 0;                  // 1-based epoch whose weights were kept
   long steps = 0;                     // gradient steps taken
   std::string stop = "fixed epochs";  // "fixed epochs" | "plateau" | "epoch cap"
 };
 
-// Held-out R² below this: synil_train_reward warns by name (docs/method.md §5).
+// Test R² below this: synil_train_reward warns by name (docs/method.md §5).
 constexpr double kSsrrFitWarningR2 = 0.8;
+// Fewer test windows than this and the test R² is reported as too few to mean anything, not as a
+// number: with a handful of windows one outlier moves it anywhere.
+constexpr long kMinTestWindows = 30;
+// The test R² when the test split has at least kMinTestWindows windows, else NaN.
+double reportedTestR2(const SsrrFit& fit);
 
 // Everything about a reward model except its weights: what it was trained on and how.
 struct RewardModelInfo {

@@ -76,6 +76,16 @@ class EarlyStopping {
 std::vector<bool> heldOutEpisodes(const std::vector<SsrrWindow>& windows, int episodes,
                                   double fraction, uint64_t seed);
 
+// The three splits by episode, indexed by episode. Validation: heldOutEpisodes(validation
+// fraction), so the validation split does not move when a test split is added. Test: a seeded
+// round(testFraction x E) of the remaining episodes with windows, drawn from their own stream, at
+// least 1 when testFraction > 0 and never the last training episode. Train: the rest.
+struct EpisodeSplit {
+  std::vector<bool> validation, test;
+};
+EpisodeSplit splitEpisodes(const std::vector<SsrrWindow>& windows, int episodes,
+                           double validationFraction, double testFraction, uint64_t seed);
+
 // Pearson, Spearman, R² and the means and population stds of predicted window sums against
 // their targets (NaN where undefined).
 SsrrFitStats windowFitStats(const std::vector<double>& predicted,
@@ -86,11 +96,11 @@ std::vector<double> windowSums(const RewardModel& model, const Dataset& dataset,
                                const std::vector<SsrrWindow>& windows, int horizon);
 
 // Trains `model` in place (Adam with the configured L2 weight decay, batches of windows, shuffled
-// per epoch by a seeded RNG) on the windows of the episodes not held out (config
-// validation_fraction), with the targets conditioned (config target_scaling) and, with a
-// patience, early stopping on the held-out loss. Then sets the model's output affine and fit
-// record. `horizon` is the length of every window. Deterministic on CPU for a given seed and
-// thread count.
+// per epoch by a seeded RNG) on the training episodes of splitEpisodes (config
+// validation_fraction, test_fraction), with the targets conditioned (config target_scaling) and,
+// with a patience, early stopping on the validation loss; the test episodes are only scored.
+// Then sets the model's output affine and fit record. `horizon` is the length of every window.
+// Deterministic on CPU for a given seed and thread count.
 SsrrResult trainSsrr(RewardModel& model, const Dataset& dataset,
                      const std::vector<SsrrWindow>& windows, int horizon, const SsrrConfig& config,
                      const SsrrOptions& options = {});

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "synil/core/dataset.h"
+#include "synil/learning/reward_normalization.h"
 
 namespace synil {
 
@@ -41,9 +42,23 @@ std::vector<Eigen::VectorXd> shuffledAcrossSteps(const std::vector<Eigen::Vector
                                                  uint64_t seed);
 
 // One reward vector (size T) per episode. Throws InputError naming the file/episode when the
-// source cannot give one (no rewards in the dataset, model dims differ).
+// source cannot give one (no rewards in the dataset, model dims differ). For kShuffled these are
+// the model's rewards in their own order: scaledRewards permutes them after normalising.
 std::vector<Eigen::VectorXd> episodeRewards(const Dataset& dataset, const RewardSource& source,
                                             const std::string& dataPath);
+
+struct ScaledRewards {
+  std::vector<Eigen::VectorXd> rewards;  // one vector per episode, as IQL trains on them
+  RewardScaling scaling;
+};
+
+// The rewards IQL trains on: episodeRewards, normalised by the factor and offset computed on
+// them, and for kShuffled permuted only then. So the shuffled control has SynIL's own scale
+// factor and offset (a permutation changes the episode returns a return_range factor is read
+// from) and differs from SynIL in the order of the values alone.
+ScaledRewards scaledRewards(const Dataset& dataset, const RewardSource& source,
+                            RewardNormalization normalization, RewardOffset offset,
+                            const std::string& dataPath);
 
 struct Transitions {
   RowMatrix states;         // M x dim(s), raw
