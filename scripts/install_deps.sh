@@ -15,6 +15,7 @@ PACKAGES=(
   clang-14 libfuzzer-14-dev
   libtf2-dev libtf2-msgs-dev python3-tf2-msgs
   pybind11-dev python3-pytest python3-psutil clang-format
+  libchipmunk-dev
   dpkg-dev lintian
 )
 
