@@ -803,5 +803,31 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 # --- end real human ---
 
+# --- pusht (issue 47) ---
+# Push-T on Chipmunk2D 7 (Debian's libchipmunk-dev, the engine pymunk wraps): the task in the sim
+# layer (Chipmunk private), its coverage reward in the eval layer beside pusht_coverage (header
+# types only from the sim layer), and the fidelity tool against the recorded human demos.
+find_path(CHIPMUNK_INCLUDE_DIR chipmunk/chipmunk.h)
+find_library(CHIPMUNK_LIBRARY chipmunk)
+if(NOT CHIPMUNK_INCLUDE_DIR OR NOT CHIPMUNK_LIBRARY)
+  message(FATAL_ERROR "Chipmunk2D not found: apt-get install libchipmunk-dev")
+endif()
+add_library(synil_pusht_sim src/sim/pusht_task.cpp)
+target_include_directories(synil_pusht_sim SYSTEM PRIVATE ${CHIPMUNK_INCLUDE_DIR})
+target_link_libraries(synil_pusht_sim PRIVATE ${CHIPMUNK_LIBRARY})
+target_sources(synil_pusht PRIVATE src/eval/pusht_task_reward.cpp)
+add_executable(synil_pusht_fidelity src/tools/synil_pusht_fidelity.cpp src/tools/pusht_replay.cpp)
+target_link_libraries(synil_pusht_fidelity synil_cli synil_io synil_pusht_sim synil_pusht)
+install(TARGETS synil_pusht_sim synil_pusht_fidelity
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  synil_add_unit_test(test_pusht_task synil_pusht_sim synil_pusht synil_io)
+  target_sources(test_pusht_task PRIVATE src/tools/pusht_replay.cpp)
+  target_include_directories(test_pusht_task PRIVATE src/tools)
+endif()
+# --- end pusht ---
+
 # The Python binding, `import synil` (issue 34): its own file, so it merges apart from the rest.
 include(cmake/python_binding.cmake)
