@@ -18,7 +18,7 @@ namespace {
 
 const char* kUsage =
     R"(usage: synil_pusht_fidelity --input pusht.hdf5 [--agent-key agent_pos] [--block-key block_pose]
-                             [--demos N] [--csv per_demo.csv] [--end-goal X,Y,ANGLE]
+                             [--demos N] [--csv per_demo.csv] [--goal X,Y,ANGLE]...
 
 Replays Push-T demonstrations in robomimic's layout (data/demo_<i>/obs/<agent-key> T x 2,
 obs/<block-key> T x 3, actions T x 2: what diffusion_policy's demo_pusht.py records) on
@@ -27,17 +27,21 @@ PushTTask and prints:
              episode N with seed N) within 1e-4
   open loop  from each demo's first state, its recorded actions in turn: block position [px],
              block angle [rad] and agent position [px] errors over all steps (median, p95,
-             max), the errors at each demo's last step, and recorded vs replayed final coverage
-             (environment goal, and --end-goal)
+             max), the errors at each demo's last step
+  goals      per goal: recorded vs replayed final coverage; demos with coverage > 0.95 at the
+             recorded last state and after the last action (replayed, no recorded state);
+             demos consistent with having ended at PushTEnv's done for that goal (after the
+             last action > 0.95, at every recorded state after the first <= 0.95)
   one step   from every recorded state t (velocities assumed, see below), action t, against
              state t+1 (median, p95), for each velocity assumption:
              agent pd: the velocity the PD law implies from states t-1, t and action t-1;
              fd: finite differences over the last 0.1 s; zero: PushTEnv's reset_to_state
 
   --demos N          only the first N demos
-  --csv FILE         one row per demo (open-loop errors, coverages)
-  --end-goal X,Y,A   a second goal for the coverage comparison
-                     (default 355.76,354.97,0.7833, docs/real_human.md's median end pose)
+  --csv FILE         one row per demo (open-loop errors, coverages for the first goal)
+  --goal X,Y,A       a goal for the coverage checks, repeatable (default: the environment's
+                     256,256,0.7853981633974483 and docs/real_human.md's median end pose
+                     355.76,354.97,0.7833)
 
 exit status: 0 ok, 2 bad input, 1 internal error
 )";
@@ -76,7 +80,7 @@ int main(int argc, char** argv) {
   return synil::runTool([&]() -> int {
     std::string input, csv, agentKey = "agent_pos", blockKey = "block_pose";
     int maxDemos = -1;
-    synil::PlanarPose endGoal{355.76, 354.97, 0.7833};
+    std::vector<synil::PlanarPose> goals;
     synil::CommandLine args(argc, argv, kUsage);
     while (args.next()) {
       if (args.is("--input"))
@@ -89,12 +93,13 @@ int main(int argc, char** argv) {
         maxDemos = args.integer(1);
       else if (args.is("--csv"))
         csv = args.value();
-      else if (args.is("--end-goal"))
-        endGoal = parsePose("--end-goal", args.value());
+      else if (args.is("--goal"))
+        goals.push_back(parsePose("--goal", args.value()));
       else
         args.unknown();
     }
     synil::requireOption(input, "--input");
+    if (goals.empty()) goals = {synil::kPushTGoalPose, {355.76, 354.97, 0.7833}};
     synil::RobomimicReadOptions read;
     read.obsKeys = {agentKey, blockKey};
     std::vector<synil::PushTDemo> demos =
@@ -119,56 +124,56 @@ int main(int argc, char** argv) {
                 resetMatches, resetChecked);
 
     // Open loop.
+    std::vector<synil::PushTOpenLoop> replays;
+    synil::PushTStateErrors all, last;
+    for (const auto& d : demos) {
+      replays.push_back(synil::replayOpenLoop(d));
+      all.append(replays.back().errors);
+      last.add(replays.back().final_simulated, d.states.back());
+    }
+    std::printf("open loop (%zu steps):\n", all.block_position.size());
+    printErrors("all steps", all);
+    printErrors("each demo's last step", last);
+
+    // Goals.
     std::FILE* out = nullptr;
     if (!csv.empty()) {
       out = std::fopen(csv.c_str(), "w");
       if (!out) throw synil::InputError(csv + ": cannot open for writing");
       std::fprintf(out,
                    "demo,steps,final_block_pos_err_px,final_angle_err_rad,median_block_pos_err_px,"
-                   "recorded_final_coverage,replayed_final_coverage,replayed_terminal_coverage,"
-                   "recorded_final_coverage_end_goal,replayed_terminal_coverage_end_goal\n");
+                   "recorded_final_coverage,replayed_final_coverage,replayed_terminal_coverage\n");
     }
-    synil::PushTStateErrors all, last;
-    std::vector<double> coverageDiff, coverageDiffEnd;
-    int recSuccess = 0, termSuccess = 0, recSuccessEnd = 0, termSuccessEnd = 0;
-    for (const auto& d : demos) {
-      const synil::PushTOpenLoop r = synil::replayOpenLoop(d);
-      all.append(r.errors);
-      last.add(r.final_simulated, d.states.back());
-      const auto rec = synil::pushTOutcome(d.states.back());
-      const auto fin = synil::pushTOutcome(r.final_simulated);
-      const auto term = synil::pushTOutcome(r.terminal_simulated);
-      const auto recEnd = synil::pushTOutcome(d.states.back(), endGoal);
-      const auto finEnd = synil::pushTOutcome(r.final_simulated, endGoal);
-      const auto termEnd = synil::pushTOutcome(r.terminal_simulated, endGoal);
-      coverageDiff.push_back(std::abs(fin.coverage - rec.coverage));
-      coverageDiffEnd.push_back(std::abs(finEnd.coverage - recEnd.coverage));
-      recSuccess += rec.success;
-      termSuccess += term.success;
-      recSuccessEnd += recEnd.success;
-      termSuccessEnd += termEnd.success;
-      if (out)
-        std::fprintf(out, "%s,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", d.name.c_str(),
-                     d.states.size(), last.block_position.back(), last.block_angle.back(),
-                     synil::quantile(r.errors.block_position, 0.5), rec.coverage, fin.coverage,
-                     term.coverage, recEnd.coverage, termEnd.coverage);
+    std::printf("goals (%zu demos):\n", demos.size());
+    for (size_t g = 0; g < goals.size(); ++g) {
+      std::vector<double> diff;
+      int recSuccess = 0, termSuccess = 0, endedAtDone = 0;
+      for (size_t i = 0; i < demos.size(); ++i) {
+        const auto& d = demos[i];
+        const auto rec = synil::pushTOutcome(d.states.back(), goals[g]);
+        const auto fin = synil::pushTOutcome(replays[i].final_simulated, goals[g]);
+        const auto term = synil::pushTOutcome(replays[i].terminal_simulated, goals[g]);
+        diff.push_back(std::abs(fin.coverage - rec.coverage));
+        recSuccess += rec.success;
+        termSuccess += term.success;
+        bool earlier = false;
+        for (size_t t = 1; t < d.states.size() && !earlier; ++t)
+          earlier = synil::pushTOutcome(d.states[t], goals[g]).success;
+        endedAtDone += term.success && !earlier;
+        if (out && g == 0)
+          std::fprintf(out, "%s,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", d.name.c_str(),
+                       d.states.size(), last.block_position[i], last.block_angle[i],
+                       synil::quantile(replays[i].errors.block_position, 0.5), rec.coverage,
+                       fin.coverage, term.coverage);
+      }
+      const Summary cd = summarise(diff);
+      std::printf(
+          "  (%.2f, %.2f, %.4f): final coverage |replayed - recorded| median %.3g max %.3g; "
+          "> 0.95 at the recorded last state %d, after the last action %d; ended at done %d\n",
+          goals[g].x, goals[g].y, goals[g].angle, cd.median, cd.max, recSuccess, termSuccess,
+          endedAtDone);
     }
     if (out) std::fclose(out);
-    std::printf("open loop (%zu steps):\n", all.block_position.size());
-    printErrors("all steps", all);
-    printErrors("each demo's last step", last);
-    const Summary cd = summarise(coverageDiff), ce = summarise(coverageDiffEnd);
-    std::printf(
-        "  final coverage, goal (256, 256, pi/4): |replayed - recorded| median %.4g p95 %.4g max "
-        "%.4g; coverage > 0.95 at the recorded last state %d, after the last action (replayed) "
-        "%d of %zu\n",
-        cd.median, cd.p95, cd.max, recSuccess, termSuccess, demos.size());
-    std::printf(
-        "  final coverage, goal (%.2f, %.2f, %.4f): |replayed - recorded| median %.4g p95 %.4g "
-        "max %.4g; coverage > 0.95 at the recorded last state %d, after the last action "
-        "(replayed) %d of %zu\n",
-        endGoal.x, endGoal.y, endGoal.angle, ce.median, ce.p95, ce.max, recSuccessEnd,
-        termSuccessEnd, demos.size());
 
     // One step.
     using VS = synil::PushTVelocitySource;
