@@ -818,7 +818,14 @@ target_link_libraries(synil_pusht_sim PRIVATE ${CHIPMUNK_LIBRARY})
 target_sources(synil_pusht PRIVATE src/eval/pusht_task_reward.cpp)
 add_executable(synil_pusht_fidelity src/tools/synil_pusht_fidelity.cpp src/tools/pusht_replay.cpp)
 target_link_libraries(synil_pusht_fidelity synil_cli synil_io synil_pusht_sim synil_pusht)
-install(TARGETS synil_pusht_sim synil_pusht_fidelity
+# The bridge (ros layer): lockstep Push-T on the arm bridge's messages.
+add_library(synil_pusht_nodes src/ros/pusht_bridge_node.cpp)
+target_link_libraries(synil_pusht_nodes PUBLIC synil_pusht_sim synil_pusht
+  ${diagnostic_updater_LIBRARIES} ${roscpp_LIBRARIES})
+add_dependencies(synil_pusht_nodes ${PROJECT_NAME}_generate_messages_cpp)
+add_executable(pusht_bridge src/nodes/pusht_bridge_node.cpp)
+target_link_libraries(pusht_bridge synil_pusht_nodes)
+install(TARGETS synil_pusht_sim synil_pusht_fidelity synil_pusht_nodes pusht_bridge
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -826,6 +833,10 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_pusht_task synil_pusht_sim synil_pusht synil_io)
   target_sources(test_pusht_task PRIVATE src/tools/pusht_replay.cpp)
   target_include_directories(test_pusht_task PRIVATE src/tools)
+  add_rostest_gtest(test_pusht_bridge test/rostest/pusht_bridge.test
+    test/rostest/test_pusht_bridge.cpp)
+  target_link_libraries(test_pusht_bridge synil_pusht_sim synil_pusht ${catkin_LIBRARIES})
+  add_dependencies(test_pusht_bridge pusht_bridge ${PROJECT_NAME}_generate_messages_cpp)
 endif()
 # --- end pusht ---
 
