@@ -134,6 +134,20 @@ PushTStateErrors replayOneStep(const PushTDemo& demo, const PushTVelocityAssumpt
   return out;
 }
 
+PushTStateErrors replayOneStepFromReplay(const PushTDemo& demo) {
+  PushTStateErrors out;
+  PushTTask replay, fresh;
+  replay.resetToState(demo.states[0]);
+  replay.step(demo.actions[0]);
+  for (size_t t = 1; t + 1 < demo.states.size(); ++t) {
+    fresh.setState(replay.state(), replay.velocity());
+    fresh.step(demo.actions[t]);
+    replay.step(demo.actions[t]);
+    out.add(fresh.state(), replay.state());
+  }
+  return out;
+}
+
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(v.begin(), v.end());

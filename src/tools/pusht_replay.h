@@ -59,6 +59,11 @@ PushTOpenLoop replayOpenLoop(const PushTDemo& demo);
 // action t, compared with state t+1.
 PushTStateErrors replayOneStep(const PushTDemo& demo, const PushTVelocityAssumption& a);
 
+// What a recorded state cannot carry besides velocities: from every state t >= 1 of the
+// open-loop replay, a fresh space (no cached contact impulses) with the replay's own positions
+// and velocities, one step with action t, against the replay's state t+1.
+PushTStateErrors replayOneStepFromReplay(const PushTDemo& demo);
+
 // Linear-interpolated quantile (NumPy's default) of a copy of `values`; NaN if empty.
 double quantile(std::vector<double> values, double q);
 

@@ -35,7 +35,9 @@ PushTTask and prints:
   one step   from every recorded state t (velocities assumed, see below), action t, against
              state t+1 (median, p95), for each velocity assumption:
              agent pd: the velocity the PD law implies from states t-1, t and action t-1;
-             fd: finite differences over the last 0.1 s; zero: PushTEnv's reset_to_state
+             fd: finite differences over the last 0.1 s; zero: PushTEnv's reset_to_state;
+             and, from the replay's own states and exact velocities in a fresh space, what
+             the missing cached contact impulses alone cost
 
   --demos N          only the first N demos
   --csv FILE         one row per demo (open-loop errors, coverages for the first goal)
@@ -190,6 +192,12 @@ int main(int argc, char** argv) {
       for (const auto& d : demos) e.append(synil::replayOneStep(d, as.a));
       printErrors(as.label, e);
     }
+    synil::PushTStateErrors fresh;
+    for (const auto& d : demos) fresh.append(synil::replayOneStepFromReplay(d));
+    std::printf(
+        "one step from the replay's own states and velocities, in a fresh space (against "
+        "the replay, not the recording):\n");
+    printErrors("no cached impulses", fresh);
     return synil::kExitOk;
   });
 }
