@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian bookworm packages synil needs, only those missing (checked with dpkg).
+# Installs the Debian bookworm packages synil needs, only those missing (checked with dpkg), then
+# the LeRobot reader's pinned npm packages (scripts/lerobot/package-lock.json) with `npm ci`.
 set -euo pipefail
 
 PACKAGES=(
@@ -16,14 +17,32 @@ PACKAGES=(
   libtf2-dev libtf2-msgs-dev python3-tf2-msgs
   pybind11-dev python3-pytest python3-psutil clang-format
   dpkg-dev lintian
+  nodejs
 )
+
+# The LeRobot reader (docs/lerobot.md): Parquet through hyparquet, pinned in the lockfile.
+# node_modules is reinstalled when it is missing or older than the lockfile.
+install_npm_packages() {
+  local dir scripts_dir
+  scripts_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+  dir="$scripts_dir/lerobot"
+  if [[ ! -d "$dir/node_modules" || "$dir/package-lock.json" -nt "$dir/node_modules/.package-lock.json" ]]; then
+    echo "synil: installing the LeRobot reader's npm packages (npm ci --prefix $dir)"
+    npm ci --prefix "$dir" --no-audit --no-fund --loglevel=error
+  fi
+}
 
 missing=()
 for p in "${PACKAGES[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
   [[ "$status" == "install ok installed" ]] || missing+=("$p")
 done
-[[ ${#missing[@]} -eq 0 ]] && exit 0
+# Debian's nodejs needs its npm package; a Node.js that brings its own npm needs none.
+command -v npm >/dev/null || missing+=(npm)
+if [[ ${#missing[@]} -eq 0 ]]; then
+  install_npm_packages
+  exit 0
+fi
 
 echo "synil: installing missing Debian packages: ${missing[*]}"
 if [[ $(id -u) -ne 0 ]]; then
@@ -40,3 +59,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+install_npm_packages
