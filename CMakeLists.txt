@@ -106,7 +106,7 @@ add_library(synil_data
   src/data/bag_io.cpp src/data/bag_writer.cpp src/data/bag_state_action.cpp
   src/data/bag_reindex.cpp src/data/bag_structure.cpp src/data/bag_transforms.cpp
   src/data/ros_conversions.cpp src/data/dataset_io.cpp src/data/training_input.cpp
-  src/data/message_layout.cpp)
+  src/data/message_layout.cpp src/data/lerobot_io.cpp)
 # roslz4 and bz2: the bag structure check decompresses chunks as rosbag would; tf2: state.tf.
 target_link_libraries(synil_data PUBLIC synil_io synil_core ${SYNIL_BAG_LIBRARIES}
   PRIVATE yaml-cpp ${tf2_LIBRARIES} roslz4 bz2)
@@ -330,6 +330,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_message_layout ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(test_bag_io synil_score)
   synil_add_unit_test(test_hdf5_io synil_data yaml-cpp)
+  synil_add_unit_test(test_lerobot_io synil_data)
   synil_add_unit_test(test_isolated_read synil_io)
   synil_add_unit_test(test_dataset_bytes synil_io)
   add_dependencies(test_hdf5_io synil_convert synil_score)

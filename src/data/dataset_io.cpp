@@ -8,6 +8,7 @@
 
 #include "synil/core/errors.h"
 #include "synil/data/bag_io.h"
+#include "synil/data/lerobot_io.h"
 #include "synil/io/csv_io.h"
 #include "synil/io/hdf5_io.h"
 
@@ -25,10 +26,12 @@ bool hasRosbagSignature(const std::string& path) {
   return in.read(magic, 12) && std::memcmp(magic, "#ROSBAG V2.0", 12) == 0;
 }
 
-// By content: directory → synil bags; rosbag signature → one bag (synil if it has a StateAction
-// topic or no topics config is given, else real-robot topics); HDF5 signature → robomimic if it
-// has a `data` group, D4RL if it has `observations`; anything else → CSV.
+// By content: a directory with meta/info.json → LeRobot; another directory → synil bags; rosbag
+// signature → one bag (synil if it has a StateAction topic or no topics config is given, else
+// real-robot topics); HDF5 signature → robomimic if it has a `data` group, D4RL if it has
+// `observations`; anything else → CSV.
 DatasetFormat detectFormat(const std::string& path, const DatasetLoadOptions& options) {
+  if (isLerobotDataset(path)) return DatasetFormat::kLerobot;
   if (isDirectory(path)) return DatasetFormat::kSynilBags;
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot open (no such file)");
@@ -64,7 +67,9 @@ DatasetFormat parseDatasetFormat(const std::string& text) {
   if (text == "bag") return DatasetFormat::kStateActionBag;
   if (text == "robomimic") return DatasetFormat::kRobomimicHdf5;
   if (text == "d4rl") return DatasetFormat::kD4rlHdf5;
-  throw InputError("unknown dataset format '" + text + "' (auto, csv, bags, bag, robomimic, d4rl)");
+  if (text == "lerobot") return DatasetFormat::kLerobot;
+  throw InputError("unknown dataset format '" + text +
+                   "' (auto, csv, bags, bag, robomimic, d4rl, lerobot)");
 }
 
 std::string datasetFormatName(DatasetFormat format) {
@@ -81,6 +86,8 @@ std::string datasetFormatName(DatasetFormat format) {
       return "robomimic";
     case DatasetFormat::kD4rlHdf5:
       return "d4rl";
+    case DatasetFormat::kLerobot:
+      return "lerobot";
   }
   return "?";
 }
@@ -89,8 +96,12 @@ Dataset loadDataset(const std::string& path, const DatasetLoadOptions& options) 
   const DatasetFormat format =
       options.format == DatasetFormat::kAuto ? detectFormat(path, options) : options.format;
   const bool robomimic = format == DatasetFormat::kRobomimicHdf5;
-  if (!robomimic && (!options.obsKeys.empty() || !options.filterKey.empty()))
-    throw InputError(path + ": --obs-keys and --filter-key apply to robomimic HDF5 only (this is " +
+  const bool lerobot = format == DatasetFormat::kLerobot;
+  if (!robomimic && !options.filterKey.empty())
+    throw InputError(path + ": --filter-key applies to robomimic HDF5 only (this is " +
+                     datasetFormatName(format) + ")");
+  if (!robomimic && !lerobot && !options.obsKeys.empty())
+    throw InputError(path + ": --obs-keys applies to robomimic HDF5 and LeRobot only (this is " +
                      datasetFormatName(format) + ")");
   std::vector<std::string> warnings;
   Dataset dataset;
@@ -113,6 +124,9 @@ Dataset loadDataset(const std::string& path, const DatasetLoadOptions& options) 
       break;
     case DatasetFormat::kD4rlHdf5:
       dataset = readD4rlHdf5(path);
+      break;
+    case DatasetFormat::kLerobot:
+      dataset = readLerobotDataset(path, LerobotReadOptions{options.obsKeys}).data;
       break;
     case DatasetFormat::kAuto:
       break;

@@ -10,6 +10,7 @@
 
 #include "synil/core/errors.h"
 #include "synil/data/bag_io.h"
+#include "synil/data/lerobot_io.h"
 
 namespace synil {
 namespace {
@@ -91,6 +92,19 @@ DoctorInput loadDoctorInput(const std::string& path, const DatasetLoadOptions& o
        (directory || bagFile)) ||
       (options.format == DatasetFormat::kStateActionBag && options.topicsConfig.empty());
   DoctorInput in;
+  if (options.format == DatasetFormat::kLerobot ||
+      (options.format == DatasetFormat::kAuto && isLerobotDataset(path))) {
+    // LeRobot's frame time stamps feed the timing checks; each episode's source is its data file.
+    LerobotDataset lerobot = readLerobotDataset(path, LerobotReadOptions{options.obsKeys});
+    in.data = std::move(lerobot.data);
+    for (size_t i = 0; i < in.data.episodes.size(); ++i) {
+      EpisodeEvidence ev;
+      ev.source = (fs::path(path) / lerobot.files[i]).string();
+      ev.stamps = std::move(lerobot.timestamps[i]);
+      in.evidence.push_back(std::move(ev));
+    }
+    return in;
+  }
   if (!synilBags) {
     in.data = loadDataset(path, options);
     for (size_t i = 0; i < in.data.episodes.size(); ++i) in.evidence.push_back({});

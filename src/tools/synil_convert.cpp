@@ -30,7 +30,7 @@ using synil::kExitOk;
 
 const char* kUsage =
     R"(usage: synil_convert --input PATH --output PATH --to bags|robomimic|d4rl|csv
-                     [--format auto|csv|bags|bag|robomimic|d4rl] [--obs-keys K1,K2,..]
+                     [--format auto|csv|bags|bag|robomimic|d4rl|lerobot] [--obs-keys K1,K2,..]
                      [--filter-key KEY] [--topics topics.yaml] [--compression none|lz4]
                      [--trim-idle] [--drop DOCTOR.json:fail|warn] [--keep-top K]
                      [--doctor DOCTOR.json]

@@ -33,7 +33,7 @@ const char* kUsage =
     R"(usage: synil_doctor --input DATA [--stats-in stats.yaml] [--params checks.yaml]
                     [--json FILE.json] [--report DIR] [--fail-on info|warn|fail|never]
                     [--horizon H] [--stride S] [--eta E] [--hz HZ] [--rows N] [--quiet]
-                    [--format auto|csv|bags|bag|robomimic|d4rl] [--obs-keys K1,K2,..]
+                    [--format auto|csv|bags|bag|robomimic|d4rl|lerobot] [--obs-keys K1,K2,..]
                     [--filter-key KEY] [--topics topics.yaml]
 
 Checks every episode of a demonstration dataset before training: health rules (time stamps,

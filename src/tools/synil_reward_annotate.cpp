@@ -19,7 +19,7 @@ namespace {
 const char* kUsage =
     R"(usage: synil_reward_annotate --input FILE.csv|DIR_OF_BAGS|FILE.bag|FILE.hdf5
                              --reward-model reward.pt --output rewards.csv
-                             [--format auto|csv|bags|bag|robomimic|d4rl] [--obs-keys K1,K2,..]
+                             [--format auto|csv|bags|bag|robomimic|d4rl|lerobot] [--obs-keys K1,K2,..]
                              [--filter-key KEY] [--topics topics.yaml]
 
 Writes the reward r(s, a) of every transition, by a synil_train_reward model, to a CSV with

@@ -25,7 +25,7 @@ namespace {
 
 const char* kUsage =
     R"(usage: synil_reward_correlation --input DATA --reward-model reward.pt --out-dir DIR
-                                [--horizon H --stride S] [--format auto|csv|bags|bag|robomimic|d4rl]
+                                [--horizon H --stride S] [--format auto|csv|bags|bag|robomimic|d4rl|lerobot]
                                 [--obs-keys K1,K2,..] [--filter-key KEY] [--topics topics.yaml]
 
 Sums the reward model's per-step reward and the dataset's own per-step reward (a D4RL file's

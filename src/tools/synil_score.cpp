@@ -35,7 +35,7 @@ const char* kUsage =
     R"(usage: synil_score --input FILE.csv|DIR_OF_BAGS|FILE.bag|FILE.hdf5 --output scores.csv
                    [--horizon H] [--stride S] [--eta E | --params tuned.yaml]
                    [--stats-out stats.yaml | --stats-in stats.yaml]
-                   [--format auto|csv|bags|bag|robomimic|d4rl] [--obs-keys K1,K2,..]
+                   [--format auto|csv|bags|bag|robomimic|d4rl|lerobot] [--obs-keys K1,K2,..]
                    [--filter-key KEY] [--topics topics.yaml] [--threads T] [--shard I/N]
        synil_score --merge PART.csv[,PART.csv..] --output scores.csv
 
@@ -44,9 +44,11 @@ synergy (docs/method.md §4): xi = ln(zeta) + eta * ln(mean_std).
 
   --input PATH         a CSV with header 'episode,s_0..s_{k-1},a_0..a_{m-1}' (one row per
                        step, an episode's rows contiguous and in time order), a directory of
-                       synil bags, a bag with state/action topics, or a robomimic/D4RL HDF5
+                       synil bags, a bag with state/action topics, a robomimic/D4RL HDF5, or
+                       a LeRobot dataset directory (meta/info.json; docs/lerobot.md)
   --format F           force the input format (default: by content)
-  --obs-keys K1,K2     robomimic: the obs/<key> datasets that form the state, in order
+  --obs-keys K1,K2     robomimic: the obs/<key> datasets that form the state, in order;
+                       lerobot: the state features (default observation.state)
   --filter-key KEY     robomimic: only the demos listed in mask/KEY
   --topics FILE        bag with real-robot topics: the pairing config (config/topics.yaml)
   --output FILE.csv    'episode,window_start,valid,synergy_level,mean_std,score'; the run's

@@ -32,7 +32,7 @@ using synil::kExitOk;
 const char* kUsage =
     R"(usage: synil_train_policy --input PATH --algo iql|bc --reward SOURCE --config FILE
                           --seed N --out policy.pt [--export-torchscript FILE.pt]
-                          [--format auto|csv|bags|bag|robomimic|d4rl] [--stats-in stats.yaml]
+                          [--format auto|csv|bags|bag|robomimic|d4rl|lerobot] [--stats-in stats.yaml]
                           [--curve FILE.csv [--curve-episodes 10] [--model FILE.xml]
                           [--task can|square|hopper|half_cheetah|walker2d]
                           [--reference reference_returns.json]]

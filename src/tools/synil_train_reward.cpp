@@ -29,7 +29,7 @@ constexpr int kCurvePoints = 10;  // loss values printed in the summary
 
 const char* kUsage =
     R"(usage: synil_train_reward --input PATH --config FILE --out reward.pt
-                          [--format auto|csv|bags|bag|robomimic|d4rl] [--stats-in stats.yaml]
+                          [--format auto|csv|bags|bag|robomimic|d4rl|lerobot] [--stats-in stats.yaml]
                           [--params tuned.yaml] [--seed N] [--quiet]
                           [--device cpu|cuda[:N]] [--world-size N --rank R --master HOST:PORT]
 

@@ -29,7 +29,7 @@ const char* kUsage =
                   [--horizons 10,20,50,100,200] [--etas 0,0.01,0.02,0.05,0.1,0.2,0.5,1]
                   [--degradations idle_bout,slow_segment,action_noise | all]
                   [--stride S] [--seed 0] [--stats-in stats.yaml] [--oracle [--model FILE.xml]]
-                  [--format auto|csv|bags|bag|robomimic|d4rl] [--obs-keys K1,..]
+                  [--format auto|csv|bags|bag|robomimic|d4rl|lerobot] [--obs-keys K1,..]
                   [--filter-key KEY] [--topics topics.yaml] [--quiet]
 
 Chooses the synergy parameters eta, horizon H and stride S = H/2 from the states and actions

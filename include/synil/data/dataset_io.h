@@ -9,16 +9,26 @@
 
 namespace synil {
 
-enum class DatasetFormat { kAuto, kCsv, kSynilBags, kStateActionBag, kRobomimicHdf5, kD4rlHdf5 };
+enum class DatasetFormat {
+  kAuto,
+  kCsv,
+  kSynilBags,
+  kStateActionBag,
+  kRobomimicHdf5,
+  kD4rlHdf5,
+  kLerobot
+};
 
 struct DatasetLoadOptions {
   DatasetFormat format = DatasetFormat::kAuto;  // kAuto: by content (magic bytes, directory)
-  std::vector<std::string> obsKeys;             // robomimic: obs/<key> concatenated in this order
-  std::string filterKey;                        // robomimic: only demos listed in mask/<key>
-  std::string topicsConfig;                     // generic bags: config/topics.yaml pairing
+  // robomimic: obs/<key> concatenated in this order; lerobot: the state features (default
+  // observation.state)
+  std::vector<std::string> obsKeys;
+  std::string filterKey;     // robomimic: only demos listed in mask/<key>
+  std::string topicsConfig;  // generic bags: config/topics.yaml pairing
 };
 
-// Parses "auto|csv|bags|bag|robomimic|d4rl"; throws InputError otherwise.
+// Parses "auto|csv|bags|bag|robomimic|d4rl|lerobot"; throws InputError otherwise.
 DatasetFormat parseDatasetFormat(const std::string& text);
 std::string datasetFormatName(DatasetFormat format);
 
