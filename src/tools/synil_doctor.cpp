@@ -41,8 +41,9 @@ dropped steps, NaN/Inf, clipped or frozen actions, jumps, stuck state, idle head
 outliers, metadata vs content), motor quality from the synergy score of every window, and a
 0-100 score per episode; prints the ranking (docs/doctor.md explains every check and the score).
 
-  --input PATH      a directory of synil bags, a bag, a robomimic/D4RL HDF5 file or a CSV
-                    (as synil_score); unreadable bags are reported as failures, not errors
+  --input PATH      a directory of synil bags, a bag, a robomimic/D4RL HDF5 file, a CSV or a
+                    LeRobot dataset directory (as synil_score); unreadable bags are reported
+                    as failures, not errors
   --stats-in FILE   normalise with saved statistics (synil_score --stats-out) and check that
                     the data matches them; default: statistics of this input
   --params FILE     YAML overriding check thresholds (keys as in the JSON's "params")

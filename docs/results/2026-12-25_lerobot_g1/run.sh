@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Regenerates every file in this directory from data/lerobot/g1 (docs/lerobot.md). Run after a
+# build: docs/results/2026-12-25_lerobot_g1/run.sh (from anywhere; paths below are relative to
+# the repository root, so the outputs name no machine's directories).
+set -euo pipefail
+cd "$(dirname "$0")/../../.."
+out=docs/results/2026-12-25_lerobot_g1
+bin=${SYNIL_BIN:-build/ws/devel/lib/synil}
+data=data/lerobot/g1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# Health and motor quality; exit 3 would mean a fail finding (none expected, but keep going).
+"$bin/synil_doctor" --input "$data" --json "$tmp/doctor.json" --report "$tmp/report" --hz 30 \
+  --rows 0 > "$tmp/table.txt" || [[ $? -eq 3 ]]
+# The run time and the temporary paths change from run to run; the rest does not.
+sed -e "s|$tmp/|<tmp>/|g" -e 's/ checked in [0-9.]* s;/;/' "$tmp/table.txt" > "$out/doctor_table.txt"
+cp "$tmp/report/report.md" "$out/doctor_report.md"
+/usr/bin/python3 - "$tmp/doctor.json" > "$out/doctor_findings.md" <<'PY'
+import collections, json, sys
+d = json.load(open(sys.argv[1]))
+print(f"summary: {json.dumps(d['summary'])}\n")
+print("| check | severity | dimension | findings | episodes (episode_index) |")
+print("|---|---|---|---|---|")
+rows = collections.defaultdict(list)
+for e in d["episodes"]:
+    for f in e["findings"]:
+        rows[(f["check"], f["severity"], f["message"].split(" ")[0])].append(e["name"])
+for (check, severity, dim), names in sorted(rows.items()):
+    print(f"| {check} | {severity} | {dim} | {len(names)} | {' '.join(sorted(set(names), key=int))} |")
+print(f"\ndataset findings: {d['dataset_findings'] or 'none'}")
+PY
+# Per-window scores; only their summary is kept here (the CSV is large and regenerates).
+"$bin/synil_score" --input "$data" --output "$tmp/scores.csv" --stats-out "$tmp/stats.yaml" \
+  --threads 1 | sed "s|$tmp/|<tmp>/|; /^time: /d" > "$out/score_log.txt"
+cp "$tmp/scores.csv.meta.yaml" "$out/scores.csv.meta.yaml"
+# Label-free choice of eta, H, S.
+"$bin/synil_tune" --input "$data" --out "$out/tuned.yaml" --csv "$out/tuned.csv" > "$out/tune_log.txt"
+# Frame numbering, time stamps and repeated rows, from the converter's own output.
+node scripts/lerobot/lerobot_to_synil.mjs "$data" "$tmp/converted"
+/usr/bin/python3 scripts/lerobot/frame_summary.py "$tmp/converted" > "$out/frame_summary.md"
