@@ -34,6 +34,30 @@ PY
 "$bin/synil_score" --input "$data" --output "$tmp/scores.csv" --stats-out "$tmp/stats.yaml" \
   --threads 1 | sed "s|$tmp/|<tmp>/|; /^time: /d" > "$out/score_log.txt"
 cp "$tmp/scores.csv.meta.yaml" "$out/scores.csv.meta.yaml"
+# Does the per-episode mean score follow the episode's length? Spearman with a bootstrap interval
+# over episodes (2000 resamples, seed 0); no quality label exists to compare with instead.
+/usr/bin/python3 - "$tmp/scores.csv" > "$out/score_vs_length.md" <<'PY'
+import collections, csv, sys
+import numpy as np
+from scipy.stats import spearmanr
+scores = collections.defaultdict(list)
+for row in csv.DictReader(open(sys.argv[1])):
+    if row["valid"] == "1":
+        scores[row["episode"]].append(float(row["score"]))
+names = sorted(scores, key=int)
+mean = np.array([np.mean(scores[n]) for n in names])
+windows = np.array([len(scores[n]) for n in names])
+rho = spearmanr(windows, mean).statistic
+rng = np.random.default_rng(0)
+boot = []
+for _ in range(2000):
+    i = rng.integers(0, len(names), len(names))
+    boot.append(spearmanr(windows[i], mean[i]).statistic)
+lo, hi = np.percentile(boot, [2.5, 97.5])
+print(f"{len(names)} episodes: Spearman rho of the mean window score with the number of windows "
+      f"(episode length / 20): {rho:+.2f} [{lo:+.2f}, {hi:+.2f}] (95 % percentile bootstrap over "
+      f"episodes, 2000 resamples, seed 0)")
+PY
 # Label-free choice of eta, H, S.
 "$bin/synil_tune" --input "$data" --out "$out/tuned.yaml" --csv "$out/tuned.csv" > "$out/tune_log.txt"
 # Frame numbering, time stamps and repeated rows, from the converter's own output.
