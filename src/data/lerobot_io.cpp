@@ -225,8 +225,9 @@ LerobotDataset readLerobotDataset(const std::string& dir, const LerobotReadOptio
   const fs::path modules = fs::path(converter).parent_path() / "node_modules" / "hyparquet";
   if (!fs::exists(converter) || !fs::exists(modules))
     throw std::runtime_error(converter +
-                             " or its node_modules is missing: run `make deps` (npm ci --prefix " +
-                             fs::path(converter).parent_path().string() + ")");
+                             " or its node_modules is missing: run `make deps` in a checkout, or "
+                             "npm ci --omit=dev --prefix " +
+                             fs::path(converter).parent_path().string());
   TemporaryDirectory tmp;
   const std::string out = tmp.path() + "/converted";
   const std::string log = tmp.path() + "/converter.log";
