@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""What synil_doctor's bag-based step checks cannot see in a LeRobot dataset: the frame numbering
-and time stamps, and exactly repeated rows, from the converter's output (lerobot_to_synil.mjs).
+"""A LeRobot dataset's frame numbering and time stamps, checked apart from synil_doctor, and its
+exactly repeated rows, which no doctor rule counts; from the converter's output
+(lerobot_to_synil.mjs).
 
 usage: frame_summary.py CONVERTED_DIR    (demonstrations.csv, steps.csv, dataset.json)
 

@@ -8,7 +8,8 @@
 //
 // SPEC.json: { "fps": 10, "robot_type": "...", "episodes_per_file": 2, "tasks": ["..."],
 //   "episodes": [ { "task_index": 0, "states": [[...], ...], "actions": [[...], ...],
-//                   "rewards": [...]?, "dones": [...]?, "successes": [...]? }, ... ] }
+//                   "rewards": [...]?, "dones": [...]?, "successes": [...]?,
+//                   "frame_indices": [...]? (default 0..T-1) }, ... ] }
 // Values are written as float32 (LeRobot's dtype for state and action).
 import fs from 'node:fs'
 import path from 'node:path'
@@ -52,7 +53,7 @@ for (let first = 0, fileIndex = 0; first < episodes.length; first += perFile, ++
       cols.s.push(s)
       cols.a.push(ep.actions[t])
       cols.ts.push(t / spec.fps)
-      cols.frame.push(BigInt(t))
+      cols.frame.push(BigInt(ep.frame_indices ? ep.frame_indices[t] : t))
       cols.ep.push(BigInt(e))
       cols.index.push(BigInt(globalIndex++))
       cols.task.push(BigInt(ep.task_index))

@@ -179,12 +179,14 @@ LerobotDataset readLerobotConversion(const std::string& dir) {
   if (static_cast<long>(steps.episodes.size()) != out.data.totalSteps())
     throw InputError(stepsPath + ": " + std::to_string(steps.episodes.size()) +
                      " rows, demonstrations.csv has " + std::to_string(out.data.totalSteps()));
+  const int frameIndex = steps.column("frame_index");
   const int timestamp = steps.column("timestamp");
   const int taskIndex = steps.column("task_index");
   const int reward = steps.column("reward");
   const int done = steps.column("done");
   const int success = steps.column("success");
-  if (timestamp < 0 || taskIndex < 0) throw InputError(stepsPath + ": no timestamp or task_index");
+  if (frameIndex < 0 || timestamp < 0 || taskIndex < 0)
+    throw InputError(stepsPath + ": no frame_index, timestamp or task_index");
   long row = 0;
   for (Episode& e : out.data.episodes) {
     const long T = e.steps();
@@ -195,6 +197,9 @@ LerobotDataset readLerobotConversion(const std::string& dir) {
       const auto begin = steps.byName[column].begin() + row;
       return std::vector<double>(begin, begin + T);
     };
+    std::vector<long> frames;
+    for (double f : slice(frameIndex)) frames.push_back(static_cast<long>(f));
+    out.frameIndices.push_back(std::move(frames));
     out.timestamps.push_back(slice(timestamp));
     std::vector<long> taskOfStep;
     for (double t : slice(taskIndex)) taskOfStep.push_back(static_cast<long>(t));

@@ -94,13 +94,22 @@ DoctorInput loadDoctorInput(const std::string& path, const DatasetLoadOptions& o
   DoctorInput in;
   if (options.format == DatasetFormat::kLerobot ||
       (options.format == DatasetFormat::kAuto && isLerobotDataset(path))) {
-    // LeRobot's frame time stamps feed the timing checks; each episode's source is its data file.
+    // LeRobot's time stamps feed the timing checks and its frame_index the step-number checks
+    // (as a bag's step numbers: a jump is missing frames, a repeat a duplicate, a start above 0 a
+    // late start); each episode's source is its data file.
     LerobotDataset lerobot = readLerobotDataset(path, LerobotReadOptions{options.obsKeys});
     in.data = std::move(lerobot.data);
     for (size_t i = 0; i < in.data.episodes.size(); ++i) {
       EpisodeEvidence ev;
       ev.source = (fs::path(path) / lerobot.files[i]).string();
       ev.stamps = std::move(lerobot.timestamps[i]);
+      const std::vector<long>& frames = lerobot.frameIndices[i];
+      if (!frames.empty()) ev.firstStep = frames.front();
+      for (size_t t = 1; t < frames.size(); ++t) {
+        const long step = frames[t] - frames[t - 1];
+        if (step == 0) ++ev.duplicateSteps;
+        if (step > 1) ev.stepGaps += step - 1;
+      }
       in.evidence.push_back(std::move(ev));
     }
     return in;

@@ -14,6 +14,7 @@
 #include "synil/core/errors.h"
 #include "synil/data/dataset_io.h"
 #include "synil/data/lerobot_io.h"
+#include "synil/eval/doctor_input.h"
 #include "synil/io/csv_io.h"
 #include "test_util.h"
 
@@ -307,6 +308,38 @@ TEST(LerobotV30, WrittenAndReadBackEqual) {
     EXPECT_TRUE(reference.episodes[e].states == ds.data.episodes[e].states);
     EXPECT_TRUE(reference.episodes[e].actions == ds.data.episodes[e].actions);
   }
+}
+
+// synil_doctor's input: LeRobot's frame_index becomes the step numbers its checks read (a late
+// start, a repeated frame, missing frames), the time stamps its times, the data file the source.
+TEST(LerobotDoctorInput, FrameIndexReachesTheStepChecks) {
+  TempDir tmp;
+  nlohmann::json spec = {{"fps", 20}, {"episodes_per_file", 3}, {"tasks", {"reach"}}};
+  const std::vector<std::vector<long>> frames = {{0, 1, 2, 3, 4}, {2, 3, 3, 5, 6}, {0, 1, 2}};
+  for (const auto& f : frames) {
+    nlohmann::json ep = {{"task_index", 0}, {"frame_indices", f}};
+    for (size_t t = 0; t < f.size(); ++t) {
+      ep["states"].push_back({t / 4.0, 1.0});
+      ep["actions"].push_back({t / 8.0});
+    }
+    spec["episodes"].push_back(ep);
+  }
+  std::ofstream(tmp.file("spec.json")) << spec.dump();
+  const std::string root = tmp.file("v30");
+  ASSERT_EQ(runNode("write_lerobot_v30.mjs", tmp.file("spec.json") + " " + root), 0);
+  const synil::DoctorInput in = synil::loadDoctorInput(root, {});  // by content
+  ASSERT_EQ(in.evidence.size(), 3u);
+  EXPECT_EQ(in.evidence[0].firstStep, 0);
+  EXPECT_EQ(in.evidence[0].duplicateSteps, 0);
+  EXPECT_EQ(in.evidence[0].stepGaps, 0);
+  EXPECT_EQ(in.evidence[1].firstStep, 2);
+  EXPECT_EQ(in.evidence[1].duplicateSteps, 1);
+  EXPECT_EQ(in.evidence[1].stepGaps, 1);
+  EXPECT_EQ(in.evidence[2].stepGaps, 0);
+  EXPECT_EQ(in.evidence[1].source, root + "/data/chunk-000/file-000.parquet");
+  ASSERT_EQ(in.evidence[1].stamps.size(), 5u);
+  EXPECT_EQ(in.evidence[1].stamps[4], static_cast<double>(static_cast<float>(4 / 20.0)));
+  EXPECT_EQ(in.data.episodes[1].name, "1");
 }
 
 // The curation list turned into LeRobot's own delete_episodes command

@@ -25,9 +25,10 @@ struct LerobotDataset {
   std::string codebaseVersion;
   double fps = 0.0;
   // Per episode (parallel to data.episodes): the data file it came from (relative to the dataset
-  // directory), its time stamps [s], task_index and next.done of every frame (dones empty when
-  // the dataset has no next.done).
+  // directory), its frame_index, time stamps [s], task_index and next.done of every frame (dones
+  // empty when the dataset has no next.done).
   std::vector<std::string> files;
+  std::vector<std::vector<long>> frameIndices;
   std::vector<std::vector<double>> timestamps;
   std::vector<std::vector<long>> taskIndices;
   std::vector<std::vector<double>> dones;
