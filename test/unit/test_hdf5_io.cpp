@@ -412,7 +412,12 @@ TEST(LoadDataset, DetectsEveryFormatByContent) {
   const std::string m = inputErrorOf([&] {
     loadDataset(dir + "/b.data", {DatasetFormat::kAuto, {}, "better", ""});
   });
-  EXPECT_NE(m.find("apply to robomimic HDF5 only"), std::string::npos) << m;
+  EXPECT_NE(m.find("--filter-key applies to robomimic HDF5 only"), std::string::npos) << m;
+  const std::string k = inputErrorOf([&] {
+    loadDataset(dir + "/b.data", {DatasetFormat::kAuto, {"object"}, "", ""});
+  });
+  EXPECT_NE(k.find("--obs-keys applies to robomimic HDF5 and LeRobot only"), std::string::npos)
+      << k;
 }
 
 }  // namespace
