@@ -15,7 +15,8 @@ trap 'rm -rf "$tmp"' EXIT
   --rows 0 > "$tmp/table.txt" || [[ $? -eq 3 ]]
 # The run time and the temporary paths change from run to run; the rest does not.
 sed -e "s|$tmp/|<tmp>/|g" -e 's/ checked in [0-9.]* s;/;/' "$tmp/table.txt" > "$out/doctor_table.txt"
-cp "$tmp/report/report.md" "$out/doctor_report.md"
+# The report's plots are not kept here (they regenerate): their image lines go too.
+sed '/^!\[[a-z]*\]([a-z]*\.png)$/d' "$tmp/report/report.md" | cat -s > "$out/doctor_report.md"
 /usr/bin/python3 - "$tmp/doctor.json" > "$out/doctor_findings.md" <<'PY'
 import collections, json, sys
 d = json.load(open(sys.argv[1]))
