@@ -749,6 +749,7 @@ if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_square_task synil_sim)
   synil_add_unit_test(test_square_pipeline synil_pipeline_core)
   synil_add_unit_test(test_d4rl_plan synil_pipeline_core)
+  synil_add_unit_test(test_plan_golden synil_pipeline_core)
   add_rostest(test/rostest/arm_bridge_square.test DEPENDENCIES test_arm_bridge)
 endif()
 # --- end square task ---
