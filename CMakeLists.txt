@@ -145,7 +145,8 @@ target_link_libraries(synil_rollout PUBLIC synil_sim synil_learning)
 # (they read the trained policies, so LibTorch through synil_learning).
 add_library(synil_pipeline_core src/pipeline/pipeline_profile.cpp src/pipeline/pipeline_plan.cpp
   src/pipeline/task_scheduler.cpp src/pipeline/stage_key.cpp src/pipeline/table_text.cpp
-  src/pipeline/d4rl_plan.cpp src/pipeline/d4rl_paper_rows.cpp)
+  src/pipeline/d4rl_plan.cpp src/pipeline/d4rl_paper_rows.cpp src/pipeline/stage_builders.cpp
+  src/pipeline/arm_stages.cpp src/pipeline/d4rl_stages.cpp)
 target_link_libraries(synil_pipeline_core PUBLIC synil_learning_config synil_core
   PRIVATE synil_data yaml-cpp)
 add_dependencies(synil_pipeline_core synil_version)

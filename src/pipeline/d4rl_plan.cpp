@@ -1,39 +1,22 @@
 #include "synil/pipeline/d4rl_plan.h"
 
-#include <algorithm>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "d4rl_stages.h"
 #include "stage_key.h"
 #include "synil/core/errors.h"
+#include "synil/pipeline/stage_builders.h"
 
 namespace synil {
 namespace {
 
-namespace fs = std::filesystem;
-
-constexpr uint64_t kRewardSeed = 0;
-constexpr uint32_t kBehaviourSeed = 0;    // synil_make_d4rl --seed: one behaviour learner per robot
-constexpr uint32_t kEvaluationGroup = 0;  // every policy meets the same evaluation starts
-
 // Rough costs on one core of the 2-core machine, for the ETA only (the scheduler rescales them
 // by what the finished stages took).
-constexpr double kArsSecondsPerIteration[] = {1.0, 3.0, 6.0};  // hopper, half_cheetah, walker2d
-constexpr double kDatasetSecondsPerTransition = 1.0 / 15000.0;
 constexpr double kScoreSecondsPerTransition = 1e-5;
 constexpr double kRewardSecondsPerTransitionEpoch = 1.24e-5;  // hidden 256
-constexpr double kIqlStepsPerSecond = 93.0;                   // hidden 256, batch 256
-constexpr double kBcStepsPerSecond = 240.0;
 constexpr double kSecondsPerEvaluationEpisode = 0.3;
-
-double widthFactor(int hidden) { return (hidden / 256.0) * (hidden / 256.0); }
-
-int robotIndex(const std::string& robot) {
-  const auto& names = d4rlRobotNames();
-  return static_cast<int>(std::find(names.begin(), names.end(), robot) - names.begin());
-}
 
 // Transitions of a dataset file (medium-replay: at most the thinning target, else an estimate).
 double datasetTransitions(const D4rlProfile& d, const std::string& kind) {
@@ -41,6 +24,62 @@ double datasetTransitions(const D4rlProfile& d, const std::string& kind) {
   if (kind == "medium-replay")
     return d.replayTransitions > 0 ? d.replayTransitions : 4.0 * d.transitions;
   return static_cast<double>(d.transitions);
+}
+
+// One of a robot's datasets as the shared stages see them.
+StageDataset d4rlDataset(const PipelineProfile& profile, const PipelineLayout& layout,
+                         const std::string& robot, const std::string& kind) {
+  const LearningConfig& learning = profile.learning;
+  const D4rlPaths paths(layout);
+  const double transitions = datasetTransitions(profile.d4rl, kind);
+  StageDataset data;
+  data.name = d4rlDatasetName(robot, kind);
+  data.input = paths.dataset(robot, kind);
+  data.sourceId = d4rlDataStageId(robot);
+  data.synergyArgs = synergyArgs(learning.synergy);
+  data.scores = paths.scores(data.name);
+  data.stats = paths.stats(data.name);
+  data.reward = paths.reward(data.name);
+  data.quiet = true;
+  data.secondsPerEpisode = kSecondsPerEvaluationEpisode;
+  data.scoreSeconds = 1.0 + kScoreSecondsPerTransition * transitions;
+  data.rewardSeconds = 2.0 + learning.reward.epochs * transitions *
+                                 kRewardSecondsPerTransitionEpoch *
+                                 widthFactor(learning.reward.hidden);
+  return data;
+}
+
+// A row's training run on a dataset (its learning curve on the robot itself when
+// policy.eval_every > 0) and its evaluation on the robot.
+RunStages d4rlRun(const PipelineProfile& profile, const PipelineLayout& layout,
+                  const StageDataset& data, const std::string& robot, const PlanMethod& m,
+                  uint64_t seed) {
+  const D4rlPaths paths(layout);
+  const IqlConfig& pol = profile.learning.policy;
+  PipelineTask train =
+      trainStage(profile, layout, data, m, seed, paths.policy(data.name, m.id, seed));
+  train.command.push_back("--quiet");
+  const std::string reward = m.rewardArgument(data.reward);
+  if (!reward.empty()) append(train.command, {"--reward", reward});
+  append(train.command, m.trainArgs);
+  train.keyText += m.reward + " " + std::to_string(seed) + m.trainArgsText();
+  const std::vector<std::string> robotArgs{"--task", robot, "--reference", paths.reference(robot)};
+  if (pol.evalEvery > 0) {
+    const std::string curve = paths.curve(data.name, m.id, seed);
+    append(train.command,
+           {"--curve", curve, "--curve-episodes", std::to_string(profile.curveEpisodes)});
+    append(train.command, robotArgs);
+    train.outputs.push_back(curve);
+    train.keyText += " curve " + std::to_string(profile.curveEpisodes);
+    train.estimatedSeconds += static_cast<double>(pol.steps / pol.evalEvery) *
+                              profile.curveEpisodes * kSecondsPerEvaluationEpisode;
+  }
+  createsOutputDirs(train);
+
+  PipelineTask evaluate = evaluateStage(profile, layout, data, m, seed, train,
+                                        paths.evaluation(data.name, m.id, seed), robotArgs);
+  evaluate.deps.push_back(data.sourceId);  // the robot's reference returns
+  return {train, evaluate};
 }
 
 }  // namespace
@@ -110,291 +149,72 @@ long validScoredWindows(const std::string& scoresCsv) {
   return valid;
 }
 
-namespace {
-
-// A robot's datasets rebuilt from its committed SAC bundle (synil_make_d4rl --from-bundle).
-PipelineTask bundleTask(const D4rlProfile& d, const std::string& robot,
-                        const PipelineLayout& layout, const std::string& dir,
-                        const std::string& bin) {
-  const std::string bundle =
-      (fs::path(d.bundleDir).is_absolute() ? d.bundleDir : layout.sourceDir + "/" + d.bundleDir) +
-      "/" + robot;
-  if (!fs::exists(bundle + "/bundle.json"))
-    throw InputError("d4rl.behaviour sac_bundle: no SAC bundle for " + robot + " at " + bundle +
-                     "/bundle.json (export one from a finished SAC run with synil_make_d4rl "
-                     "--robot " +
-                     robot + " --out-dir RUN --export-bundle " + bundle + ")");
-  const D4rlPaths paths(layout);
-  PipelineTask make;
-  make.id = "d4rl_" + robot;
-  make.description = robot + ": datasets rebuilt from the SAC bundle " + bundle;
-  make.command = {bin + "synil_make_d4rl", "--robot", robot,    "--out-dir", dir,
-                  "--from-bundle",         bundle,    "--quiet"};
-  for (const std::string& kind : d4rlDatasetKinds())
-    make.outputs.push_back(paths.dataset(robot, kind));
-  make.outputs.push_back(paths.reference(robot));
-  make.keyText = make.description + "\n" + fileText(bundle + "/bundle.json") +
-                 fileText(layout.sourceDir + "/config/mujoco/" + robot + ".xml");
-  make.estimatedSeconds = kDatasetSecondsPerTransition * 4.0 * d.transitions;
-  make.prepare = [dir] { fs::create_directories(dir); };
-  return make;
-}
-
-}  // namespace
-
 std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
                                            const PipelineLayout& layout,
                                            const ResultsTableWriter& writeTable) {
   if (profile.benchmark != Benchmark::kD4rl)
     throw InputError(profile.path + ": not a D4RL profile (pipeline.benchmark: d4rl)");
-  const LearningConfig& learning = profile.learning;
-  if (learning.tuneHorizon || learning.tuneEta)
+  if (profile.learning.tuneHorizon || profile.learning.tuneEta)
     throw InputError(profile.path +
                      ": synergy: auto is not supported on D4RL profiles yet (synil_tune's "
                      "oracle columns replay the arm task); give horizon, stride and eta");
   const D4rlProfile& d = profile.d4rl;
   const D4rlPaths paths(layout);
-  const std::string bin = layout.binDir + "/";
-  const SynergyParams& syn = learning.synergy;
   std::vector<PipelineTask> tasks;
+  for (const std::string& robot : d.robots) tasks.push_back(d4rlDataStage(profile, layout, robot));
 
-  for (const std::string& robot : d.robots) {
-    PipelineTask make;
-    make.id = "d4rl_" + robot;
-    const std::string dir = paths.robotDir(robot);
-    if (d.behaviour == "sac_bundle") {
-      tasks.push_back(bundleTask(d, robot, layout, dir, bin));
-      continue;
-    }
-    const int iterations = d.arsIterations.at(robot);
-    make.description = robot + ": ARS behaviour learner (" + std::to_string(iterations) +
-                       " iterations) and its datasets (synil_make_d4rl)";
-    make.command = {bin + "synil_make_d4rl",
-                    "--robot",
-                    robot,
-                    "--out-dir",
-                    dir,
-                    "--iterations",
-                    std::to_string(iterations),
-                    "--eval-every",
-                    std::to_string(d.arsEvalEvery),
-                    "--transitions",
-                    std::to_string(d.transitions),
-                    "--seed",
-                    std::to_string(kBehaviourSeed)};
-    if (d.replayTransitions > 0)
-      make.command.insert(make.command.end(),
-                          {"--replay-transitions", std::to_string(d.replayTransitions)});
-    for (const std::string& kind : d4rlDatasetKinds())
-      make.outputs.push_back(paths.dataset(robot, kind));
-    make.outputs.insert(make.outputs.end(), {paths.reference(robot), dir + "/training.csv"});
-    make.keyText =
-        make.description + "\n" + fileText(layout.sourceDir + "/config/mujoco/" + robot + ".xml");
-    make.estimatedSeconds = kArsSecondsPerIteration[robotIndex(robot)] * iterations +
-                            kDatasetSecondsPerTransition * 4.0 * d.transitions;
-    make.prepare = [dir] { fs::create_directories(dir); };
-    tasks.push_back(make);
-  }
-
-  std::vector<std::string> tableDeps, plotDeps, trainIds;
+  std::vector<std::string> evalIds, correlationIds, trainIds;
   for (const std::string& robot : d.robots) {
     for (const std::string& kind : d.datasets) {
-      const std::string name = d4rlDatasetName(robot, kind);
-      const std::string data = paths.dataset(robot, kind);
-      const std::string makeId = "d4rl_" + robot;
-      const double transitions = datasetTransitions(d, kind);
-
-      PipelineTask score;
-      score.id = "score_" + name;
-      score.description = name + ": synergy scores of every window (synil_score)";
-      score.command = {bin + "synil_score",
-                       "--input",
-                       data,
-                       "--horizon",
-                       std::to_string(syn.horizon),
-                       "--stride",
-                       std::to_string(syn.stride),
-                       "--eta",
-                       exactNumber(syn.eta),
-                       "--output",
-                       paths.scores(name),
-                       "--stats-out",
-                       paths.stats(name),
-                       "--quiet"};
-      score.outputs = {paths.scores(name), paths.stats(name)};
-      score.deps = {makeId};
-      score.keyText = profile.synergyText;
-      score.estimatedSeconds = 1.0 + kScoreSecondsPerTransition * transitions;
-      score.prepare = [paths, name] {
-        fs::create_directories(fs::path(paths.scores(name)).parent_path());
-        fs::create_directories(fs::path(paths.stats(name)).parent_path());
-      };
-      tasks.push_back(score);
-
-      PipelineTask reward;
-      reward.id = "reward_" + name;
-      reward.description = name + ": SSRR reward model (synil_train_reward)";
-      reward.command = {bin + "synil_train_reward",
-                        "--input",
-                        data,
-                        "--config",
-                        layout.config(),
-                        "--stats-in",
-                        paths.stats(name),
-                        "--seed",
-                        std::to_string(kRewardSeed),
-                        "--out",
-                        paths.reward(name)};
-      reward.outputs = {paths.reward(name)};
-      reward.deps = {makeId, score.id};
-      reward.keyText = profile.synergyText + profile.rewardText;
-      reward.estimatedSeconds = 2.0 + learning.reward.epochs * transitions *
-                                          kRewardSecondsPerTransitionEpoch *
-                                          widthFactor(learning.reward.hidden);
-      reward.prepare = [paths, name] {
-        fs::create_directories(fs::path(paths.reward(name)).parent_path());
-      };
-      reward.notApplicable = [scores = paths.scores(name), horizon = syn.horizon]() -> std::string {
+      const StageDataset data = d4rlDataset(profile, layout, robot, kind);
+      tasks.push_back(scoreStage(profile, layout, data));
+      PipelineTask reward = rewardStage(profile, layout, data);
+      const int horizon = profile.learning.synergy.horizon;
+      reward.notApplicable = [scores = data.scores, horizon]() -> std::string {
         if (validScoredWindows(scores) > 0) return "";
         return "no episode is " + std::to_string(horizon) +
                " steps long, so there is no synergy window (" + scores + ")";
       };
       tasks.push_back(reward);
-
-      PipelineTask correlation;
-      correlation.id = "correlation_" + name;
-      correlation.description = name + ": SSRR reward vs true reward per window";
-      const std::string reportDir = paths.reportDir(name);
-      correlation.command = {bin + "synil_reward_correlation",
-                             "--input",
-                             data,
-                             "--reward-model",
-                             paths.reward(name),
-                             "--out-dir",
-                             reportDir};
-      correlation.outputs = {reportDir + "/windows.csv", reportDir + "/correlation.json"};
-      correlation.deps = {makeId, reward.id};
-      correlation.estimatedSeconds = 1.0 + 2e-5 * transitions;
-      tasks.push_back(correlation);
-      plotDeps.push_back(correlation.id);
-
-      const IqlConfig& pol = learning.policy;
-      for (const D4rlMethod& m : selectedD4rlMethods(profile)) {
-        for (uint64_t seed : profile.seeds) {
-          PipelineTask train;
-          const std::string suffix = m.id + "_" + name + "_seed" + std::to_string(seed);
-          train.id = "train_" + suffix;
-          train.description = name + ": " + m.label + ", seed " + std::to_string(seed);
-          const std::string policy = paths.policy(name, m.id, seed);
-          train.command = {bin + "synil_train_policy",
-                           "--input",
-                           data,
-                           "--algo",
-                           m.algo,
-                           "--config",
-                           layout.config(),
-                           "--stats-in",
-                           paths.stats(name),
-                           "--seed",
-                           std::to_string(seed),
-                           "--out",
-                           policy,
-                           "--quiet"};
-          train.deps = {makeId, score.id};
-          if (m.usesRewardModel()) {
-            train.command.insert(train.command.end(),
-                                 {"--reward", m.reward + ":" + paths.reward(name)});
-            train.deps.push_back(reward.id);
-          } else if (!m.reward.empty()) {
-            train.command.insert(train.command.end(), {"--reward", m.reward});
-          }
-          train.command.insert(train.command.end(), m.trainArgs.begin(), m.trainArgs.end());
-          std::string trainArgsText;
-          for (const std::string& arg : m.trainArgs) trainArgsText += " " + arg;
-          train.outputs = {policy};
-          train.keyText = profile.policyText + m.algo + " " + m.reward + " " +
-                          std::to_string(seed) + trainArgsText;
-          train.estimatedSeconds = pol.steps /
-                                   (m.algo == "bc" ? kBcStepsPerSecond : kIqlStepsPerSecond) *
-                                   widthFactor(pol.hidden);
-          if (pol.evalEvery > 0) {  // a learning curve on the robot itself
-            const std::string curve = paths.curve(name, m.id, seed);
-            train.command.insert(
-                train.command.end(),
-                {"--curve", curve, "--curve-episodes", std::to_string(profile.curveEpisodes),
-                 "--task", robot, "--reference", paths.reference(robot)});
-            train.outputs.push_back(curve);
-            train.keyText += " curve " + std::to_string(profile.curveEpisodes);
-            train.estimatedSeconds += static_cast<double>(pol.steps / pol.evalEvery) *
-                                      profile.curveEpisodes * kSecondsPerEvaluationEpisode;
-          }
-          train.prepare = [policy, curves = pol.evalEvery > 0,
-                           dir = fs::path(paths.curve(name, m.id, seed)).parent_path()] {
-            fs::create_directories(fs::path(policy).parent_path());
-            if (curves) fs::create_directories(dir);
-          };
-          tasks.push_back(train);
-          trainIds.push_back(train.id);
-
-          PipelineTask evaluate;
-          evaluate.id = "eval_" + suffix;
-          evaluate.description = name + ": " + std::to_string(profile.evalEpisodes) +
-                                 " episodes of " + m.label + ", seed " + std::to_string(seed);
-          const std::string json = paths.evaluation(name, m.id, seed);
-          evaluate.command = {bin + "synil_evaluate",
-                              "--policy",
-                              policy,
-                              "--task",
-                              robot,
-                              "--reference",
-                              paths.reference(robot),
-                              "--episodes",
-                              std::to_string(profile.evalEpisodes),
-                              "--seeds",
-                              std::to_string(kEvaluationGroup),
-                              "--json",
-                              json};
-          evaluate.outputs = {json};
-          evaluate.deps = {train.id, makeId};
-          evaluate.keyText = std::to_string(profile.evalEpisodes);
-          evaluate.estimatedSeconds = 1.0 + profile.evalEpisodes * kSecondsPerEvaluationEpisode;
-          evaluate.prepare = [json] { fs::create_directories(fs::path(json).parent_path()); };
-          tasks.push_back(evaluate);
-          tableDeps.push_back(evaluate.id);
-        }
-      }
+      tasks.push_back(rewardReportStage(
+          layout, data, "correlation", "SSRR reward vs true reward per window",
+          "synil_reward_correlation", paths.reportDir(data.name),
+          {"windows.csv", "correlation.json"}, 1.0 + 2e-5 * datasetTransitions(d, kind)));
+      correlationIds.push_back(tasks.back().id);
+      const PlannedRuns runs = addRuns(tasks, selectedD4rlMethods(profile), profile.seeds,
+                                       [&](const PlanMethod& m, uint64_t seed) {
+                                         return d4rlRun(profile, layout, data, robot, m, seed);
+                                       });
+      append(trainIds, runs.trainIds);
+      append(evalIds, runs.evalIds);
     }
   }
 
-  PipelineTask plot;
-  plot.id = "plot_correlation";
-  plot.description = "scatter of SSRR vs true window rewards per dataset";
-  const std::string report = layout.runDir + "/report";
-  plot.command = {layout.python, layout.sourceDir + "/scripts/plot_d4rl_correlation.py", report};
   // Also report/DATASET/scatter.png for every dataset with windows (not an output: a dataset
   // without any has none).
-  plot.outputs = {report + "/correlation_scatter.png"};
-  plot.deps = plotDeps;
+  const std::string report = layout.runDir + "/report";
+  PipelineTask plot =
+      plotStage(layout, "plot_correlation", "scatter of SSRR vs true window rewards per dataset",
+                "plot_d4rl_correlation.py", {report}, {report + "/correlation_scatter.png"},
+                correlationIds, 5.0);
   plot.acceptsNotApplicableDeps = true;
-  plot.estimatedSeconds = 5.0;
   tasks.push_back(plot);
 
-  std::vector<std::string> tableDepsAll = tableDeps;
+  std::vector<std::string> tableDeps = evalIds;
   if (profile.learning.policy.evalEvery > 0) {
     PipelineTask curves = learningCurvesTask(
         layout, trainIds, "learning curves (normalised score vs steps) per dataset");
     curves.acceptsNotApplicableDeps = true;  // no SynIL row where a dataset has no window
     tasks.push_back(curves);
-    tableDepsAll.push_back(curves.id);
+    tableDeps.push_back(curves.id);
   }
-  tableDepsAll.insert(tableDepsAll.end(), plotDeps.begin(), plotDeps.end());
-  tableDepsAll.push_back(plot.id);
-  PipelineTask table = tableTask(tasks, tableDepsAll, profile, layout, writeTable);
+  append(tableDeps, correlationIds);
+  tableDeps.push_back(plot.id);
+  PipelineTask table = tableTask(tasks, tableDeps, profile, layout, writeTable);
   table.acceptsNotApplicableDeps = true;
   tasks.push_back(table);
 
-  const CodeKey code(layout);
-  for (PipelineTask& t : tasks) t.keyText += code(t.command);
+  addCodeKeys(tasks, layout);
   return tasks;
 }
 

@@ -1,159 +1,106 @@
 #include "synil/pipeline/pipeline_plan.h"
 
-#include <algorithm>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "arm_stages.h"
 #include "stage_key.h"
-#include "synil/data/bag_io.h"
+#include "synil/pipeline/stage_builders.h"
 
 namespace synil {
 namespace {
 
-namespace fs = std::filesystem;
-
-constexpr int kOperators = 6;  // two better, two okay, two worse (config/operators.yaml)
-constexpr uint64_t kRewardSeed = 0;
-constexpr uint32_t kEvaluationGroup = 0;  // every policy meets the same evaluation scenes
-
 // Rough costs on one core of this 2-core machine, measured with the quick profile; the
 // scheduler rescales them by the ratio of measured to estimated time of the finished tasks.
-constexpr double kRecorderSecondsPerDemo = 0.4;
-constexpr double kInProcessSecondsPerDemo = 0.12;
 constexpr double kWindowsPerDemo = 11.0;
 constexpr double kRewardSecondsPerWindowEpoch = 1.24e-4;  // hidden 256
-constexpr double kIqlStepsPerSecond = 93.0;               // hidden 256, batch 256
-constexpr double kBcStepsPerSecond = 240.0;
 constexpr double kSecondsPerRollout = 0.09;
 constexpr double kReportSecondsPerDemo = 0.05;
-constexpr double kTuneSecondsPerDemo = 1.5;  // 40 candidates x 4 versions; the oracle replay
 
-// synergy: {horizon: auto and/or eta: auto} (docs/tuning.md): synil_tune chooses them from the
-// demonstrations; a fixed value in the profile stays fixed (one candidate). --oracle only adds
-// evaluation columns to the CSV (the arm task's true progress), never changes the choice.
-std::vector<PipelineTask> tuneTasks(const PipelineProfile& profile, const PipelineLayout& layout,
-                                    long demos) {
+// The demonstrations as the shared stages see them: one dataset, so its stage ids carry no name.
+StageDataset demonstrations(const PipelineProfile& profile, const PipelineLayout& layout,
+                            long demos) {
   const LearningConfig& learning = profile.learning;
-  PipelineTask tune;
-  tune.id = "tune";
-  tune.description = "label-free choice of the synergy parameters (synil_tune)";
-  tune.command = {layout.binDir + "/synil_tune",
-                  "--input",
-                  layout.demos(),
-                  "--out",
-                  layout.tuned(),
-                  "--csv",
-                  layout.tuningCsv(),
-                  "--oracle",
-                  "--quiet"};
-  if (!learning.tuneHorizon) {
-    tune.command.insert(tune.command.end(), {"--horizons", std::to_string(learning.synergy.horizon),
-                                             "--stride", std::to_string(learning.synergy.stride)});
+  const bool tuned = learning.tuneHorizon || learning.tuneEta;
+  StageDataset data;
+  data.input = layout.demos();
+  data.sourceId = "collect";
+  // With a tune stage, score and reward take its file (and re-run when its key changes).
+  if (tuned) {
+    data.paramDeps = {"tune"};
+    data.synergyArgs = data.rewardArgs = {"--params", layout.tuned()};
+  } else {
+    data.synergyArgs = synergyArgs(learning.synergy);
   }
-  if (!learning.tuneEta)
-    tune.command.insert(tune.command.end(), {"--etas", exactNumber(learning.synergy.eta)});
-  tune.outputs = {layout.tuned(), layout.tuningCsv()};
-  tune.deps = {"collect"};
-  tune.keyText = profile.synergyText;
-  tune.estimatedSeconds = 2.0 + kTuneSecondsPerDemo * demos;
-  const std::string dir = fs::path(layout.tuned()).parent_path().string();
-  tune.prepare = [dir] { fs::create_directories(dir); };
-  PipelineTask plot;
-  plot.id = "plot_tuning";
-  plot.description = "heat map of the tuning criterion";
-  const std::string png = dir + "/tuning.png";
-  plot.command = {layout.python, layout.sourceDir + "/scripts/plot_tuning.py", layout.tuningCsv(),
-                  png};
-  plot.outputs = {png};
-  plot.deps = {"tune"};
-  plot.estimatedSeconds = 3.0;
-  return {tune, plot};
+  data.scores = layout.runDir + "/scores.csv";
+  data.stats = layout.stats();
+  data.reward = layout.reward();
+  data.episodeWord = "rollouts";
+  data.secondsPerEpisode = kSecondsPerRollout;
+  data.scoreSeconds = 1.0 + 0.01 * demos;
+  data.rewardSeconds = 2.0 + learning.reward.epochs * kWindowsPerDemo * demos *
+                                 kRewardSecondsPerWindowEpoch * widthFactor(learning.reward.hidden);
+  return data;
 }
 
-double widthFactor(int hidden) { return (hidden / 256.0) * (hidden / 256.0); }
+// A row's training run on the demonstrations: a learning curve on the arm task, and an IQL row's
+// reward and final advantage weights.
+RunStages armRun(const PipelineProfile& profile, const PipelineLayout& layout,
+                 const StageDataset& data, const PlanMethod& m, uint64_t seed) {
+  const IqlConfig& pol = profile.learning.policy;
+  PipelineTask train = trainStage(profile, layout, data, m, seed, layout.policy(m.id, seed));
+  append(train.command, {"--curve", layout.curve(m.id, seed), "--curve-episodes",
+                         std::to_string(profile.curveEpisodes)});
+  append(train.command, m.trainArgs);
+  append(train.command, armTaskArgs(profile));
+  train.outputs.push_back(layout.curve(m.id, seed));
+  const std::string rewardArg = m.algo == "bc" ? "none" : m.rewardArgument(layout.reward());
+  if (m.algo == "iql") {
+    append(train.command, {"--reward", rewardArg, "--weights-out", layout.weights(m.id, seed)});
+    train.outputs.push_back(layout.weights(m.id, seed));
+  }
+  // The key's reward word is its first seven characters; a control row (shuffled, constant)
+  // is named in full after it, so the arm's keys stay what they were.
+  const bool control = m.algo != "bc" && m.reward != "synergy" && m.reward != "sparse";
+  train.keyText += rewardArg.substr(0, 7) + " " + std::to_string(seed) + " " +
+                   std::to_string(profile.curveEpisodes) + m.trainArgsText() + armTaskKey(profile) +
+                   (control ? " reward " + m.reward : "");
+  train.estimatedSeconds +=
+      static_cast<double>(pol.steps / pol.evalEvery) * profile.curveEpisodes * kSecondsPerRollout;
+  createsOutputDirs(train);
 
-// Collection never overwrites: an earlier (incomplete or differently configured) demos/ is kept
-// as demos.previous/ until the next collection replaces it.
-void moveAside(const std::string& dir) {
-  if (!fs::exists(dir)) return;
-  const std::string previous = dir + ".previous";
-  fs::remove_all(previous);
-  fs::rename(dir, previous);
-  std::printf("[pipeline] kept the earlier %s as %s\n", dir.c_str(), previous.c_str());
-}
-
-// What makes a recorded demonstration incomplete (empty if it is whole): it must hold steps
-// 0..T-1 with metadata saying T steps and nothing dropped.
-std::string incompleteness(const std::string& path) {
-  BagReadReport r;
-  const Episode e = readSynilBag(path, &r);
-  const std::string name = fs::path(path).filename().string();
-  if (!r.hasMetadata) return name + ": no episode metadata";
-  if (r.firstStep != 0) return name + ": starts at step " + std::to_string(r.firstStep) + ", not 0";
-  if (r.stepGaps > 0) return name + ": " + std::to_string(r.stepGaps) + " steps missing";
-  if (r.duplicateSteps > 0)
-    return name + ": " + std::to_string(r.duplicateSteps) + " repeated steps";
-  if (r.metadataSteps != e.steps())
-    return name + ": metadata says " + std::to_string(r.metadataSteps) + " steps, the bag holds " +
-           std::to_string(e.steps());
-  if (e.info.dropped > 0) return name + ": " + std::to_string(e.info.dropped) + " steps dropped";
-  return "";
+  PipelineTask evaluate =
+      evaluateStage(profile, layout, data, m, seed, train, layout.evaluation(m.id, seed));
+  append(evaluate.command, armTaskArgs(profile));
+  evaluate.keyText += armTaskKey(profile);
+  return {train, evaluate};
 }
 
 }  // namespace
 
-void checkDemonstrations(const std::string& dir, long expected) {
-  long bags = 0, active = 0;
-  std::vector<std::string> problems;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.path().extension() == ".bag") {
-      ++bags;
-      const std::string problem = incompleteness(entry.path().string());
-      if (!problem.empty()) problems.push_back(problem);
-    }
-    if (name.size() > 7 && name.substr(name.size() - 7) == ".active") ++active;
-  }
-  if (bags != expected || active != 0)
-    throw std::runtime_error(dir + ": " + std::to_string(bags) + " bags (" +
-                             std::to_string(active) + " still .active), expected " +
-                             std::to_string(expected) + " kept demonstrations");
-  if (!problems.empty()) {
-    std::string text = dir + ": " + std::to_string(problems.size()) +
-                       " incomplete demonstration(s), e.g. " + problems.front();
-    for (size_t i = 1; i < problems.size() && i < 5; ++i) text += "; " + problems[i];
-    throw std::runtime_error(text);
-  }
-}
-
 const std::vector<PipelineMethod>& pipelineMethods() {
   // Order matters to the scheduler: SynIL waits for the reward model, so it is listed first
   // and takes the next free core as soon as the reward model exists.
+  // clang-format off
   static const std::vector<PipelineMethod> methods{
-      {"synil", "SynIL (IQL + SSRR reward)", "iql", true, "94.0 ± 3.3", "1.3 ± 0.0", {}, "49.3"},
+      {"synil", "SynIL (IQL + SSRR reward)", "iql", "synergy", {}, "94.0 ± 3.3", "1.3 ± 0.0", "49.3"},
       // Reward-normalisation ablation (docs/reward_scale.md); the other IQL rows use the
       // profile's policy.reward_normalization.
-      // clang-format off
-      {"synil_none", "SynIL, reward normalisation none", "iql", true, "", "", {"--reward-normalization", "none"}},
-      {"synil_standardize", "SynIL, reward normalisation standardize", "iql", true, "", "", {"--reward-normalization", "standardize"}},
-      // clang-format on
-      {"iql_sparse", "IQL (sparse reward)", "iql", false, "67.3 ± 5.0", "2.2 ± 0.2", {}, "16.7"},
-      {"bc", "BC", "bc", false, "56.7 ± 10.0", "2.1 ± 0.2", {}, "24.0"},
+      {"synil_none", "SynIL, reward normalisation none", "iql", "synergy", {"--reward-normalization", "none"}},
+      {"synil_standardize", "SynIL, reward normalisation standardize", "iql", "synergy", {"--reward-normalization", "standardize"}},
+      {"iql_sparse", "IQL (sparse reward)", "iql", "sparse", {}, "67.3 ± 5.0", "2.2 ± 0.2", "16.7"},
+      {"bc", "BC", "bc", "", {}, "56.7 ± 10.0", "2.1 ± 0.2", "24.0"},
       // Does the data's quality matter? BC on one operator tier (the tier is metadata).
-      {"bc_better", "BC, better operators only", "bc", false, "", "", {"--tiers", "better"}},
-      {"bc_worse", "BC, worse operators only", "bc", false, "", "", {"--tiers", "worse"}},
+      {"bc_better", "BC, better operators only", "bc", "", {"--tiers", "better"}},
+      {"bc_worse", "BC, worse operators only", "bc", "", {"--tiers", "worse"}},
       // The offset ablation (the arm's default is none: success ends its episodes) and the
       // controls: what the synergy signal adds beyond "be quick" (docs/reward_scale.md).
-      // clang-format off
-      {"synil_shift", "SynIL, reward offset shift_nonnegative", "iql", true, "", "", {"--reward-offset", "shift_nonnegative"}},
-      {"synil_shuffled", "SynIL, shuffled reward (null control)", "iql", true, "", "", {}, "", "shuffled"},
-      {"iql_time", "IQL, time penalty only (r = -1)", "iql", false, "", "", {}, "", "constant:-1"},
-      {"iql_survival", "IQL, survival only (r = +1)", "iql", false, "", "", {}, "", "constant:1"},
-      // clang-format on
+      {"synil_shift", "SynIL, reward offset shift_nonnegative", "iql", "synergy", {"--reward-offset", "shift_nonnegative"}},
+      {"synil_shuffled", "SynIL, shuffled reward (null control)", "iql", "shuffled"},
+      {"iql_time", "IQL, time penalty only (r = -1)", "iql", "constant:-1"},
+      {"iql_survival", "IQL, survival only (r = +1)", "iql", "constant:1"},
   };
+  // clang-format on
   return methods;
 }
 
@@ -179,254 +126,61 @@ std::string trainTaskId(const std::string& method, uint64_t seed) {
 
 std::vector<PipelineTask> planPipeline(const PipelineProfile& profile, const PipelineLayout& layout,
                                        const ResultsTableWriter& writeTable) {
-  const std::string bin = layout.binDir + "/";
-  const long demos = static_cast<long>(kOperators) * profile.demosPerOperator;
-  const LearningConfig& learning = profile.learning;
-  std::vector<PipelineTask> tasks;
-  // The can task is the default and its commands and stage keys stay as they were; another
-  // task adds its name to the commands that run the sim and to their keys.
-  const bool otherTask = profile.task != "can";
-  const std::vector<std::string> taskArgs =
-      otherTask ? std::vector<std::string>{"--task", profile.task} : std::vector<std::string>{};
-  const std::string taskKey = otherTask ? " task " + profile.task : "";
+  const long demos = static_cast<long>(kArmOperators) * profile.demosPerOperator;
+  std::vector<PipelineTask> tasks{collectStage(profile, layout)};
+  if (profile.learning.tuneHorizon || profile.learning.tuneEta)
+    append(tasks, tuneStages(profile, layout));
+  const StageDataset data = demonstrations(profile, layout, demos);
+  tasks.push_back(scoreStage(profile, layout, data));
+  tasks.push_back(rewardStage(profile, layout, data));
 
-  PipelineTask collect;
-  collect.id = "collect";
-  collect.description = std::to_string(kOperators) + " scripted operators x " +
-                        std::to_string(profile.demosPerOperator) + " kept demos (" +
-                        collectModeName(profile.collect) + ")";
-  const std::string demosDir = layout.demos();
-  if (profile.collect == CollectMode::kRecorder) {
-    // roslaunch starts a private master on its own port, so a running roscore is not disturbed;
-    // private_graph.sh keeps the whole graph unreachable from the network (docs/nodes.md).
-    collect.command = {layout.sourceDir + "/scripts/private_graph.sh",
-                       std::to_string(layout.rosPort),
-                       "roslaunch",
-                       "-p",
-                       std::to_string(layout.rosPort),
-                       "synil",
-                       "collect_mh.launch",
-                       "record:=true",
-                       "dir:=" + demosDir,
-                       "episodes:=" + std::to_string(profile.demosPerOperator)};
-    if (otherTask) collect.command.push_back("task:=" + profile.task);
-    collect.estimatedSeconds = kRecorderSecondsPerDemo * demos;
-  } else {
-    collect.command = {bin + "synil_collect", "--output", demosDir, "--episodes",
-                       std::to_string(profile.demosPerOperator)};
-    collect.command.insert(collect.command.end(), taskArgs.begin(), taskArgs.end());
-    collect.estimatedSeconds = kInProcessSecondsPerDemo * demos;
-  }
-  collect.outputs = {demosDir};
-  collect.keyText = std::string(collectModeName(profile.collect)) + " " +
-                    std::to_string(profile.demosPerOperator) + "\n" +
-                    fileText(layout.sourceDir + "/config/operators.yaml") +
-                    fileText(layout.sourceDir + "/config/mujoco/arm_" + profile.task + ".xml") +
-                    taskKey;
-  collect.prepare = [demosDir, mode = profile.collect] {
-    if (mode == CollectMode::kRecorder && !std::getenv("ROS_PACKAGE_PATH"))
-      throw std::runtime_error(
-          "collect: ROS is not set up (source build/ws/devel/setup.bash; make demo does)");
-    moveAside(demosDir);
-  };
-  collect.finish = [demosDir, demos] { checkDemonstrations(demosDir, demos); };
-  tasks.push_back(collect);
+  std::vector<std::string> iqlTrainIds;
+  const PlannedRuns runs = addRuns(tasks, selectedMethods(profile), profile.seeds,
+                                   [&](const PlanMethod& m, uint64_t seed) {
+                                     if (m.algo == "iql")
+                                       iqlTrainIds.push_back(trainTaskId(m.id, seed));
+                                     return armRun(profile, layout, data, m, seed);
+                                   });
 
-  const SynergyParams& syn = learning.synergy;
-  const bool tuned = learning.tuneHorizon || learning.tuneEta;
-  if (tuned)
-    for (const PipelineTask& t : tuneTasks(profile, layout, demos)) tasks.push_back(t);
-  // With a tune stage, score and reward take its file (and re-run when its key changes).
-  const std::vector<std::string> synergyArgs =
-      tuned ? std::vector<std::string>{"--params", layout.tuned()}
-            : std::vector<std::string>{"--horizon", std::to_string(syn.horizon),
-                                       "--stride",  std::to_string(syn.stride),
-                                       "--eta",     exactNumber(syn.eta)};
-  PipelineTask score;
-  score.id = "score";
-  score.description = "synergy scores of every window (synil_score)";
-  score.command = {bin + "synil_score", "--input", demosDir};
-  score.command.insert(score.command.end(), synergyArgs.begin(), synergyArgs.end());
-  score.command.insert(score.command.end(),
-                       {"--output", layout.runDir + "/scores.csv", "--stats-out", layout.stats()});
-  score.outputs = {layout.runDir + "/scores.csv", layout.stats()};
-  score.deps = {"collect"};
-  if (tuned) score.deps.push_back("tune");
-  score.keyText = profile.synergyText;
-  score.estimatedSeconds = 1.0 + 0.01 * demos;
-  tasks.push_back(score);
+  const std::string reportDir = layout.reportDir();
+  tasks.push_back(rewardReportStage(
+      layout, data, "report", "SSRR reward vs dense progress, per-tier synergy (synil_report)",
+      "synil_report", reportDir, {"windows.csv", "correlation.md"},
+      1.0 + kReportSecondsPerDemo * demos));
 
-  PipelineTask reward;
-  reward.id = "reward";
-  reward.description = "SSRR reward model (synil_train_reward)";
-  reward.command = {bin + "synil_train_reward",
-                    "--input",
-                    demosDir,
-                    "--config",
-                    layout.config(),
-                    "--stats-in",
-                    layout.stats(),
-                    "--seed",
-                    std::to_string(kRewardSeed),
-                    "--out",
-                    layout.reward()};
-  if (tuned) reward.command.insert(reward.command.end(), {"--params", layout.tuned()});
-  reward.outputs = {layout.reward()};
-  reward.deps = {"collect", "score"};
-  if (tuned) reward.deps.push_back("tune");
-  reward.keyText = profile.synergyText + profile.rewardText;
-  reward.estimatedSeconds = 2.0 + learning.reward.epochs * kWindowsPerDemo * demos *
-                                      kRewardSecondsPerWindowEpoch *
-                                      widthFactor(learning.reward.hidden);
-  tasks.push_back(reward);
-
-  const IqlConfig& pol = learning.policy;
-  const double curveSeconds =
-      static_cast<double>(pol.steps / pol.evalEvery) * profile.curveEpisodes * kSecondsPerRollout;
-  std::vector<std::string> evalIds, trainIds, iqlTrainIds;
-  for (const PipelineMethod& m : selectedMethods(profile)) {
-    for (uint64_t seed : profile.seeds) {
-      PipelineTask train;
-      train.id = trainTaskId(m.id, seed);
-      train.description = m.label + ", seed " + std::to_string(seed);
-      const std::string rewardArg = m.algo == "bc"           ? "none"
-                                    : m.reward == "shuffled" ? "shuffled:" + layout.reward()
-                                    : !m.reward.empty()      ? m.reward
-                                    : m.synergyReward        ? "synergy:" + layout.reward()
-                                                             : "sparse";
-      train.command = {bin + "synil_train_policy",
-                       "--input",
-                       demosDir,
-                       "--algo",
-                       m.algo,
-                       "--config",
-                       layout.config(),
-                       "--stats-in",
-                       layout.stats(),
-                       "--seed",
-                       std::to_string(seed),
-                       "--out",
-                       layout.policy(m.id, seed),
-                       "--curve",
-                       layout.curve(m.id, seed),
-                       "--curve-episodes",
-                       std::to_string(profile.curveEpisodes)};
-      train.command.insert(train.command.end(), m.trainArgs.begin(), m.trainArgs.end());
-      train.command.insert(train.command.end(), taskArgs.begin(), taskArgs.end());
-      std::string trainArgsText;
-      for (const std::string& arg : m.trainArgs) trainArgsText += " " + arg;
-      train.outputs = {layout.policy(m.id, seed), layout.curve(m.id, seed)};
-      if (m.algo == "iql") {
-        train.command.insert(train.command.end(),
-                             {"--reward", rewardArg, "--weights-out", layout.weights(m.id, seed)});
-        train.outputs.push_back(layout.weights(m.id, seed));
-        iqlTrainIds.push_back(train.id);
-      }
-      train.deps = {"collect", "score"};
-      if (m.synergyReward) train.deps.push_back("reward");
-      train.keyText = profile.policyText + m.algo + " " + rewardArg.substr(0, 7) + " " +
-                      std::to_string(seed) + " " + std::to_string(profile.curveEpisodes) +
-                      trainArgsText + taskKey + (m.reward.empty() ? "" : " reward " + m.reward);
-      train.estimatedSeconds = pol.steps /
-                                   (m.algo == "bc" ? kBcStepsPerSecond : kIqlStepsPerSecond) *
-                                   widthFactor(pol.hidden) +
-                               curveSeconds;
-      const std::string policyDir = layout.runDir + "/policies",
-                        curveDir = layout.runDir + "/curves";
-      train.prepare = [policyDir, curveDir] {
-        fs::create_directories(policyDir);
-        fs::create_directories(curveDir);
-      };
-      tasks.push_back(train);
-      trainIds.push_back(train.id);
-
-      PipelineTask evaluate;
-      evaluate.id = "eval_" + m.id + "_seed" + std::to_string(seed);
-      evaluate.description = std::to_string(profile.evalEpisodes) + " rollouts of " + m.label +
-                             ", seed " + std::to_string(seed);
-      const std::string json = layout.evaluation(m.id, seed);
-      evaluate.command = {bin + "synil_evaluate",
-                          "--policy",
-                          layout.policy(m.id, seed),
-                          "--episodes",
-                          std::to_string(profile.evalEpisodes),
-                          "--seeds",
-                          std::to_string(kEvaluationGroup),
-                          "--json",
-                          json};
-      evaluate.command.insert(evaluate.command.end(), taskArgs.begin(), taskArgs.end());
-      evaluate.outputs = {json};
-      evaluate.deps = {train.id};
-      evaluate.keyText = std::to_string(profile.evalEpisodes) + taskKey;
-      evaluate.estimatedSeconds = 1.0 + profile.evalEpisodes * kSecondsPerRollout;
-      const std::string evalDir = layout.runDir + "/eval";
-      evaluate.prepare = [evalDir] { fs::create_directories(evalDir); };
-      tasks.push_back(evaluate);
-      evalIds.push_back(evaluate.id);
-    }
-  }
-
-  PipelineTask report;
-  report.id = "report";
-  report.description = "SSRR reward vs dense progress, per-tier synergy (synil_report)";
-  report.command = {bin + "synil_report", "--input",   demosDir,          "--reward-model",
-                    layout.reward(),      "--out-dir", layout.reportDir()};
-  report.outputs = {layout.reportDir() + "/windows.csv", layout.reportDir() + "/correlation.md"};
-  report.deps = {"collect", "reward"};
-  report.estimatedSeconds = 1.0 + kReportSecondsPerDemo * demos;
-  report.prepare = [dir = layout.reportDir()] { fs::create_directories(dir); };
-  tasks.push_back(report);
-
-  PipelineTask datasetStats;  // the demonstrations' motion statistics, beside the MH figures
-  const std::string statsDir = layout.reportDir() + "/dataset";
+  // The demonstrations' motion statistics, beside the MH figures.
+  const std::string statsDir = reportDir + "/dataset";
+  PipelineTask datasetStats;
   datasetStats.id = "dataset_stats";
   datasetStats.description = "per-operator / per-tier demonstration statistics";
-  datasetStats.command = {bin + "synil_dataset_stats", "--input", demosDir, "--out-dir", statsDir};
+  datasetStats.command = {layout.binDir + "/synil_dataset_stats", "--input", data.input,
+                          "--out-dir", statsDir};
   datasetStats.outputs = {statsDir + "/dataset_stats.md", statsDir + "/dataset_stats.csv"};
   datasetStats.deps = {"collect"};
   datasetStats.estimatedSeconds = 2.0 + 0.01 * demos;
   tasks.push_back(datasetStats);
-  PipelineTask statsPlot;
-  statsPlot.id = "plot_dataset_stats";
-  statsPlot.description = "demonstration statistics plot";
-  statsPlot.command = {layout.python, layout.sourceDir + "/scripts/plot_dataset_stats.py",
-                       statsDir};
-  statsPlot.outputs = {statsDir + "/dataset_stats.png"};
-  statsPlot.deps = {"dataset_stats"};
-  statsPlot.estimatedSeconds = 3.0;
-  tasks.push_back(statsPlot);
+  tasks.push_back(plotStage(layout, "plot_dataset_stats", "demonstration statistics plot",
+                            "plot_dataset_stats.py", {statsDir}, {statsDir + "/dataset_stats.png"},
+                            {"dataset_stats"}));
+  tasks.push_back(plotStage(layout, "plot_report", "reward scatter and per-tier score plots",
+                            "plot_report.py", {reportDir},
+                            {reportDir + "/reward_scatter.png", reportDir + "/tier_scores.png"},
+                            {"report"}));
+  tasks.push_back(learningCurvesTask(layout, runs.trainIds, "learning curves (success vs steps)"));
+  tasks.push_back(plotStage(layout, "plot_weights",
+                            "distributions of the final advantage weights per IQL method",
+                            "plot_weights.py", {layout.runDir},
+                            {layout.runDir + "/weight_distributions.png"}, iqlTrainIds));
 
-  PipelineTask reportPlots;
-  reportPlots.id = "plot_report";
-  reportPlots.description = "reward scatter and per-tier score plots";
-  reportPlots.command = {layout.python, layout.sourceDir + "/scripts/plot_report.py",
-                         layout.reportDir()};
-  reportPlots.outputs = {layout.reportDir() + "/reward_scatter.png",
-                         layout.reportDir() + "/tier_scores.png"};
-  reportPlots.deps = {"report"};
-  reportPlots.estimatedSeconds = 3.0;
-  tasks.push_back(reportPlots);
-
-  tasks.push_back(learningCurvesTask(layout, trainIds, "learning curves (success vs steps)"));
-
-  PipelineTask weights;
-  weights.id = "plot_weights";
-  weights.description = "distributions of the final advantage weights per IQL method";
-  weights.command = {layout.python, layout.sourceDir + "/scripts/plot_weights.py", layout.runDir};
-  weights.outputs = {layout.runDir + "/weight_distributions.png"};
-  weights.deps = iqlTrainIds;
-  weights.estimatedSeconds = 3.0;
-  tasks.push_back(weights);
-
-  std::vector<std::string> tableDeps = evalIds;
-  tableDeps.insert(tableDeps.end(), {"report", "plot_report", "plot_curves", "plot_weights"});
+  std::vector<std::string> tableDeps = runs.evalIds;
+  append(tableDeps, {"report", "plot_report", "plot_curves", "plot_weights"});
   tasks.push_back(tableTask(tasks, tableDeps, profile, layout, writeTable));
 
-  const CodeKey code(layout);
-  for (PipelineTask& t : tasks)
-    t.keyText += t.id == "collect" && profile.collect == CollectMode::kRecorder
-                     ? code(t.command, {"demonstrator", "arm_bridge", "recorder"})
-                     : code(t.command);
+  addCodeKeys(tasks, layout, [&profile](const PipelineTask& t) {
+    return t.id == "collect" && profile.collect == CollectMode::kRecorder
+               ? recorderPrograms()
+               : std::vector<std::string>{};
+  });
   return tasks;
 }
 

@@ -65,35 +65,4 @@ std::string CodeKey::operator()(const std::vector<std::string>& command,
   return text;
 }
 
-PipelineTask learningCurvesTask(const PipelineLayout& layout, std::vector<std::string> trainIds,
-                                const std::string& description) {
-  PipelineTask curves;
-  curves.id = "plot_curves";
-  curves.description = description;
-  curves.command = {layout.python, layout.sourceDir + "/scripts/plot_learning_curves.py",
-                    layout.runDir};
-  curves.outputs = {layout.runDir + "/learning_curves.png"};
-  curves.deps = std::move(trainIds);
-  curves.estimatedSeconds = 5.0;
-  return curves;
-}
-
-PipelineTask tableTask(const std::vector<PipelineTask>& earlier, std::vector<std::string> deps,
-                       const PipelineProfile& profile, const PipelineLayout& layout,
-                       const ResultsTableWriter& writeTable) {
-  PipelineTask table;
-  table.id = "table";
-  table.description = "table.md";
-  table.outputs = {layout.runDir + "/table.md"};
-  table.deps = std::move(deps);
-  table.estimatedSeconds = 0.1;
-  std::vector<std::string> stageIds;
-  for (const PipelineTask& t : earlier) stageIds.push_back(t.id);
-  if (writeTable)
-    table.finish = [writeTable, profile, layout, stageIds] {
-      writeTable(profile, layout, stageIds);
-    };
-  return table;
-}
-
 }  // namespace synil

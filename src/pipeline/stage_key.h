@@ -1,6 +1,5 @@
-// What the arm and the D4RL plans share: what a stage's stamp key is made of besides the profile
-// sections it reads (the bytes of the files it reads and of the code it runs), the learning-curve
-// plot, and the table task that ends both plans.
+// What a stage's stamp key is made of besides the profile sections it reads: the bytes of the
+// files it reads and of the code it runs (the stages themselves: stage_builders.h).
 #pragma once
 
 #include <cstdint>
@@ -31,16 +30,5 @@ class CodeKey {
   std::string binDir_;
   uint64_t libraries_ = 0;
 };
-
-// "plot_curves": scripts/plot_learning_curves.py over the run directory's curves, into
-// learning_curves.png; it waits for every training run in `trainIds`.
-PipelineTask learningCurvesTask(const PipelineLayout& layout, std::vector<std::string> trainIds,
-                                const std::string& description);
-
-// The plan's last task, "table": table.md, written in-process by `writeTable` (when given) from
-// the profile, the layout and the ids of every task in `earlier`; it waits for `deps`.
-PipelineTask tableTask(const std::vector<PipelineTask>& earlier, std::vector<std::string> deps,
-                       const PipelineProfile& profile, const PipelineLayout& layout,
-                       const ResultsTableWriter& writeTable);
 
 }  // namespace synil

@@ -10,22 +10,13 @@
 
 #include "synil/pipeline/pipeline_plan.h"
 #include "synil/pipeline/pipeline_profile.h"
+#include "synil/pipeline/plan_method.h"
 #include "synil/pipeline/task_scheduler.h"
 
 namespace synil {
 
-// A row of the paper's D4RL table.
-struct D4rlMethod {
-  std::string id;     // file names: bc, synil, iql_true
-  std::string label;  // the table's column
-  std::string algo;   // synil_train_policy --algo
-  // synil_train_policy --reward: "synergy" (the SSRR model), "shuffled" (its rewards permuted),
-  // "dataset", "constant:V", "" (BC)
-  std::string reward;
-  std::vector<std::string> trainArgs = {};  // further synil_train_policy arguments
-  // Needs the dataset's SSRR model (so n/a where the dataset has no synergy window).
-  bool usesRewardModel() const { return reward == "synergy" || reward == "shuffled"; }
-};
+// A row of the paper's D4RL table (the paper's numbers are per dataset: d4rlPaperRow).
+using D4rlMethod = PlanMethod;
 const std::vector<D4rlMethod>& d4rlMethods();
 // The rows a D4RL profile runs (its pipeline.methods, else all), in d4rlMethods()'s order.
 std::vector<D4rlMethod> selectedD4rlMethods(const PipelineProfile& profile);

@@ -9,26 +9,13 @@
 #include <vector>
 
 #include "synil/pipeline/pipeline_profile.h"
+#include "synil/pipeline/plan_method.h"
 #include "synil/pipeline/task_scheduler.h"
 
 namespace synil {
 
-// A method of the paper's Robomimic table.
-struct PipelineMethod {
-  std::string id;     // file names: bc, synil, iql_sparse
-  std::string label;  // the table's row
-  std::string algo;   // synil_train_policy --algo
-  bool synergyReward = false;
-  std::string paperCanMh;  // the paper's Can-MH success, mean ± std over 3 seeds ("": none)
-  std::string paperExecutionSeconds;
-  // Further synil_train_policy arguments of this row (a data subset, a reward normalisation);
-  // part of the training stage's hash.
-  std::vector<std::string> trainArgs = {};
-  std::string paperSquareMh = "";  // the paper's Square-MH success (mean over 3 seeds; "": none)
-  // synil_train_policy --reward of a control row: "shuffled" (the SSRR model's rewards permuted,
-  // seeded), "constant:V"; "" derives it from algo and synergyReward.
-  std::string reward = "";
-};
+// A row of the paper's Robomimic table (its own paper numbers: Can-MH, Square-MH, execution time).
+using PipelineMethod = PlanMethod;
 const std::vector<PipelineMethod>& pipelineMethods();
 // The rows a profile runs (its pipeline.methods, else every row), in pipelineMethods()'s order.
 std::vector<PipelineMethod> selectedMethods(const PipelineProfile& profile);
