@@ -70,13 +70,13 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 # it does not travel to the targets that link the library.
 
 # core: Eigen only (docs/method.md §2–4): dataset in memory, normalisation, windows, synergy
-# score, streaming scorer, topic pairing, paths of the package's files.
+# score, streaming scorer, topic pairing, paths of the package's files, correlations.
 add_library(synil_core
   src/core/dataset.cpp src/core/normalizer.cpp src/core/running_stats.cpp
   src/core/symmetric_eigenvalues.cpp src/core/synergy.cpp src/core/streaming_scorer.cpp
   src/core/duration_text.cpp src/core/package_paths.cpp src/core/topic_pairing.cpp
   src/core/atomic_file.cpp src/core/score_reference.cpp src/core/stream_gaps.cpp
-  src/core/disk_space.cpp src/core/sample_check.cpp)
+  src/core/disk_space.cpp src/core/sample_check.cpp src/core/correlation.cpp)
 # package_paths finds <prefix>/share/synil from the loaded library's own location (dladdr). In the
 # devel space that directory gets one link, config -> the source tree's config/, and the source
 # tree is its canonical parent; nothing in a binary names the source tree.
@@ -131,12 +131,12 @@ add_library(synil_learning
   src/learning/sac_policy.cpp)
 target_include_directories(synil_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_learning PUBLIC synil_learning_config synil_core
-  PRIVATE synil_eval yaml-cpp ${TORCH_LIBRARIES})
+  PRIVATE yaml-cpp ${TORCH_LIBRARIES})
 add_dependencies(synil_learning synil_version)
 
-# eval: statistics and correlations of demonstrations (core only), and rollouts of a trained
-# policy on the arm task (sim + learning).
-add_library(synil_eval src/eval/correlation.cpp src/eval/dataset_stats.cpp)
+# eval: statistics of demonstrations (core only), and rollouts of a trained policy on the arm
+# task (sim + learning).
+add_library(synil_eval src/eval/dataset_stats.cpp)
 target_link_libraries(synil_eval PUBLIC synil_core)
 add_library(synil_rollout src/eval/policy_rollout.cpp)
 target_link_libraries(synil_rollout PUBLIC synil_sim synil_learning)
@@ -357,7 +357,7 @@ if(CATKIN_ENABLE_TESTING)
     synil_add_unit_test(${t} synil_data synil_learning ${TORCH_LIBRARIES})
     target_include_directories(${t} SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
   endforeach()
-  synil_add_unit_test(test_correlation synil_eval)
+  synil_add_unit_test(test_correlation synil_core)
   synil_add_unit_test(test_arm_task synil_sim)
   synil_add_unit_test(test_demonstrator synil_eval synil_sim)
   synil_add_unit_test(test_dataset_stats synil_eval)
@@ -504,10 +504,9 @@ endif()
 # --- end synil_doctor ---
 
 # --- synil_tune ---
-# Label-free choice of the synergy parameters (docs/tuning.md). synil_eval only for
-# correlation.h (the oracle's Spearman); the criterion itself needs nothing but synil_core.
+# Label-free choice of the synergy parameters (docs/tuning.md): synil_core only.
 add_library(synil_tuning src/eval/degradations.cpp src/eval/synergy_tuning.cpp)
-target_link_libraries(synil_tuning PUBLIC synil_core PRIVATE synil_eval)
+target_link_libraries(synil_tuning PUBLIC synil_core)
 # The tuned.yaml file alone (yaml-cpp), for the tools and the node that read it.
 add_library(synil_tuned_params src/eval/tuned_params.cpp)
 target_link_libraries(synil_tuned_params PUBLIC synil_core PRIVATE yaml-cpp)
@@ -524,7 +523,7 @@ install(TARGETS synil_tuning synil_tuned_params synil_tune
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_degradations synil_tuning)
-  synil_add_unit_test(test_synergy_tuning synil_tuning synil_eval)
+  synil_add_unit_test(test_synergy_tuning synil_tuning)
   synil_add_unit_test(test_tuned_params synil_tuned_params synil_data)
   target_compile_definitions(test_tuned_params PRIVATE SYNIL_TUNE_BIN="$<TARGET_FILE:synil_tune>")
   add_dependencies(test_tuned_params synil_tune synil_score)
@@ -673,7 +672,7 @@ target_sources(synil_rollout PRIVATE src/eval/locomotion_rollout.cpp)
 target_link_libraries(synil_rollout PUBLIC synil_locomotion)
 # The D4RL correlation table: SSRR reward vs a dataset's own rewards per window.
 add_executable(synil_reward_correlation src/tools/synil_reward_correlation.cpp)
-target_link_libraries(synil_reward_correlation synil_cli synil_data synil_eval synil_learning)
+target_link_libraries(synil_reward_correlation synil_cli synil_data synil_learning)
 install(TARGETS synil_locomotion synil_ars synil_d4rl synil_d4rl_sac synil_make_d4rl synil_reward_correlation
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -782,7 +781,7 @@ target_link_libraries(synil_pusht_reward synil_cli synil_data synil_pusht)
 # synil_validate: label-free rankings of episodes against the user's labels (eval layer).
 add_library(synil_validation src/eval/episode_labels.cpp src/eval/rank_agreement.cpp
   src/eval/episode_rankings.cpp src/eval/validation_report.cpp)
-target_link_libraries(synil_validation PUBLIC synil_eval synil_core)
+target_link_libraries(synil_validation PUBLIC synil_core)
 add_dependencies(synil_validation synil_version)
 add_executable(synil_validate src/tools/synil_validate.cpp)
 target_link_libraries(synil_validate synil_cli synil_validation synil_doctor_input synil_doctor_lib
@@ -796,7 +795,7 @@ install(TARGETS synil_pusht synil_pusht_reward synil_validation synil_validate
 if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_pusht_coverage synil_pusht)
   synil_add_unit_test(test_rank_agreement synil_validation)
-  synil_add_unit_test(test_synil_validate_cli synil_data synil_eval)
+  synil_add_unit_test(test_synil_validate_cli synil_data)
   add_dependencies(test_synil_validate_cli synil_validate synil_convert)
   target_compile_definitions(test_synil_validate_cli PRIVATE
     SYNIL_VALIDATE_BIN="$<TARGET_FILE:synil_validate>")

@@ -6,8 +6,8 @@
 #include <map>
 #include <random>
 
+#include "synil/core/correlation.h"
 #include "synil/core/portable_random.h"
-#include "synil/eval/correlation.h"
 
 namespace synil {
 

@@ -6,8 +6,8 @@
 #include <map>
 #include <utility>
 
+#include "synil/core/correlation.h"
 #include "synil/core/errors.h"
-#include "synil/eval/correlation.h"
 
 namespace synil {
 namespace {

@@ -5,8 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include "synil/core/correlation.h"
 #include "synil/core/version.h"
-#include "synil/eval/correlation.h"
 
 namespace synil {
 

@@ -9,8 +9,8 @@
 #include "data_parallel.h"
 #include "progress.h"
 #include "reward_model_impl.h"
+#include "synil/core/correlation.h"
 #include "synil/core/errors.h"
-#include "synil/eval/correlation.h"
 
 namespace synil {
 namespace {

@@ -11,11 +11,11 @@
 
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
+#include "synil/core/correlation.h"
 #include "synil/core/errors.h"
 #include "synil/core/package_paths.h"
 #include "synil/core/synergy.h"
 #include "synil/data/dataset_io.h"
-#include "synil/eval/correlation.h"
 #include "synil/eval/dataset_stats.h"
 #include "synil/learning/reward_model.h"
 #include "synil/sim/arm_dataset.h"

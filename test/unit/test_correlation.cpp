@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "synil/eval/correlation.h"
+#include "synil/core/correlation.h"
 
 TEST(Correlation, HandComputedPearson) {
   // x = 1..5, y = 2, 4, 5, 4, 5: Sxy = 6, Sxx = 10, Syy = 6 -> r = 6 / sqrt(60)

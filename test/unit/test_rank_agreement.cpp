@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "synil/core/correlation.h"
 #include "synil/core/errors.h"
-#include "synil/eval/correlation.h"
 #include "synil/eval/episode_labels.h"
 #include "synil/eval/rank_agreement.h"
 #include "test_util.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "synil/eval/correlation.h"
+#include "synil/core/correlation.h"
 #include "synil/eval/synergy_tuning.h"
 
 namespace {

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "synil/core/correlation.h"
 #include "synil/data/dataset_io.h"
-#include "synil/eval/correlation.h"
 #include "synil/io/hdf5_io.h"
 #include "test_util.h"
 

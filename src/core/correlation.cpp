@@ -1,4 +1,4 @@
-#include "synil/eval/correlation.h"
+#include "synil/core/correlation.h"
 
 #include <algorithm>
 #include <cmath>
