@@ -507,8 +507,8 @@ endif()
 # Label-free choice of the synergy parameters (docs/tuning.md): synil_core only.
 add_library(synil_tuning src/eval/degradations.cpp src/eval/synergy_tuning.cpp)
 target_link_libraries(synil_tuning PUBLIC synil_core)
-# The tuned.yaml file alone (yaml-cpp), for the tools and the node that read it.
-add_library(synil_tuned_params src/eval/tuned_params.cpp)
+# The tuned.yaml file alone (io layer, yaml-cpp), for the tools and the node that read it.
+add_library(synil_tuned_params src/io/tuned_params.cpp)
 target_link_libraries(synil_tuned_params PUBLIC synil_core PRIVATE yaml-cpp)
 add_dependencies(synil_tuned_params synil_version)
 add_executable(synil_tune src/tools/synil_tune.cpp)

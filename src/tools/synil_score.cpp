@@ -22,9 +22,9 @@
 #include "synil/core/normalizer.h"
 #include "synil/core/synergy.h"
 #include "synil/data/dataset_io.h"
-#include "synil/eval/tuned_params.h"
 #include "synil/io/csv_io.h"
 #include "synil/io/stats_io.h"
+#include "synil/io/tuned_params.h"
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include "synil/core/normalizer.h"
 #include "synil/data/dataset_io.h"
 #include "synil/data/training_input.h"
-#include "synil/eval/tuned_params.h"
+#include "synil/io/tuned_params.h"
 #include "synil/learning/learning_config.h"
 #include "synil/learning/reward_model.h"
 #include "synil/learning/ssrr_trainer.h"

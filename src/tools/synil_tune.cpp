@@ -18,8 +18,8 @@
 #include "synil/core/package_paths.h"
 #include "synil/data/dataset_io.h"
 #include "synil/eval/synergy_tuning.h"
-#include "synil/eval/tuned_params.h"
 #include "synil/io/stats_io.h"
+#include "synil/io/tuned_params.h"
 #include "synil/sim/arm_dataset.h"
 
 namespace {

@@ -14,10 +14,10 @@
 #include "synil/core/package_paths.h"
 #include "synil/eval/doctor.h"
 #include "synil/eval/doctor_input.h"
-#include "synil/eval/tuned_params.h"
 #include "synil/eval/validation_report.h"
 #include "synil/io/json_io.h"
 #include "synil/io/stats_io.h"
+#include "synil/io/tuned_params.h"
 #include "synil/learning/reward_model.h"
 
 namespace {

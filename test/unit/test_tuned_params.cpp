@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "synil/core/errors.h"
-#include "synil/eval/tuned_params.h"
+#include "synil/io/tuned_params.h"
 #include "test_util.h"
 
 namespace {

@@ -19,7 +19,7 @@
 
 #include "synil/core/score_reference.h"
 #include "synil/core/synergy.h"
-#include "synil/eval/tuned_params.h"
+#include "synil/io/tuned_params.h"
 #include "synil/ros/score_markers.h"
 
 namespace synil {

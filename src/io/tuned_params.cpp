@@ -1,4 +1,4 @@
-#include "synil/eval/tuned_params.h"
+#include "synil/io/tuned_params.h"
 #include "synil/core/atomic_file.h"
 
 #include <yaml-cpp/yaml.h>
