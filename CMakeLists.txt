@@ -657,13 +657,13 @@ target_link_libraries(synil_locomotion PUBLIC synil_core PRIVATE mujoco::mujoco)
 # The behaviour-policy learner: ARS over linear policies, learning layer, Eigen only.
 add_library(synil_ars src/learning/ars.cpp)
 target_link_libraries(synil_ars PUBLIC synil_core)
-# Behaviour data for the D4RL datasets (eval layer: sim + learning + io).
-add_library(synil_d4rl src/eval/d4rl_behaviour.cpp)
+# Behaviour data for the D4RL datasets (d4rl layer: sim + learning + io).
+add_library(synil_d4rl src/d4rl/d4rl_behaviour.cpp)
 target_link_libraries(synil_d4rl PUBLIC synil_locomotion synil_ars)
 add_dependencies(synil_d4rl synil_version)
 # SAC behaviour data (docs/d4rl.md): the D4RL behaviour layer plus the LibTorch learner, so only
 # this library and synil_make_d4rl load torch, not synil_d4rl.
-add_library(synil_d4rl_sac src/eval/d4rl_sac.cpp src/eval/d4rl_sac_bundle.cpp)
+add_library(synil_d4rl_sac src/d4rl/d4rl_sac.cpp src/d4rl/d4rl_sac_bundle.cpp)
 target_link_libraries(synil_d4rl_sac PUBLIC synil_d4rl synil_learning)
 add_executable(synil_make_d4rl src/tools/synil_make_d4rl.cpp)
 target_link_libraries(synil_make_d4rl synil_cli synil_d4rl_sac synil_io)

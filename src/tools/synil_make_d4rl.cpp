@@ -11,9 +11,9 @@
 #include "synil/core/duration_text.h"
 #include "synil/core/errors.h"
 #include "synil/core/version.h"
-#include "synil/eval/d4rl_behaviour.h"
-#include "synil/eval/d4rl_sac.h"
-#include "synil/eval/d4rl_sac_bundle.h"
+#include "synil/d4rl/d4rl_behaviour.h"
+#include "synil/d4rl/d4rl_sac.h"
+#include "synil/d4rl/d4rl_sac_bundle.h"
 #include "synil/io/hdf5_io.h"
 #include "synil/io/json_io.h"
 

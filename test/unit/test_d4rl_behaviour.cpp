@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "synil/eval/d4rl_behaviour.h"
+#include "synil/d4rl/d4rl_behaviour.h"
 #include "synil/io/hdf5_io.h"
 #include "test_util.h"
 

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "synil/eval/d4rl_sac.h"
+#include "synil/d4rl/d4rl_sac.h"
 #include "synil/io/hdf5_io.h"
 #include "test_util.h"
 

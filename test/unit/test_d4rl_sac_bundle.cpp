@@ -9,7 +9,7 @@
 #include <string>
 
 #include "synil/core/errors.h"
-#include "synil/eval/d4rl_sac_bundle.h"
+#include "synil/d4rl/d4rl_sac_bundle.h"
 #include "synil/io/hdf5_io.h"
 #include "test_util.h"
 

@@ -1,5 +1,5 @@
 // Behaviour data for the D4RL locomotion datasets (d4rl_behaviour.h).
-#include "synil/eval/d4rl_behaviour.h"
+#include "synil/d4rl/d4rl_behaviour.h"
 
 #include <cmath>
 #include <fstream>

@@ -1,5 +1,5 @@
 // The SAC snapshot bundle (d4rl_sac_bundle.h).
-#include "synil/eval/d4rl_sac_bundle.h"
+#include "synil/d4rl/d4rl_sac_bundle.h"
 
 #include <cstdio>
 #include <filesystem>

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "synil/eval/d4rl_sac.h"
+#include "synil/d4rl/d4rl_sac.h"
 
 namespace synil {
 

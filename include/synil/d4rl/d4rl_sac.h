@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "synil/eval/d4rl_behaviour.h"
+#include "synil/d4rl/d4rl_behaviour.h"
 #include "synil/learning/sac.h"
 
 namespace synil {

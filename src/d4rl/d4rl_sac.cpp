@@ -1,5 +1,5 @@
 // SAC behaviour data for the D4RL datasets (d4rl_sac.h).
-#include "synil/eval/d4rl_sac.h"
+#include "synil/d4rl/d4rl_sac.h"
 
 #include <memory>
 #include <random>
