@@ -257,7 +257,7 @@ install(DIRECTORY ${SYNIL_REAL_SOURCE_DIR}/config ${SYNIL_REAL_SOURCE_DIR}/launc
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} USE_SOURCE_PERMISSIONS
   # the build, test, CI and packaging scripts serve the checkout, not an installed synil
   REGEX "/(build_workspace|check_install|installed_checks|make_deb|fuzz|run_tests|install_deps|check_layers)[.]sh$" EXCLUDE
-  REGEX "/(deb_depends|count_test_results)[.]py$|/header_moves[.]txt$" EXCLUDE)
+  REGEX "/(deb_depends|count_test_results|check_includes)[.]py$|/header_moves[.]txt$" EXCLUDE)
 install(FILES ${SYNIL_REAL_SOURCE_DIR}/nodelet_plugins.xml
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # catkin_package() installed package.xml from the link; replace the installed link by a copy.

@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
-# The layers' link dependencies (docs/architecture.md), read from the built binaries: for each
-# library and a few tools and tests, the shared objects it loads (ldd, so dependencies of
-# dependencies count) must include none of the ones its layer may not use, e.g. no roscpp in
-# libsynil_learning.so, no LibTorch in the pipeline library, no MuJoCo or torch in the
-# correlation test. Run after a build; last line "N passed, N failed".
+# The layers (docs/architecture.md), checked two ways:
+# - their include direction, on the sources (scripts/check_includes.py): no file of a layer
+#   includes a header of a layer beside or above it, in the order of architecture.md's
+#   ```layers block;
+# - their link dependencies, on the built binaries: for each library and a few tools and tests,
+#   the shared objects it loads (ldd, so dependencies of dependencies count) must include none of
+#   the ones its layer may not use, e.g. no roscpp in libsynil_learning.so, no LibTorch in the
+#   pipeline library, no MuJoCo or torch in the correlation test.
+# Usage: scripts/check_layers.sh                      both, after a build
+#        scripts/check_layers.sh --includes-only [ROOT]  the include direction alone, no build
+#                                                     needed (ROOT: a synil tree, default this one)
+# Last line "N passed, N failed".
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 lib="${SYNIL_DEVEL:-$root/build/ws/devel}/lib"
@@ -11,6 +18,32 @@ bin="$lib/synil"
 export LD_LIBRARY_PATH="$lib:${LD_LIBRARY_PATH:-}"
 passed=0
 failed=0
+
+# includes TREE: the include-direction check of TREE, its lines and its counts added to ours.
+includes() {
+  local out counts p f
+  out=$(/usr/bin/python3 "$root/scripts/check_includes.py" "$1" 2>&1)
+  grep -vE '^[0-9]+ passed, [0-9]+ failed$' <<<"$out"
+  counts=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' <<<"$out" | tail -n 1)
+  read -r p f < <(awk '{print $1, $3}' <<<"$counts")
+  passed=$((passed + ${p:-0}))
+  failed=$((failed + ${f:-1}))
+}
+
+if [[ ${1:-} == --includes-only ]]; then
+  if [[ $# -gt 2 ]]; then
+    echo "usage: scripts/check_layers.sh [--includes-only [ROOT]]" >&2
+    exit 2
+  fi
+  includes "${2:-$root}"
+  echo "$passed passed, $failed failed"
+  [[ $failed -eq 0 ]]
+  exit
+elif [[ $# -gt 0 ]]; then
+  echo "usage: scripts/check_layers.sh [--includes-only [ROOT]]" >&2
+  exit 2
+fi
+includes "$root"
 
 ros='libroscpp\.so|librosbag\.so|librosbag_storage|libroscpp_serialization|librostime'
 roscpp='libroscpp\.so|librosbag\.so'
@@ -44,6 +77,7 @@ forbid() {
 forbid "$lib/libsynil_core.so" "$ros" "$torch" "$mujoco" "$hdf5" "$yaml"
 forbid "$lib/libsynil_cli.so" "$ros" "$torch" "$mujoco" "$hdf5" "$yaml"
 forbid "$lib/libsynil_io.so" "$ros" "$torch" "$mujoco"
+forbid "$lib/libsynil_tuned_params.so" "$ros" "$torch" "$mujoco" "$hdf5"
 forbid "$lib/libsynil_data.so" "$roscpp" "$torch" "$mujoco"
 forbid "$lib/libsynil_sim.so" "$ros" "$torch" "$hdf5"
 forbid "$lib/libsynil_learning_config.so" "$ros" "$torch" "$mujoco" "$hdf5"
