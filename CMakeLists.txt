@@ -658,17 +658,19 @@ target_link_libraries(synil_locomotion PUBLIC synil_core PRIVATE mujoco::mujoco)
 add_library(synil_ars src/learning/ars.cpp)
 target_link_libraries(synil_ars PUBLIC synil_core)
 # Behaviour data for the D4RL datasets (d4rl layer: sim + learning + io).
-add_library(synil_d4rl src/d4rl/d4rl_behaviour.cpp)
+add_library(synil_d4rl src/d4rl/d4rl_behaviour.cpp src/d4rl/behaviour_training.cpp)
 target_link_libraries(synil_d4rl PUBLIC synil_locomotion synil_ars)
 add_dependencies(synil_d4rl synil_version)
 # SAC behaviour data (docs/d4rl.md): the D4RL behaviour layer plus the LibTorch learner, so only
 # this library and synil_make_d4rl load torch, not synil_d4rl.
-add_library(synil_d4rl_sac src/d4rl/d4rl_sac.cpp src/d4rl/d4rl_sac_bundle.cpp)
+add_library(synil_d4rl_sac src/d4rl/d4rl_sac.cpp src/d4rl/d4rl_sac_bundle.cpp
+  src/d4rl/sac_training.cpp)
 target_link_libraries(synil_d4rl_sac PUBLIC synil_d4rl synil_learning)
 add_executable(synil_make_d4rl src/tools/synil_make_d4rl.cpp)
 target_link_libraries(synil_make_d4rl synil_cli synil_d4rl_sac synil_io)
 # Evaluation on the locomotion robots joins the arm task's in synil_rollout (and synil_evaluate).
-target_sources(synil_rollout PRIVATE src/eval/locomotion_rollout.cpp)
+target_sources(synil_rollout PRIVATE src/eval/locomotion_rollout.cpp
+  src/eval/locomotion_evaluation.cpp)
 target_link_libraries(synil_rollout PUBLIC synil_locomotion)
 # The D4RL correlation table: SSRR reward vs a dataset's own rewards per window.
 add_executable(synil_reward_correlation src/tools/synil_reward_correlation.cpp)

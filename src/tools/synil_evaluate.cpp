@@ -12,7 +12,7 @@
 #include "synil/cli/run_tool.h"
 #include "synil/core/errors.h"
 #include "synil/core/package_paths.h"
-#include "synil/eval/locomotion_rollout.h"
+#include "synil/eval/locomotion_evaluation.h"
 #include "synil/eval/policy_rollout.h"
 #include "synil/io/json_io.h"
 
@@ -34,88 +34,6 @@ a fall or the 1000-step limit (--horizon does not apply) and the table gives the
 seed group; with --reference (synil_make_d4rl's reference_returns.json) also D4RL's normalised
 score 100 (R - R_random) / (R_expert - R_random). --model then replaces the robot's MJCF.
 )";
-
-// The locomotion half of main(): same seeds, a return instead of a success rate.
-int evaluateLocomotion(const std::string& taskName, const std::string& model,
-                       const std::string& referencePath, const std::string& policyPath,
-                       int episodes, const std::vector<uint32_t>& seeds,
-                       const std::string& jsonPath, const std::string& markdownPath) {
-  synil::LocomotionRobot robot;
-  try {
-    robot = synil::locomotionRobotFromName(taskName);
-  } catch (const std::invalid_argument& e) {
-    throw synil::InputError(std::string("--task: ") + e.what() + ", can or square");
-  }
-  const bool normalise = !referencePath.empty();
-  synil::ReferenceReturns reference;
-  if (normalise) reference = synil::readReferenceReturns(referencePath, robot);
-  const double randomReturn = reference.randomReturn, expertReturn = reference.expertReturn;
-  synil::Policy policy = synil::Policy::load(policyPath);
-  synil::LocomotionTask task =
-      model.empty() ? synil::LocomotionTask(robot) : synil::LocomotionTask(robot, model);
-  std::vector<synil::LocomotionEvaluationGroup> groups;
-  std::vector<double> scores;
-  for (uint32_t g : seeds) {
-    groups.push_back(synil::evaluatePolicy(task, policy, g, episodes));
-    scores.push_back(normalise ? reference.normalized(groups.back().meanReturn) : 0.0);
-    std::fprintf(stderr, "seed %u: return %.1f, mean length %.1f, %.1f s\n", g,
-                 groups.back().meanReturn, groups.back().meanLength, groups.back().wallSeconds);
-  }
-  auto meanStd = [](const std::vector<double>& v) {
-    double m = 0, s = 0;
-    for (double x : v) m += x / v.size();
-    for (double x : v) s += (x - m) * (x - m) / v.size();
-    return std::make_pair(m, std::sqrt(s));
-  };
-  std::vector<double> returns;
-  double length = 0, wall = 0;
-  for (const auto& g : groups) {
-    returns.push_back(g.meanReturn);
-    length += g.meanLength / groups.size();
-    wall += g.wallSeconds;
-  }
-  const auto [retMean, retStd] = meanStd(returns);
-  const auto [scoreMean, scoreStd] = meanStd(scores);
-  std::ostringstream md;
-  md << "| seed | rollouts | return | normalised | mean length | wall s |\n"
-        "|---|---|---|---|---|---|\n";
-  char row[200];
-  for (size_t i = 0; i < groups.size(); ++i) {
-    const auto& g = groups[i];
-    char normalised[32] = "-";
-    if (normalise) std::snprintf(normalised, sizeof(normalised), "%.1f", scores[i]);
-    std::snprintf(row, sizeof(row), "| %u | %d | %.1f | %s | %.1f | %.1f |\n", g.group, episodes,
-                  g.meanReturn, normalised, g.meanLength, g.wallSeconds);
-    md << row;
-  }
-  char score[64] = "-";
-  if (normalise) std::snprintf(score, sizeof(score), "%.1f ± %.1f", scoreMean, scoreStd);
-  std::snprintf(row, sizeof(row), "| all | %zu | %.1f ± %.1f | %s | %.1f | %.1f |\n",
-                episodes * groups.size(), retMean, retStd, score, length, wall);
-  md << row;
-  nlohmann::json json = {{"policy", policyPath},       {"task", synil::locomotionSpec(robot).name},
-                         {"algo", policy.info().algo}, {"reward", policy.info().rewardSource},
-                         {"episodes", episodes},       {"return_mean", retMean},
-                         {"return_std", retStd},       {"mean_length", length},
-                         {"wall_seconds", wall},       {"seeds", nlohmann::json::array()}};
-  if (normalise) {
-    json["normalized_mean"] = scoreMean;
-    json["normalized_std"] = scoreStd;
-    json["reference"] = {{"random_return", randomReturn}, {"expert_return", expertReturn}};
-  }
-  for (size_t i = 0; i < groups.size(); ++i) {
-    nlohmann::json s = {{"seed", groups[i].group},
-                        {"return", groups[i].meanReturn},
-                        {"mean_length", groups[i].meanLength},
-                        {"wall_seconds", groups[i].wallSeconds}};
-    if (normalise) s["normalized"] = scores[i];
-    json["seeds"].push_back(s);
-  }
-  std::fputs(md.str().c_str(), stdout);
-  if (!jsonPath.empty()) synil::writeJsonAtomically(jsonPath, json);
-  if (!markdownPath.empty()) std::ofstream(markdownPath) << md.str();
-  return 0;
-}
 
 }  // namespace
 
@@ -158,9 +76,14 @@ int main(int argc, char** argv) {
     if (episodes < 1 || horizon < 1 || seeds.empty())
       throw synil::InputError("--episodes and --horizon must be >= 1, --seeds non-empty");
     if (taskName == "arm") taskName = "can";  // the name before there were two arm tasks
-    if (taskName != "can" && taskName != "square")
-      return evaluateLocomotion(taskName, model, referencePath, policyPath, episodes, seeds,
-                                jsonPath, markdownPath);
+    if (taskName != "can" && taskName != "square") {
+      const synil::LocomotionEvaluation e =
+          synil::evaluateLocomotion(taskName, model, referencePath, policyPath, episodes, seeds);
+      std::fputs(e.markdown.c_str(), stdout);
+      if (!jsonPath.empty()) synil::writeJsonAtomically(jsonPath, e.json);
+      if (!markdownPath.empty()) std::ofstream(markdownPath) << e.markdown;
+      return 0;
+    }
     if (!referencePath.empty())
       throw synil::InputError("--reference: only for a locomotion --task");
     synil::Policy policy = synil::Policy::load(policyPath);

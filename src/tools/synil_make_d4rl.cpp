@@ -14,6 +14,7 @@
 #include "synil/d4rl/d4rl_behaviour.h"
 #include "synil/d4rl/d4rl_sac.h"
 #include "synil/d4rl/d4rl_sac_bundle.h"
+#include "synil/d4rl/sac_training.h"
 #include "synil/io/hdf5_io.h"
 #include "synil/io/json_io.h"
 
@@ -60,232 +61,16 @@ in minutes, without training, deterministically (the recording seeds come from t
 --seed; --transitions is the bundle's).
 )";
 
-std::string fixed(double v, int digits = 1) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
-
-struct Options {
-  std::string robot_name, out_dir, behaviour = "ars";
-  int iterations = 100, eval_every = 10, eval_episodes = 5, threads = 1;
-  long transitions = 100000, replay_transitions = 0;
-  long env_steps = 300000, eval_every_steps = 10000, checkpoint_every = 10000;
-  long random_steps = synil::kSacRandomSteps;
-  uint32_t seed = 0;
-  bool quiet = false, restart = false;
-  std::string export_bundle, from_bundle;
-};
-
-// What a behaviour learner leaves for the datasets.
-struct Behaviour {
-  std::function<synil::LocomotionPolicy(uint32_t seed)> medium, expert;  // seed: sampled actions
-  // Stochastic behaviours: the same draws with their log densities (empty: deterministic).
-  std::function<synil::LocomotionSampler(uint32_t seed)> medium_sampler, expert_sampler;
-  synil::Dataset replay;  // everything the learner stored up to the medium snapshot
-  nlohmann::json meta;    // behaviour, its parameters, the chosen snapshots
-  long env_steps = 0;
-};
-
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-Behaviour trainArs(const Options& o, synil::LocomotionRobot robot) {
-  using namespace synil;
-  const LocomotionSpec& spec = locomotionSpec(robot);
-  LocomotionTask train_task(robot), eval_task(robot);
-  RecordedRollouts replay;
-  int iteration = 0;
-  const ArsEnvironment env = locomotionEnvironment(train_task, &replay, &iteration);
-  const ArsConfig config = defaultArsConfig(robot, o.seed);
-  Ars ars(spec.observation_dim, spec.action_dim, config);
-  std::vector<LinearPolicySnapshot> snapshots;
-  std::ofstream curve(o.out_dir + "/training.csv");
-  curve << "iteration,env_steps,seconds,mean_rollout_return,eval_return\n";
-  const auto start = Clock::now();
-  double last_print = -1e9, last_eval = 0.0;
-  // Iterations get slower as episodes get longer: the ETA uses recent iterations' pace.
-  double seconds_per_iteration = 0.0, previous_t = 0.0;
-  const uint32_t eval_seed = 1000000 + o.seed;
-  for (iteration = 0; iteration < o.iterations; ++iteration) {
-    const ArsIteration it = ars.iterate(env);
-    const bool evaluate = (iteration + 1) % o.eval_every == 0 || iteration + 1 == o.iterations;
-    if (evaluate) {
-      const LinearPolicy p = ars.policy();
-      LinearPolicySnapshot s;
-      s.robot = spec.name;
-      s.iteration = iteration + 1;
-      s.env_steps = it.env_steps;
-      s.ars = config;
-      s.policy = p;
-      s.eval_return = meanLocomotionReturn(
-          eval_task, [&p](const Eigen::VectorXd& x) { return p.act(x); }, o.eval_episodes,
-          eval_seed);
-      last_eval = s.eval_return;
-      char name[64];
-      std::snprintf(name, sizeof(name), "/policies/iter_%05d.json", s.iteration);
-      saveLinearPolicy(o.out_dir + name, s);
-      snapshots.push_back(s);
-    }
-    curve << iteration + 1 << ',' << it.env_steps << ',' << fixed(secondsSince(start), 2) << ','
-          << fixed(it.mean_return, 3) << ',' << (evaluate ? fixed(last_eval, 3) : "") << '\n';
-    const double t = secondsSince(start);
-    const double pace = t - previous_t;
-    previous_t = t;
-    seconds_per_iteration = iteration == 0 ? pace : 0.9 * seconds_per_iteration + 0.1 * pace;
-    if (!o.quiet && (t - last_print >= 10.0 || iteration + 1 == o.iterations)) {
-      last_print = t;
-      const double eta = seconds_per_iteration * (o.iterations - iteration - 1);
-      std::fprintf(stderr,
-                   "[synil_make_d4rl] %s ARS iteration %d/%d | %ld env steps (%.0f/s) | "
-                   "rollout return %.1f | last eval %.1f | elapsed %s | ETA %s\n",
-                   spec.name.c_str(), iteration + 1, o.iterations, it.env_steps,
-                   it.env_steps / std::max(t, 1e-9), it.mean_return, last_eval,
-                   formatDuration(t).c_str(), formatDuration(eta).c_str());
-    }
-  }
-  const int expert = expertSnapshotIndex(snapshots);
-  const int medium = mediumSnapshotIndex(snapshots, expert);
-  Behaviour b;
-  const LinearPolicy expert_policy = snapshots[expert].policy;
-  const LinearPolicy medium_policy = snapshots[medium].policy;
-  auto deterministic = [](const LinearPolicy& p) {
-    return [p](uint32_t) -> LocomotionPolicy {
-      return [p](const Eigen::VectorXd& x) { return p.act(x); };
-    };
-  };
-  b.expert = deterministic(expert_policy);
-  b.medium = deterministic(medium_policy);
-  b.replay.stateDim = replay.data.stateDim;
-  b.replay.actionDim = replay.data.actionDim;
-  b.replay.stateNames = replay.data.stateNames;
-  b.replay.actionNames = replay.data.actionNames;
-  for (size_t i = 0; i < replay.data.episodes.size(); ++i)
-    if (replay.iteration[i] < snapshots[medium].iteration)
-      b.replay.episodes.push_back(replay.data.episodes[i]);
-  b.meta["behaviour"] = "ars";
-  b.meta["expert_snapshot"] = {{"iteration", snapshots[expert].iteration},
-                               {"env_steps", snapshots[expert].env_steps}};
-  b.meta["medium_snapshot"] = {{"iteration", snapshots[medium].iteration},
-                               {"env_steps", snapshots[medium].env_steps}};
-  b.env_steps = ars.envSteps();
-  return b;
-}
-
-std::string sacSnapshotPath(const Options& o, long env_steps) {
-  char name[64];
-  std::snprintf(name, sizeof(name), "/policies/sac_%09ld.json", env_steps);
-  return o.out_dir + name;
-}
-
-Behaviour trainSac(const Options& o, synil::LocomotionRobot robot) {
-  using namespace synil;
-  const LocomotionSpec& spec = locomotionSpec(robot);
-  LocomotionTask train_task(robot), eval_task(robot);
-  SacConfig config = defaultSacConfig(o.seed, o.env_steps);
-  config.evalEvery = o.eval_every_steps;
-  config.checkpointEvery = o.checkpoint_every;
-  config.randomSteps = o.random_steps;
-  config.threads = o.threads;
-  if (o.env_steps < o.eval_every_steps)
-    throw InputError("--env-steps " + std::to_string(o.env_steps) +
-                     " is below --eval-every-steps " + std::to_string(o.eval_every_steps) +
-                     ": no snapshot would be evaluated");
-  SacLearner learner(spec.observation_dim, spec.action_dim, config);
-  const std::string checkpoint = o.out_dir + "/sac_checkpoint.pt";
-  if (!o.restart && std::filesystem::exists(checkpoint)) {
-    learner.loadCheckpoint(checkpoint);
-    if (!o.quiet)
-      std::fprintf(stderr, "[synil_make_d4rl] %s SAC resumed from %s at env step %ld of %ld\n",
-                   spec.name.c_str(), checkpoint.c_str(), learner.envSteps(), config.steps);
-  }
-  const uint32_t eval_seed = 1000000 + o.seed;
-  SacRunOptions run;
-  run.progress = !o.quiet;
-  run.checkpointPath = checkpoint;
-  run.evaluate = [&](long env_steps, const SacPolicy& policy) {
-    SacSnapshot s;
-    s.robot = spec.name;
-    s.envSteps = env_steps;
-    s.config = config;
-    s.policy = policy;
-    s.evalReturn =
-        meanLocomotionReturn(eval_task, meanSacPolicy(policy), o.eval_episodes, eval_seed);
-    saveSacSnapshot(sacSnapshotPath(o, env_steps), s);
-    return s.evalReturn;
-  };
-  learner.run(locomotionSacEnvironment(train_task), run);
-
-  std::vector<double> returns;
-  std::ofstream curve(o.out_dir + "/training.csv");
-  curve << "env_steps,eval_return\n";
-  for (const SacEvaluation& e : learner.evaluations()) {
-    returns.push_back(e.meanReturn);
-    curve << e.envSteps << ',' << fixed(e.meanReturn, 3) << '\n';
-  }
-  const int expert = expertReturnIndex(returns);
-  const int medium = mediumReturnIndex(returns, expert);
-  const long expert_steps = learner.evaluations()[expert].envSteps;
-  const long medium_steps = learner.evaluations()[medium].envSteps;
-  const SacPolicy expert_policy =
-      loadSacSnapshot(sacSnapshotPath(o, expert_steps), spec.name).policy;
-  const SacPolicy medium_policy =
-      loadSacSnapshot(sacSnapshotPath(o, medium_steps), spec.name).policy;
-  Behaviour b;
-  b.expert = [expert_policy](uint32_t seed) { return sampledSacPolicy(expert_policy, seed); };
-  b.medium = [medium_policy](uint32_t seed) { return sampledSacPolicy(medium_policy, seed); };
-  b.expert_sampler = [expert_policy](uint32_t seed) {
-    return sampledSacSampler(expert_policy, seed);
-  };
-  b.medium_sampler = [medium_policy](uint32_t seed) {
-    return sampledSacSampler(medium_policy, seed);
-  };
-  b.replay = sacReplayEpisodes(learner.replay(), medium_steps, config);
-  b.meta["behaviour"] = "sac";
-  b.meta["sac"] = {{"env_steps", config.steps},
-                   {"random_steps", config.randomSteps},
-                   {"hidden", config.hidden},
-                   {"hidden_layers", 2},
-                   {"lr", config.lr},
-                   {"batch", config.batch},
-                   {"gamma", config.gamma},
-                   {"polyak", config.polyak},
-                   {"target_entropy", -spec.action_dim},
-                   {"updates_per_env_step", 1},
-                   {"eval_every", config.evalEvery},
-                   {"seed", config.seed},
-                   {"env_seed", config.envSeed},
-                   {"actions", "sampled"}};
-  b.meta["expert_snapshot"] = {{"env_steps", expert_steps}, {"eval_return", returns[expert]}};
-  b.meta["medium_snapshot"] = {{"env_steps", medium_steps}, {"eval_return", returns[medium]}};
-  b.env_steps = learner.envSteps();
-  return b;
-}
-
-// The behaviour of a finished SAC run, from its bundle: no training.
-Behaviour bundleBehaviour(const synil::SacBundle& bundle, synil::LocomotionRobot robot) {
-  using namespace synil;
-  LocomotionTask task(robot);
-  Behaviour b;
-  const SacPolicy expert = bundle.expert.policy, medium = bundle.medium.policy;
-  b.expert = [expert](uint32_t seed) { return sampledSacPolicy(expert, seed); };
-  b.medium = [medium](uint32_t seed) { return sampledSacPolicy(medium, seed); };
-  b.expert_sampler = [expert](uint32_t seed) { return sampledSacSampler(expert, seed); };
-  b.medium_sampler = [medium](uint32_t seed) { return sampledSacSampler(medium, seed); };
-  b.replay = resimulateSacReplay(task, bundle);
-  for (const char* key : {"behaviour", "sac", "expert_snapshot", "medium_snapshot"})
-    if (bundle.meta.contains(key)) b.meta[key] = bundle.meta[key];
-  b.env_steps = bundle.meta.value("training_env_steps", 0L);
-  return b;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace synil;
-  Options o;
+  D4rlMakeOptions o;
   try {
     CommandLine args(argc, argv, kUsage, {"--quiet", "--restart"});
     while (args.next()) {
@@ -359,9 +144,9 @@ int main(int argc, char** argv) {
     }
     std::filesystem::create_directories(o.out_dir + "/policies");
     const auto start = Clock::now();
-    const Behaviour behaviour = !o.from_bundle.empty() ? bundleBehaviour(bundle, robot)
-                                : o.behaviour == "sac" ? trainSac(o, robot)
-                                                       : trainArs(o, robot);
+    const TrainedBehaviour behaviour = !o.from_bundle.empty() ? bundleBehaviour(bundle, robot)
+                                       : o.behaviour == "sac" ? trainSacBehaviour(o, robot)
+                                                              : trainArsBehaviour(o, robot);
     const double training_seconds = secondsSince(start);
 
     LocomotionTask eval_task(robot);
