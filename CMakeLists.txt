@@ -70,13 +70,13 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 # it does not travel to the targets that link the library.
 
 # core: Eigen only (docs/method.md §2–4): dataset in memory, normalisation, windows, synergy
-# score, streaming scorer, topic pairing, paths of the package's files.
+# score, streaming scorer, topic pairing, paths of the package's files, correlations.
 add_library(synil_core
   src/core/dataset.cpp src/core/normalizer.cpp src/core/running_stats.cpp
   src/core/symmetric_eigenvalues.cpp src/core/synergy.cpp src/core/streaming_scorer.cpp
   src/core/duration_text.cpp src/core/package_paths.cpp src/core/topic_pairing.cpp
   src/core/atomic_file.cpp src/core/score_reference.cpp src/core/stream_gaps.cpp
-  src/core/disk_space.cpp src/core/sample_check.cpp)
+  src/core/disk_space.cpp src/core/sample_check.cpp src/core/correlation.cpp)
 # package_paths finds <prefix>/share/synil from the loaded library's own location (dladdr). In the
 # devel space that directory gets one link, config -> the source tree's config/, and the source
 # tree is its canonical parent; nothing in a binary names the source tree.
@@ -131,12 +131,12 @@ add_library(synil_learning
   src/learning/sac_policy.cpp)
 target_include_directories(synil_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_learning PUBLIC synil_learning_config synil_core
-  PRIVATE synil_eval yaml-cpp ${TORCH_LIBRARIES})
+  PRIVATE yaml-cpp ${TORCH_LIBRARIES})
 add_dependencies(synil_learning synil_version)
 
-# eval: statistics and correlations of demonstrations (core only), and rollouts of a trained
-# policy on the arm task (sim + learning).
-add_library(synil_eval src/eval/correlation.cpp src/eval/dataset_stats.cpp)
+# eval: statistics of demonstrations (core only), and rollouts of a trained policy on the arm
+# task (sim + learning).
+add_library(synil_eval src/eval/dataset_stats.cpp)
 target_link_libraries(synil_eval PUBLIC synil_core)
 add_library(synil_rollout src/eval/policy_rollout.cpp)
 target_link_libraries(synil_rollout PUBLIC synil_sim synil_learning)
@@ -181,15 +181,15 @@ add_library(synil_nodelets src/ros/nodelets.cpp)
 target_link_libraries(synil_nodelets PRIVATE synil_nodes ${nodelet_LIBRARIES})
 
 # ---- ROS nodes (thin shells) ------------------------------------------------------------
-add_executable(arm_bridge src/nodes/arm_bridge_node.cpp)
+add_executable(arm_bridge src/nodes/arm_bridge_main.cpp)
 target_link_libraries(arm_bridge synil_sim_nodes)
-add_executable(demonstrator src/nodes/demonstrator_node.cpp)
+add_executable(demonstrator src/nodes/demonstrator_main.cpp)
 target_link_libraries(demonstrator synil_sim_nodes)
 add_executable(recorder src/nodes/recorder_main.cpp)
 target_link_libraries(recorder synil_nodes)
-add_executable(policy src/nodes/policy_node.cpp)
+add_executable(policy src/nodes/policy_main.cpp)
 target_link_libraries(policy synil_learning_nodes)
-add_executable(reward_service src/nodes/reward_service_node.cpp)
+add_executable(reward_service src/nodes/reward_service_main.cpp)
 target_link_libraries(reward_service synil_learning_nodes)
 add_executable(scoring src/nodes/scoring_main.cpp)
 target_link_libraries(scoring synil_nodes)
@@ -257,8 +257,8 @@ install(DIRECTORY ${SYNIL_REAL_SOURCE_DIR}/config ${SYNIL_REAL_SOURCE_DIR}/launc
   ${SYNIL_REAL_SOURCE_DIR}/rviz ${SYNIL_REAL_SOURCE_DIR}/scripts
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} USE_SOURCE_PERMISSIONS
   # the build, test, CI and packaging scripts serve the checkout, not an installed synil
-  REGEX "/(build_workspace|check_install|installed_checks|make_deb|fuzz|run_tests|install_deps|check_layers)[.]sh$" EXCLUDE
-  REGEX "/(deb_depends|count_test_results)[.]py$|/header_moves[.]txt$" EXCLUDE
+  REGEX "/(build_workspace|check_install|installed_checks|make_deb|fuzz|run_tests|install_deps|check_layers|ci_tally)[.]sh$" EXCLUDE
+  REGEX "/(deb_depends|count_test_results|check_includes|check_docs)[.]py$|/header_moves[.]txt$" EXCLUDE
   # the LeRobot reader's npm packages are the checkout's (make deps); an install runs npm ci
   REGEX "/node_modules$" EXCLUDE)
 install(FILES ${SYNIL_REAL_SOURCE_DIR}/nodelet_plugins.xml
@@ -362,7 +362,7 @@ if(CATKIN_ENABLE_TESTING)
     synil_add_unit_test(${t} synil_data synil_learning ${TORCH_LIBRARIES})
     target_include_directories(${t} SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
   endforeach()
-  synil_add_unit_test(test_correlation synil_eval)
+  synil_add_unit_test(test_correlation synil_core)
   synil_add_unit_test(test_arm_task synil_sim)
   synil_add_unit_test(test_demonstrator synil_eval synil_sim)
   synil_add_unit_test(test_dataset_stats synil_eval)
@@ -509,12 +509,11 @@ endif()
 # --- end synil_doctor ---
 
 # --- synil_tune ---
-# Label-free choice of the synergy parameters (docs/tuning.md). synil_eval only for
-# correlation.h (the oracle's Spearman); the criterion itself needs nothing but synil_core.
+# Label-free choice of the synergy parameters (docs/tuning.md): synil_core only.
 add_library(synil_tuning src/eval/degradations.cpp src/eval/synergy_tuning.cpp)
-target_link_libraries(synil_tuning PUBLIC synil_core PRIVATE synil_eval)
-# The tuned.yaml file alone (yaml-cpp), for the tools and the node that read it.
-add_library(synil_tuned_params src/eval/tuned_params.cpp)
+target_link_libraries(synil_tuning PUBLIC synil_core)
+# The tuned.yaml file alone (io layer, yaml-cpp), for the tools and the node that read it.
+add_library(synil_tuned_params src/io/tuned_params.cpp)
 target_link_libraries(synil_tuned_params PUBLIC synil_core PRIVATE yaml-cpp)
 add_dependencies(synil_tuned_params synil_version)
 add_executable(synil_tune src/tools/synil_tune.cpp)
@@ -529,7 +528,7 @@ install(TARGETS synil_tuning synil_tuned_params synil_tune
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_degradations synil_tuning)
-  synil_add_unit_test(test_synergy_tuning synil_tuning synil_eval)
+  synil_add_unit_test(test_synergy_tuning synil_tuning)
   synil_add_unit_test(test_tuned_params synil_tuned_params synil_data)
   target_compile_definitions(test_tuned_params PRIVATE SYNIL_TUNE_BIN="$<TARGET_FILE:synil_tune>")
   add_dependencies(test_tuned_params synil_tune synil_score)
@@ -663,22 +662,24 @@ target_link_libraries(synil_locomotion PUBLIC synil_core PRIVATE mujoco::mujoco)
 # The behaviour-policy learner: ARS over linear policies, learning layer, Eigen only.
 add_library(synil_ars src/learning/ars.cpp)
 target_link_libraries(synil_ars PUBLIC synil_core)
-# Behaviour data for the D4RL datasets (eval layer: sim + learning + io).
-add_library(synil_d4rl src/eval/d4rl_behaviour.cpp)
+# Behaviour data for the D4RL datasets (d4rl layer: sim + learning + io).
+add_library(synil_d4rl src/d4rl/d4rl_behaviour.cpp src/d4rl/behaviour_training.cpp)
 target_link_libraries(synil_d4rl PUBLIC synil_locomotion synil_ars)
 add_dependencies(synil_d4rl synil_version)
 # SAC behaviour data (docs/d4rl.md): the D4RL behaviour layer plus the LibTorch learner, so only
 # this library and synil_make_d4rl load torch, not synil_d4rl.
-add_library(synil_d4rl_sac src/eval/d4rl_sac.cpp src/eval/d4rl_sac_bundle.cpp)
+add_library(synil_d4rl_sac src/d4rl/d4rl_sac.cpp src/d4rl/d4rl_sac_bundle.cpp
+  src/d4rl/sac_training.cpp)
 target_link_libraries(synil_d4rl_sac PUBLIC synil_d4rl synil_learning)
 add_executable(synil_make_d4rl src/tools/synil_make_d4rl.cpp)
 target_link_libraries(synil_make_d4rl synil_cli synil_d4rl_sac synil_io)
 # Evaluation on the locomotion robots joins the arm task's in synil_rollout (and synil_evaluate).
-target_sources(synil_rollout PRIVATE src/eval/locomotion_rollout.cpp)
+target_sources(synil_rollout PRIVATE src/eval/locomotion_rollout.cpp
+  src/eval/locomotion_evaluation.cpp)
 target_link_libraries(synil_rollout PUBLIC synil_locomotion)
 # The D4RL correlation table: SSRR reward vs a dataset's own rewards per window.
 add_executable(synil_reward_correlation src/tools/synil_reward_correlation.cpp)
-target_link_libraries(synil_reward_correlation synil_cli synil_data synil_eval synil_learning)
+target_link_libraries(synil_reward_correlation synil_cli synil_data synil_learning)
 install(TARGETS synil_locomotion synil_ars synil_d4rl synil_d4rl_sac synil_make_d4rl synil_reward_correlation
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -781,14 +782,14 @@ endif()
 # Push-T's coverage reward (Boost.Geometry, header-only) and the tool that writes it into a copy
 # of the dataset.
 find_package(Boost REQUIRED)
-add_library(synil_pusht src/eval/pusht_coverage.cpp)
+add_library(synil_pusht src/sim/pusht_coverage.cpp)
 target_include_directories(synil_pusht SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
 add_executable(synil_pusht_reward src/tools/synil_pusht_reward.cpp)
 target_link_libraries(synil_pusht_reward synil_cli synil_data synil_pusht)
 # synil_validate: label-free rankings of episodes against the user's labels (eval layer).
 add_library(synil_validation src/eval/episode_labels.cpp src/eval/rank_agreement.cpp
   src/eval/episode_rankings.cpp src/eval/validation_report.cpp)
-target_link_libraries(synil_validation PUBLIC synil_eval synil_core)
+target_link_libraries(synil_validation PUBLIC synil_core)
 add_dependencies(synil_validation synil_version)
 add_executable(synil_validate src/tools/synil_validate.cpp)
 target_link_libraries(synil_validate synil_cli synil_validation synil_doctor_input synil_doctor_lib
@@ -802,7 +803,7 @@ install(TARGETS synil_pusht synil_pusht_reward synil_validation synil_validate
 if(CATKIN_ENABLE_TESTING)
   synil_add_unit_test(test_pusht_coverage synil_pusht)
   synil_add_unit_test(test_rank_agreement synil_validation)
-  synil_add_unit_test(test_synil_validate_cli synil_data synil_eval)
+  synil_add_unit_test(test_synil_validate_cli synil_data)
   add_dependencies(test_synil_validate_cli synil_validate synil_convert)
   target_compile_definitions(test_synil_validate_cli PRIVATE
     SYNIL_VALIDATE_BIN="$<TARGET_FILE:synil_validate>")
@@ -811,8 +812,8 @@ endif()
 
 # --- pusht (issue 47) ---
 # Push-T on Chipmunk2D 7 (Debian's libchipmunk-dev, the engine pymunk wraps): the task in the sim
-# layer (Chipmunk private), its coverage reward in the eval layer beside pusht_coverage (header
-# types only from the sim layer), and the fidelity tool against the recorded human demos.
+# layer (Chipmunk private), its coverage reward beside pusht_coverage in synil_pusht (the same
+# layer, Boost.Geometry), and the fidelity tool against the recorded human demos.
 find_path(CHIPMUNK_INCLUDE_DIR chipmunk/chipmunk.h)
 find_library(CHIPMUNK_LIBRARY chipmunk)
 if(NOT CHIPMUNK_INCLUDE_DIR OR NOT CHIPMUNK_LIBRARY)
@@ -821,7 +822,7 @@ endif()
 add_library(synil_pusht_sim src/sim/pusht_task.cpp)
 target_include_directories(synil_pusht_sim SYSTEM PRIVATE ${CHIPMUNK_INCLUDE_DIR})
 target_link_libraries(synil_pusht_sim PRIVATE ${CHIPMUNK_LIBRARY})
-target_sources(synil_pusht PRIVATE src/eval/pusht_task_reward.cpp)
+target_sources(synil_pusht PRIVATE src/sim/pusht_task_reward.cpp)
 add_executable(synil_pusht_fidelity src/tools/synil_pusht_fidelity.cpp src/tools/pusht_replay.cpp)
 target_link_libraries(synil_pusht_fidelity synil_cli synil_io synil_pusht_sim synil_pusht)
 # The bridge (ros layer): lockstep Push-T on the arm bridge's messages.
@@ -829,7 +830,7 @@ add_library(synil_pusht_nodes src/ros/pusht_bridge_node.cpp)
 target_link_libraries(synil_pusht_nodes PUBLIC synil_pusht_sim synil_pusht
   ${diagnostic_updater_LIBRARIES} ${roscpp_LIBRARIES})
 add_dependencies(synil_pusht_nodes ${PROJECT_NAME}_generate_messages_cpp)
-add_executable(pusht_bridge src/nodes/pusht_bridge_node.cpp)
+add_executable(pusht_bridge src/nodes/pusht_bridge_main.cpp)
 target_link_libraries(pusht_bridge synil_pusht_nodes)
 install(TARGETS synil_pusht_sim synil_pusht_fidelity synil_pusht_nodes pusht_bridge
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

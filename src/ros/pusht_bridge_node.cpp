@@ -8,7 +8,7 @@
 #include "synil/ArmObservation.h"
 #include "synil/StateAction.h"
 #include "synil/core/errors.h"
-#include "synil/eval/pusht_task_reward.h"
+#include "synil/sim/pusht_task_reward.h"
 #include "synil/ros/ros_params.h"
 
 namespace synil {

@@ -1,5 +1,5 @@
 // synil_pusht_reward: a robomimic-layout copy of a Push-T dataset with the environment's per-step
-// reward (goal-area coverage, include/synil/eval/pusht_coverage.h), so that every synil tool that
+// reward (goal-area coverage, include/synil/sim/pusht_coverage.h), so that every synil tool that
 // compares with a true reward (synil_reward_correlation, synil_validate) can read it.
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
 #include "synil/core/errors.h"
-#include "synil/eval/pusht_coverage.h"
+#include "synil/sim/pusht_coverage.h"
 #include "synil/io/hdf5_io.h"
 
 namespace {

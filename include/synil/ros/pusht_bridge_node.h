@@ -17,7 +17,7 @@
 
 #include "synil/ArmCommand.h"
 #include "synil/ResetArm.h"
-#include "synil/eval/pusht_coverage.h"
+#include "synil/sim/pusht_coverage.h"
 #include "synil/sim/pusht_task.h"
 
 namespace synil {

@@ -2,8 +2,8 @@
 // pose in a walled 512 x 512 px plane. Rebuilt on Chipmunk2D 7 (Debian's libchipmunk-dev), the
 // engine pymunk wraps, from the constants of Diffusion Policy's `PushTEnv`
 // (diffusion_policy/env/pusht/pusht_env.py; docs/pusht.md cites each one). ROS-free and
-// headless; Chipmunk stays behind a pimpl. The reward (coverage of the goal T) is geometry in the
-// eval layer (eval/pusht_task_reward.h), since this layer may not use eval.
+// headless; Chipmunk stays behind a pimpl. The reward (coverage of the goal T) is Boost.Geometry
+// in its own library of this layer (sim/pusht_task_reward.h), so the physics links no geometry.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-#include "synil/eval/pusht_coverage.h"
+#include "synil/sim/pusht_coverage.h"
 
 // Without the rescaling robustness policy: it snaps coordinates to an integer grid, which costs
 // ~1e-7 of the area here, while these polygons (no near-degenerate input) need no help.

@@ -4,7 +4,7 @@
 // geometry is here and the sim layer may not use eval; only the sim header's types are used.
 #pragma once
 
-#include "synil/eval/pusht_coverage.h"
+#include "synil/sim/pusht_coverage.h"
 #include "synil/sim/pusht_task.h"
 
 namespace synil {

@@ -1,4 +1,4 @@
-#include "synil/eval/pusht_task_reward.h"
+#include "synil/sim/pusht_task_reward.h"
 
 namespace synil {
 
