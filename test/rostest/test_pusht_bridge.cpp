@@ -12,7 +12,7 @@
 #include "synil/ArmObservation.h"
 #include "synil/ResetArm.h"
 #include "synil/StateAction.h"
-#include "synil/eval/pusht_task_reward.h"
+#include "synil/sim/pusht_task_reward.h"
 #include "synil/sim/pusht_task.h"
 
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "synil/eval/pusht_coverage.h"
+#include "synil/sim/pusht_coverage.h"
 
 namespace {
 

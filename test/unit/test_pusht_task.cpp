@@ -8,7 +8,7 @@
 #include <string>
 
 #include "pusht_replay.h"
-#include "synil/eval/pusht_task_reward.h"
+#include "synil/sim/pusht_task_reward.h"
 #include "synil/io/hdf5_io.h"
 #include "synil/sim/numpy_random_state.h"
 #include "synil/sim/pusht_task.h"
