@@ -93,7 +93,7 @@ add_library(synil_cli src/cli/command_line.cpp src/cli/run_tool.cpp)
 add_library(synil_io
   src/io/csv_io.cpp src/io/stats_io.cpp src/io/hdf5_file.cpp src/io/hdf5_io.cpp src/io/d4rl_io.cpp
   src/io/isolated_read.cpp src/io/hdf5_isolated.cpp src/io/dataset_bytes.cpp
-  src/io/score_reference_io.cpp)
+  src/io/score_reference_io.cpp src/io/hdf5_curation.cpp)
 target_include_directories(synil_io SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(synil_io PUBLIC synil_core PRIVATE yaml-cpp ${HDF5_C_LIBRARIES})
 add_dependencies(synil_io synil_version)
@@ -781,7 +781,8 @@ add_executable(synil_pusht_reward src/tools/synil_pusht_reward.cpp)
 target_link_libraries(synil_pusht_reward synil_cli synil_data synil_pusht)
 # synil_validate: label-free rankings of episodes against the user's labels (eval layer).
 add_library(synil_validation src/eval/episode_labels.cpp src/eval/rank_agreement.cpp
-  src/eval/episode_rankings.cpp src/eval/validation_report.cpp)
+  src/eval/episode_rankings.cpp src/eval/validation_report.cpp src/eval/kept_label_curve.cpp
+  src/eval/length_control.cpp src/eval/curation.cpp)
 target_link_libraries(synil_validation PUBLIC synil_eval synil_core)
 add_dependencies(synil_validation synil_version)
 add_executable(synil_validate src/tools/synil_validate.cpp)
@@ -800,6 +801,19 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_synil_validate_cli synil_validate synil_convert)
   target_compile_definitions(test_synil_validate_cli PRIVATE
     SYNIL_VALIDATE_BIN="$<TARGET_FILE:synil_validate>")
+  synil_add_unit_test(test_kept_label_curve synil_validation)
+  synil_add_unit_test(test_curation synil_validation)
+endif()
+# synil_curate: keep the best-ranked episodes, in the input's own form (docs/curation.md).
+add_executable(synil_curate src/tools/synil_curate.cpp)
+target_link_libraries(synil_curate synil_cli synil_validation synil_doctor_input synil_doctor_lib
+  synil_tuned_params synil_learning synil_io yaml-cpp)
+install(TARGETS synil_curate RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  synil_add_unit_test(test_synil_curate_cli synil_data synil_io)
+  add_dependencies(test_synil_curate_cli synil_curate synil_convert)
+  target_compile_definitions(test_synil_curate_cli PRIVATE
+    SYNIL_CURATE_BIN="$<TARGET_FILE:synil_curate>")
 endif()
 # --- end real human ---
 

@@ -50,10 +50,7 @@ std::vector<std::vector<int>> resamplingUnits(std::size_t episodes,
   return units;
 }
 
-namespace {
-
-// Linear interpolation between order statistics (numpy's default percentile).
-double percentile(std::vector<double> values, double q) {
+double percentileOf(std::vector<double> values, double q) {
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(values.begin(), values.end());
   const double position = q * static_cast<double>(values.size() - 1);
@@ -61,6 +58,21 @@ double percentile(std::vector<double> values, double q) {
   const std::size_t above = std::min(below + 1, values.size() - 1);
   return values[below] + (position - below) * (values[above] - values[below]);
 }
+
+std::vector<std::vector<int>> bootstrapDraws(const std::vector<std::vector<int>>& units,
+                                             const BootstrapOptions& options) {
+  std::mt19937 generator(static_cast<std::mt19937::result_type>(options.seed));
+  const int unitCount = static_cast<int>(units.size());
+  std::vector<std::vector<int>> draws(std::max(options.resamples, 0));
+  for (std::vector<int>& drawn : draws)
+    for (int u = 0; u < unitCount; ++u) {
+      const std::vector<int>& unit = units[detail::uniformInt(generator, 0, unitCount - 1)];
+      drawn.insert(drawn.end(), unit.begin(), unit.end());
+    }
+  return draws;
+}
+
+namespace {
 
 std::vector<double> pick(const std::vector<double>& values, const std::vector<int>& indices) {
   std::vector<double> out;
@@ -83,16 +95,8 @@ std::vector<RankAgreement> bootstrapAgreement(const std::vector<std::vector<doub
   }
   std::vector<std::vector<double>> rho(k), tau(k);
   std::vector<long> beats(k, 0), compared(k, 0);
-  std::mt19937 generator(static_cast<std::mt19937::result_type>(options.seed));
-  const int unitCount = static_cast<int>(units.size());
-  std::vector<int> drawn;
   std::vector<double> drawnRho(k);
-  for (int b = 0; b < options.resamples; ++b) {
-    drawn.clear();
-    for (int u = 0; u < unitCount; ++u) {
-      const std::vector<int>& unit = units[detail::uniformInt(generator, 0, unitCount - 1)];
-      drawn.insert(drawn.end(), unit.begin(), unit.end());
-    }
+  for (const std::vector<int>& drawn : bootstrapDraws(units, options)) {
     const std::vector<double> y = pick(labels, drawn);
     for (std::size_t r = 0; r < k; ++r) {
       const std::vector<double> x = pick(rankings[r], drawn);
@@ -111,8 +115,8 @@ std::vector<RankAgreement> bootstrapAgreement(const std::vector<std::vector<doub
   const double tail = (1.0 - options.level) / 2.0;
   for (std::size_t r = 0; r < k; ++r) {
     out[r].usedResamples = static_cast<long>(rho[r].size());
-    out[r].spearmanInterval = {percentile(rho[r], tail), percentile(rho[r], 1.0 - tail)};
-    out[r].kendallInterval = {percentile(tau[r], tail), percentile(tau[r], 1.0 - tail)};
+    out[r].spearmanInterval = {percentileOf(rho[r], tail), percentileOf(rho[r], 1.0 - tail)};
+    out[r].kendallInterval = {percentileOf(tau[r], tail), percentileOf(tau[r], 1.0 - tail)};
     out[r].beatsReferenceShare = compared[r] > 0 ? static_cast<double>(beats[r]) / compared[r]
                                                  : std::numeric_limits<double>::quiet_NaN();
   }

@@ -1,5 +1,6 @@
 #include "synil/eval/validation_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -20,6 +21,17 @@ void computeAgreement(ValidationResult& r) {
   const auto units = resamplingUnits(r.labels.values.size(), r.labels.groups);
   r.units = static_cast<long>(units.size());
   r.agreement = bootstrapAgreement(oriented, r.labels.values, units, r.bootstrap, r.durationIndex);
+  const std::vector<std::vector<int>> draws = bootstrapDraws(units, r.bootstrap);
+  r.curves.clear();
+  r.length.clear();
+  r.oracleCurve = keptLabelCurve(r.labels.values, r.labels.values);
+  for (const std::vector<double>& values : oriented)
+    r.curves.push_back(keptLabelBand(values, r.labels.values, draws, r.bootstrap.level));
+  if (r.durationIndex < 0) return;
+  const std::vector<double>& steps = r.rankings[r.durationIndex].values;
+  r.durationBin = durationBins(steps);
+  for (const std::vector<double>& values : oriented)
+    r.length.push_back(lengthControl(values, r.labels.values, steps, draws, r.bootstrap.level));
 }
 
 WindowAgreement windowAgreement(const WindowSums& sums, bool hasModel) {
@@ -63,6 +75,33 @@ std::string beats(const ValidationResult& r, std::size_t i) {
   return text;
 }
 
+// The curve's value where it keeps `fraction` of the episodes (keptCountForFraction).
+double keptAt(const KeptLabelCurve& c, double fraction) {
+  const long n = static_cast<long>(c.meanLabel.size());
+  if (n == 0) return std::nan("");
+  return c.meanLabel[n - keptCountForFraction(fraction, n)];
+}
+
+nlohmann::json numbers(const std::vector<double>& values) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double v : values) out.push_back(number(v));
+  return out;
+}
+
+bool hasLength(const ValidationResult& r, std::size_t i) {
+  return i < r.length.size() && static_cast<int>(i) != r.durationIndex;
+}
+
+std::string binsText(const LengthControl& l) {
+  std::string out;
+  for (double v : l.binSpearman) out += (out.empty() ? "" : " / ") + fixed(v);
+  return out;
+}
+
+std::string verdictText(const ValidationResult& r, std::size_t i) {
+  return hasLength(r, i) ? r.length[i].verdict : "-";
+}
+
 std::string unitName(const ValidationResult& r) {
   return r.labels.groups.empty() ? "episodes" : "groups";
 }
@@ -104,9 +143,59 @@ nlohmann::json validationJson(const ValidationResult& r) {
       row["beats_duration"] = a.spearman > r.agreement[r.durationIndex].spearman;
       row["beats_duration_share"] = number(a.beatsReferenceShare);
     }
+    if (i < r.curves.size()) {
+      const KeptLabelBand& c = r.curves[i];
+      row["kept_label_curve"] = {
+          {"area", number(c.curve.area)},
+          {"area_interval", {number(c.areaInterval.low), number(c.areaInterval.high)}},
+          {"keep_two_thirds", number(keptAt(c.curve, 2.0 / 3.0))},
+          {"keep_one_third", number(keptAt(c.curve, 1.0 / 3.0))},
+          {"mean_label", numbers(c.curve.meanLabel)},
+          {"band_low", numbers(c.low)},
+          {"band_high", numbers(c.high)}};
+    }
+    if (hasLength(r, i)) {
+      const LengthControl& l = r.length[i];
+      row["length_control"] = {
+          {"partial_spearman", number(l.partial)},
+          {"partial_interval", {number(l.partialInterval.low), number(l.partialInterval.high)}},
+          {"used_resamples", l.usedResamples},
+          {"tercile_spearman", numbers(l.binSpearman)},
+          {"verdict", l.verdict}};
+    } else if (i < r.length.size()) {
+      row["length_control"] = nlohmann::json();
+    }
     rankings.push_back(row);
   }
   out["rankings"] = rankings;
+  const std::size_t n = r.episodes.size();
+  nlohmann::json kept = nlohmann::json::array();
+  for (std::size_t k = 0; k < n; ++k) kept.push_back(n - k);
+  out["kept_label_curve"] = {
+      {"kept", kept},
+      {"mean_label",
+       number(r.oracleCurve.meanLabel.empty() ? std::nan("") : r.oracleCurve.meanLabel[0])},
+      {"oracle",
+       {{"area", number(r.oracleCurve.area)},
+        {"keep_two_thirds", number(keptAt(r.oracleCurve, 2.0 / 3.0))},
+        {"keep_one_third", number(keptAt(r.oracleCurve, 1.0 / 3.0))},
+        {"mean_label", numbers(r.oracleCurve.meanLabel)}}}};
+  if (!r.durationBin.empty()) {
+    nlohmann::json bins = nlohmann::json::array();
+    const std::vector<double>& steps = r.rankings[r.durationIndex].values;
+    for (int b = 0; b < kDurationBins; ++b) {
+      long count = 0;
+      double low = INFINITY, high = -INFINITY;
+      for (std::size_t e = 0; e < r.durationBin.size(); ++e)
+        if (r.durationBin[e] == b)
+          ++count, low = std::min(low, steps[e]), high = std::max(high, steps[e]);
+      bins.push_back(
+          {{"episodes", count}, {"min_steps", number(low)}, {"max_steps", number(high)}});
+    }
+    out["length_control"] = {{"duration", "steps"}, {"terciles", bins}};
+  } else {
+    out["length_control"] = nlohmann::json();
+  }
   if (r.window.present) {
     out["window_level"] = {
         {"windows", r.window.windows},
@@ -123,6 +212,7 @@ nlohmann::json validationJson(const ValidationResult& r) {
   for (std::size_t e = 0; e < r.episodes.size(); ++e) {
     nlohmann::json row = {{"name", r.episodes[e]}, {"label", r.labels.values[e]}};
     if (!r.labels.groups.empty()) row["group"] = r.labels.groups[e];
+    if (e < r.durationBin.size()) row["duration_tercile"] = r.durationBin[e];
     for (const EpisodeRanking& k : r.rankings) row[k.name] = number(k.values[e]);
     episodes.push_back(row);
   }
@@ -152,6 +242,31 @@ std::string validationTable(const ValidationResult& r) {
                   beats(r, i).c_str());
     out << line;
   }
+  if (!r.curves.empty()) {
+    std::snprintf(
+        line, sizeof line,
+        "kept-label curve (mean label %s; the labels themselves: area %s) and length "
+        "control (given duration)\n",
+        fixed(r.oracleCurve.meanLabel.empty() ? std::nan("") : r.oracleCurve.meanLabel[0]).c_str(),
+        fixed(r.oracleCurve.area).c_str());
+    out << line;
+    std::snprintf(line, sizeof line, "%-18s %7s %-16s %8s %8s %8s %-16s %-22s %s\n", "ranking",
+                  "area", "95% interval", "keep 2/3", "keep 1/3", "partial", "95% interval",
+                  "terciles s/m/l", "beyond length");
+    out << line;
+    for (std::size_t i = 0; i < r.rankings.size(); ++i) {
+      const KeptLabelBand& c = r.curves[i];
+      const bool length = hasLength(r, i);
+      std::snprintf(line, sizeof line, "%-18s %7s %-16s %8s %8s %8s %-16s %-22s %s\n",
+                    r.rankings[i].name.c_str(), fixed(c.curve.area).c_str(),
+                    interval(c.areaInterval).c_str(), fixed(keptAt(c.curve, 2.0 / 3.0)).c_str(),
+                    fixed(keptAt(c.curve, 1.0 / 3.0)).c_str(),
+                    length ? fixed(r.length[i].partial).c_str() : "-",
+                    length ? interval(r.length[i].partialInterval).c_str() : "-",
+                    length ? binsText(r.length[i]).c_str() : "-", verdictText(r, i).c_str());
+      out << line;
+    }
+  }
   if (r.window.present) {
     std::snprintf(line, sizeof line,
                   "window level (%ld windows vs the true window reward): xi Pearson %s, "
@@ -170,7 +285,8 @@ std::string validationTable(const ValidationResult& r) {
   return out.str();
 }
 
-std::string validationMarkdown(const ValidationResult& r, const std::string& pngName) {
+std::string validationMarkdown(const ValidationResult& r, const std::string& pngName,
+                               const std::string& curvesPng) {
   std::ostringstream out;
   out << "# synil_validate: " << r.input << "\n\n";
   out << "- labels: " << r.labels.source << " (" << r.episodes.size() << " episodes)\n";
@@ -189,6 +305,32 @@ std::string validationMarkdown(const ValidationResult& r, const std::string& png
         << fixed(a.spearman) << " | " << interval(a.spearmanInterval) << " | " << fixed(a.kendall)
         << " | " << interval(a.kendallInterval) << " | " << beats(r, i) << " |\n";
   }
+  if (!r.curves.empty()) {
+    out << "\n## Kept-label curve and length control\n\n"
+        << "Mean label of the kept episodes as the worst-ranked are removed one at a time (all "
+           "kept: "
+        << fixed(r.oracleCurve.meanLabel.empty() ? std::nan("") : r.oracleCurve.meanLabel[0])
+        << "). Area: the mean over removal steps of (curve - mean label); random ranking 0, the "
+           "labels themselves "
+        << fixed(r.oracleCurve.area) << " (keep 2/3 " << fixed(keptAt(r.oracleCurve, 2.0 / 3.0))
+        << ", keep 1/3 " << fixed(keptAt(r.oracleCurve, 1.0 / 3.0))
+        << "). Partial Spearman: ranking and label rank-residualised on duration; terciles: "
+           "Spearman within the short / middle / long third by duration.\n\n";
+    out << "| ranking | curve area | 95 % interval | keep 2/3 | keep 1/3 | partial Spearman given "
+           "duration | 95 % interval | Spearman in duration terciles (short / middle / long) | "
+           "beyond length |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < r.rankings.size(); ++i) {
+      const KeptLabelBand& c = r.curves[i];
+      const bool length = hasLength(r, i);
+      out << "| " << r.rankings[i].name << " | " << fixed(c.curve.area) << " | "
+          << interval(c.areaInterval) << " | " << fixed(keptAt(c.curve, 2.0 / 3.0)) << " | "
+          << fixed(keptAt(c.curve, 1.0 / 3.0)) << " | "
+          << (length ? fixed(r.length[i].partial) : "—") << " | "
+          << (length ? interval(r.length[i].partialInterval) : "—") << " | "
+          << (length ? binsText(r.length[i]) : "—") << " | " << (length ? r.length[i].verdict : "—")
+          << " |\n";
+    }
+  }
   if (r.window.present) {
     out << "\nWindow level (" << r.window.windows << " windows, summed true reward): xi Pearson "
         << fixed(r.window.xiPearson, 3) << ", Spearman " << fixed(r.window.xiSpearman, 3);
@@ -198,6 +340,8 @@ std::string validationMarkdown(const ValidationResult& r, const std::string& png
     out << ".\n";
   }
   if (!pngName.empty()) out << "\n![Spearman with 95 % intervals](" << pngName << ")\n";
+  if (!curvesPng.empty())
+    out << "\n![Kept-label curves with 95 % bootstrap bands](" << curvesPng << ")\n";
   return out.str();
 }
 

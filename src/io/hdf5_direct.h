@@ -14,6 +14,8 @@ namespace detail {
 Dataset readRobomimicHdf5Direct(const std::string& path, const RobomimicReadOptions& options);
 std::vector<std::string> robomimicObsKeysDirect(const std::string& path);
 Dataset readD4rlHdf5Direct(const std::string& path);
+// Robomimic demo order: demo_2 before demo_10; names without a number after the numbered ones.
+bool demoNameLess(const std::string& a, const std::string& b);
 // A file with the HDF5 signature: robomimic, D4RL or unknown.
 Hdf5Layout detectHdf5LayoutDirect(const std::string& path);
 

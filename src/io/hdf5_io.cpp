@@ -172,6 +172,8 @@ void writeRobomimicHdf5(const std::string& path, const Dataset& dataset,
 
 namespace detail {
 
+bool demoNameLess(const std::string& a, const std::string& b) { return demoLess(a, b); }
+
 std::vector<std::string> robomimicObsKeysDirect(const std::string& path) {
   h5::File f = h5::openRead(path);
   h5::Id data = h5::openGroup(f, "data");

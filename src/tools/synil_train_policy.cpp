@@ -32,7 +32,8 @@ using synil::kExitOk;
 const char* kUsage =
     R"(usage: synil_train_policy --input PATH --algo iql|bc --reward SOURCE --config FILE
                           --seed N --out policy.pt [--export-torchscript FILE.pt]
-                          [--format auto|csv|bags|bag|robomimic|d4rl] [--stats-in stats.yaml]
+                          [--format auto|csv|bags|bag|robomimic|d4rl] [--filter-key KEY]
+                          [--stats-in stats.yaml]
                           [--curve FILE.csv [--curve-episodes 10] [--model FILE.xml]
                           [--task can|square|hopper|half_cheetah|walker2d]
                           [--reference reference_returns.json]]
@@ -45,6 +46,7 @@ Trains an actor offline (docs/method.md §6): IQL (twin Q, expectile V, advantag
 or BC (the same actor with beta = 0, every weight 1).
 
   --input PATH            the demonstrations (any format synil_score reads)
+  --filter-key KEY        robomimic: only the demos listed in mask/KEY (e.g. synil_curate's)
   --algo iql|bc           the learner
   --reward SOURCE         synergy:reward.pt  a synil_train_reward model (SynIL)
                           sparse             1 on the last step of a successful episode
@@ -165,6 +167,8 @@ Options parseOptions(int argc, char** argv) {
                                   synil::operatorTierList());
     } else if (args.is("--format"))
       o.load.format = synil::parseDatasetFormat(args.value());
+    else if (args.is("--filter-key"))
+      o.load.filterKey = args.value();
     else if (args.is("--seed")) {
       o.seed = args.unsignedInteger();
       o.seedGiven = true;

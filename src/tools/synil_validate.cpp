@@ -6,6 +6,7 @@
 #include <map>
 
 #include "dataset_load_args.h"
+#include "ranking_sources.h"
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
 #include "synil/core/atomic_file.h"
@@ -40,6 +41,12 @@ windows (higher = better); with --reward-model the SSRR reward's episode sum and
 share, mean squared jerk (lower = better). Where the dataset has per-step rewards, also the
 window level: Pearson and Spearman of xi and of the SSRR reward, summed over each window,
 against the true reward summed over it (as synil_reward_correlation).
+For every ranking also, on the same bootstrap draws: the kept-label curve (the mean label of
+the kept episodes as the worst-ranked are removed one at a time, with a bootstrap band) and its
+area against the random curve (the mean over removal steps of curve - mean label); and,
+controlling for length, the partial Spearman with the labels given duration (both rank-
+residualised on duration's ranks) with its interval, the Spearman within duration terciles,
+and "carries information beyond length" only when that interval lies above 0.
 
   --input PATH        any dataset synil reads (as synil_score)
   --labels FILE       CSV with header 'episode,label' or 'episode,label,group': one line per
@@ -48,8 +55,8 @@ against the true reward summed over it (as synil_reward_correlation).
   --label-from KIND   labels from the dataset: return (sum of rewards), max-reward,
                       final-reward, success, tier (worse < okay < better). Default: return if
                       every episode has rewards, else tier
-  --out-dir DIR       DIR/validate.json (schema: docs/validate.md), DIR/validate.md and
-                      DIR/intervals.png (scripts/plot_validate.py)
+  --out-dir DIR       DIR/validate.json (schema: docs/validate.md), DIR/validate.md,
+                      DIR/intervals.png and DIR/kept_label_curves.png (scripts/plot_validate.py)
   --reward-model F    an SSRR reward model (synil_train_reward) trained on this kind of data
   --horizon H, --stride S, --eta E   window scoring (default 20, H, 0.05: the paper's)
   --params FILE       H, S and eta from synil_tune (which never sees labels)
@@ -63,24 +70,6 @@ against the true reward summed over it (as synil_reward_correlation).
 
 exit status: 0 ok, 2 bad input (e.g. a bad label line), 1 internal error
 )";
-
-std::vector<int> pathDims(const std::string& list, const synil::Dataset& data) {
-  std::vector<int> dims;
-  for (const std::string& item : synil::commaList(list)) {
-    int found = -1;
-    for (int d = 0; d < data.stateDim; ++d)
-      if ((d < static_cast<int>(data.stateNames.size()) && data.stateNames[d] == item) ||
-          item == "s_" + std::to_string(d) || item == std::to_string(d))
-        found = d;
-    if (found < 0) {
-      std::string names;
-      for (const std::string& n : data.stateNames) names += (names.empty() ? "" : ", ") + n;
-      throw synil::InputError("--path-dims: '" + item + "' is not a state column (" + names + ")");
-    }
-    dims.push_back(found);
-  }
-  return dims;
-}
 
 }  // namespace
 
@@ -160,32 +149,20 @@ int main(int argc, char** argv) {
 
     synil::RankingParams rankingParams;
     rankingParams.synergy = result.synergy;
-    if (!dimsList.empty()) rankingParams.pathDims = pathDims(dimsList, data);
+    if (!dimsList.empty()) rankingParams.pathDims = synil::parsePathDims(dimsList, data);
     std::fprintf(stderr, "scoring %zu episodes...\n", data.episodes.size());
     result.rankings = synil::episodeRankings(data, stats, rankingParams);
 
     std::vector<Eigen::VectorXd> predicted;
     if (!rewardPath.empty()) {
-      const synil::RewardModel reward = synil::RewardModel::load(rewardPath);
-      reward.checkCompatible(data, input);
-      for (const synil::Episode& e : data.episodes) predicted.push_back(reward.predictEpisode(e));
+      predicted = synil::predictedRewards(rewardPath, data, input);
       for (synil::EpisodeRanking& r : synil::rewardRankings(predicted))
         result.rankings.push_back(std::move(r));
       result.rewardModel = rewardPath;
     }
 
-    synil::DoctorParams doctorParams;
-    doctorParams.synergy = result.synergy;
-    const synil::DoctorReport doctor =
-        synil::runDoctor(data, in.evidence, in.unreadable, statsIn.empty() ? nullptr : &stats,
-                         statsIn, doctorParams, input);
-    std::map<std::string, double> doctorScore;
-    for (const synil::EpisodeReport& e : doctor.episodes) doctorScore[e.name] = e.score;
-    synil::EpisodeRanking doctorRanking{"doctor_score", true, {}};
-    for (const synil::Episode& e : data.episodes)
-      doctorRanking.values.push_back(doctorScore.count(e.name) ? doctorScore[e.name]
-                                                               : std::nan(""));
-    result.rankings.push_back(doctorRanking);
+    result.rankings.push_back(synil::doctorScoreRanking(in, statsIn.empty() ? nullptr : &stats,
+                                                        statsIn, result.synergy, input));
 
     std::fprintf(stderr, "bootstrap: %d resamples...\n", result.bootstrap.resamples);
     synil::computeAgreement(result);
@@ -197,17 +174,18 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(outDir);
       const std::string jsonPath = outDir + "/validate.json";
       synil::writeJsonAtomically(jsonPath, synil::validationJson(result));
-      const std::string command = "/usr/bin/python3 '" +
-                                  synil::sharePath("scripts/plot_validate.py") + "' '" + jsonPath +
-                                  "' '" + outDir + "/intervals.png'";
+      const std::string command =
+          "/usr/bin/python3 '" + synil::sharePath("scripts/plot_validate.py") + "' '" + jsonPath +
+          "' '" + outDir + "/intervals.png' '" + outDir + "/kept_label_curves.png'";
       const bool plotted = std::system(command.c_str()) == 0;
       if (!plotted)
-        std::fprintf(stderr, "warning: the plot was not drawn (%s failed)\n", command.c_str());
+        std::fprintf(stderr, "warning: the plots were not drawn (%s failed)\n", command.c_str());
       synil::writeFileAtomically(outDir + "/validate.md", [&](std::ostream& out) {
-        out << synil::validationMarkdown(result, plotted ? "intervals.png" : "");
+        out << synil::validationMarkdown(result, plotted ? "intervals.png" : "",
+                                         plotted ? "kept_label_curves.png" : "");
       });
       std::printf("wrote %s/validate.json, validate.md%s\n", outDir.c_str(),
-                  plotted ? ", intervals.png" : "");
+                  plotted ? ", intervals.png, kept_label_curves.png" : "");
     }
     return synil::kExitOk;
   });

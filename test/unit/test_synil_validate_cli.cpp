@@ -3,6 +3,7 @@
 // and a bad labels file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -70,7 +71,7 @@ TEST(SynilValidateCli, RanksAgainstTheReturns) {
   std::ifstream in(out + "/validate.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["schema"], "synil_validate");
-  EXPECT_EQ(j["schema_version"], 1);
+  EXPECT_EQ(j["schema_version"], 2);
   EXPECT_EQ(j["episodes"], 8);
   EXPECT_EQ(j["bootstrap"]["seed"], 3);
   EXPECT_EQ(j["per_episode"].size(), 8u);
@@ -86,7 +87,37 @@ TEST(SynilValidateCli, RanksAgainstTheReturns) {
   EXPECT_EQ(j["rankings"][3]["direction"], "lower = better");
   EXPECT_FALSE(j["rankings"][0]["beats_duration_share"].is_null());
   EXPECT_TRUE(j["window_level"]["xi"]["pearson"].is_number());
+  // Duration's kept-label curve recomputed here: the shortest m episodes' mean return (the
+  // steps are distinct, so no tie is averaged).
+  std::vector<std::size_t> byLength(8);
+  for (std::size_t i = 0; i < 8; ++i) byLength[i] = i;
+  std::sort(byLength.begin(), byLength.end(),
+            [&](std::size_t a, std::size_t b) { return f.steps[a] < f.steps[b]; });
+  const nlohmann::json& curve = j["rankings"][3]["kept_label_curve"];
+  ASSERT_EQ(curve["mean_label"].size(), 8u);
+  double all = 0.0, area = 0.0;
+  for (double v : f.returns) all += v / 8.0;
+  for (std::size_t k = 0; k < 8; ++k) {
+    double sum = 0.0;
+    for (std::size_t p = 0; p < 8 - k; ++p) sum += f.returns[byLength[p]];
+    EXPECT_NEAR(curve["mean_label"][k].get<double>(), sum / (8 - k), 1e-12) << k;
+    if (k > 0) area += (sum / (8 - k) - all) / 7.0;
+  }
+  EXPECT_NEAR(curve["area"].get<double>(), area, 1e-12);
+  EXPECT_NEAR(j["kept_label_curve"]["mean_label"].get<double>(), all, 1e-12);
+  EXPECT_EQ(curve["band_low"].size(), 8u);
+  EXPECT_TRUE(j["rankings"][3]["length_control"].is_null());  // duration given duration
+  const nlohmann::json& xi = j["rankings"][0]["length_control"];
+  EXPECT_EQ(xi["tercile_spearman"].size(), 3u);
+  EXPECT_TRUE(xi["verdict"] == "carries information beyond length" ||
+              xi["verdict"] == "no evidence beyond length");
+  EXPECT_EQ(xi["verdict"] == "carries information beyond length",
+            xi["partial_interval"][0].get<double>() > 0.0);
+  EXPECT_EQ(j["length_control"]["terciles"].size(), 3u);
   EXPECT_TRUE(synil_test::exists(out + "/validate.md"));
+  EXPECT_TRUE(synil_test::exists(out + "/kept_label_curves.png"));
+  EXPECT_NE(synil_test::readAll(out + "/validate.md").find("## Kept-label curve"),
+            std::string::npos);
   // Same seed, same intervals.
   const synil_test::RunResult again =
       validate("--input " + f.data + " --out-dir " + out + "2 --resamples 200 --seed 3 --quiet");

@@ -28,6 +28,15 @@ struct BootstrapOptions {
 std::vector<std::vector<int>> resamplingUnits(std::size_t episodes,
                                               const std::vector<std::string>& groups);
 
+// The episode indices of every bootstrap resample: `options.resamples` draws of as many units as
+// there are, with replacement, from a std::mt19937 seeded with options.seed. Every statistic of
+// synil_validate uses these same draws (bootstrapAgreement draws them so too).
+std::vector<std::vector<int>> bootstrapDraws(const std::vector<std::vector<int>>& units,
+                                             const BootstrapOptions& options);
+
+// Linear interpolation between order statistics (numpy's default percentile); NaN when empty.
+double percentileOf(std::vector<double> values, double q);
+
 struct RankAgreement {
   double spearman = 0.0, kendall = 0.0;  // on all episodes
   Interval spearmanInterval, kendallInterval;

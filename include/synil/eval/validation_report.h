@@ -9,11 +9,14 @@
 #include "synil/core/synergy.h"
 #include "synil/eval/episode_labels.h"
 #include "synil/eval/episode_rankings.h"
+#include "synil/eval/kept_label_curve.h"
+#include "synil/eval/length_control.h"
 #include "synil/eval/rank_agreement.h"
 
 namespace synil {
 
-constexpr int kValidationSchemaVersion = 1;
+// 2: the kept-label curves and the length-controlled statistics.
+constexpr int kValidationSchemaVersion = 2;
 
 struct WindowAgreement {
   bool present = false;  // the dataset has per-step rewards
@@ -34,9 +37,15 @@ struct ValidationResult {
   std::vector<RankAgreement> agreement;  // one per ranking
   int durationIndex = -1;
   WindowAgreement window;
+  std::vector<KeptLabelBand> curves;  // one per ranking
+  KeptLabelCurve oracleCurve;         // the labels ranking themselves: the best any ranking can do
+  std::vector<LengthControl> length;  // one per ranking (duration's own partial is NaN)
+  std::vector<int> durationBin;       // per episode (durationBins of the steps)
 };
 
-// The agreement of every ranking (computes result.agreement; units from the labels' groups).
+// The agreement of every ranking, its kept-label curve and its length-controlled statistics
+// (result.agreement, .curves, .oracleCurve, .length, .durationBin; units from the labels'
+// groups), all on the same bootstrap draws.
 void computeAgreement(ValidationResult& result);
 // Pearson and Spearman of window sums against the true window sums (NaN-valid windows of xi
 // left out, as synil_reward_correlation does).
@@ -44,6 +53,8 @@ WindowAgreement windowAgreement(const WindowSums& sums, bool hasModel);
 
 nlohmann::json validationJson(const ValidationResult& result);
 std::string validationTable(const ValidationResult& result);
-std::string validationMarkdown(const ValidationResult& result, const std::string& pngName);
+// pngName, curvesPng: the figures beside it (empty: not drawn).
+std::string validationMarkdown(const ValidationResult& result, const std::string& pngName,
+                               const std::string& curvesPng = "");
 
 }  // namespace synil

@@ -1,0 +1,147 @@
+// synil_curate's selection: the ranking names, the keep count (rounding) and every rule error,
+// the tie rule, unscored episodes, the seeded random ranking, the user's scores file and each of
+// its errors, and the per-episode list.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "synil/eval/curation.h"
+#include "test_util.h"
+
+namespace synil {
+namespace {
+
+using synil_test::inputErrorOf;
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(RankingSpec, NamesAndErrors) {
+  EXPECT_EQ(parseRankingSpec("mean_xi").kind, RankingSpec::kEpisode);
+  EXPECT_EQ(parseRankingSpec("mean_squared_jerk").kind, RankingSpec::kEpisode);
+  EXPECT_EQ(parseRankingSpec("doctor_score").kind, RankingSpec::kDoctor);
+  EXPECT_EQ(parseRankingSpec("ssrr_reward_sum").kind, RankingSpec::kReward);
+  const RankingSpec random = parseRankingSpec("random:42");
+  EXPECT_EQ(random.kind, RankingSpec::kRandom);
+  EXPECT_EQ(random.seed, 42u);
+  const RankingSpec file = parseRankingSpec("file:my scores.csv");
+  EXPECT_EQ(file.kind, RankingSpec::kFile);
+  EXPECT_EQ(file.path, "my scores.csv");
+  const std::string unknown = inputErrorOf([] { parseRankingSpec("mean_chi"); });
+  EXPECT_TRUE(contains(unknown, "unknown ranking 'mean_chi'")) << unknown;
+  EXPECT_TRUE(contains(unknown, "random:SEED, file:CSV")) << unknown;
+  EXPECT_TRUE(contains(inputErrorOf([] { parseRankingSpec("random:x"); }), "non-negative integer"));
+  EXPECT_TRUE(contains(inputErrorOf([] { parseRankingSpec("random:"); }), "non-negative integer"));
+  EXPECT_TRUE(contains(inputErrorOf([] { parseRankingSpec("file:"); }), "needs a path"));
+}
+
+CurationRule fraction(double f) {
+  CurationRule r;
+  r.byFraction = true;
+  r.keepFraction = f;
+  return r;
+}
+
+CurationRule drop(long k) {
+  CurationRule r;
+  r.byDrop = true;
+  r.drop = k;
+  return r;
+}
+
+TEST(KeptCount, RulesAndTheirErrors) {
+  EXPECT_EQ(keptCount(fraction(0.5), 3), 2);
+  EXPECT_EQ(keptCount(fraction(1.0), 4), 4);
+  EXPECT_EQ(keptCount(fraction(1e-9), 4), 1);
+  EXPECT_EQ(keptCount(drop(0), 4), 4);
+  EXPECT_EQ(keptCount(drop(3), 4), 1);
+  EXPECT_TRUE(contains(inputErrorOf([] { keptCount(fraction(0.0), 4); }), "must be in (0, 1]"));
+  EXPECT_TRUE(contains(inputErrorOf([] { keptCount(fraction(1.5), 4); }), "must be in (0, 1]"));
+  EXPECT_TRUE(contains(inputErrorOf([] { keptCount(fraction(-0.2), 4); }), "must be in (0, 1]"));
+  const std::string all = inputErrorOf([] { keptCount(drop(4), 4); });
+  EXPECT_TRUE(contains(all, "--drop 4: the dataset has only 4 episodes")) << all;
+  EXPECT_TRUE(contains(inputErrorOf([] { keptCount(drop(-1), 4); }), "must be >= 0"));
+  EXPECT_TRUE(contains(inputErrorOf([] { keptCount(CurationRule{}, 4); }), "exactly one"));
+  CurationRule both = fraction(0.5);
+  both.byDrop = true;
+  EXPECT_TRUE(contains(inputErrorOf([&] { keptCount(both, 4); }), "exactly one"));
+}
+
+const std::vector<std::string> kNames{"a", "b", "c", "d", "e"};
+
+TEST(SelectEpisodes, TiesKeepDatasetOrder) {
+  // b, c, e tie at 5: they rank 1, 2, 3 in dataset order; a (2) 4th, d (1) 5th.
+  const EpisodeRanking r{"score", true, {2, 5, 5, 1, 5}};
+  const EpisodeSelection s = selectEpisodes(r, kNames, fraction(0.4));  // 2 of 5
+  EXPECT_EQ(s.kept, 2);
+  std::vector<long> ranks;
+  for (const RankedEpisode& e : s.episodes) ranks.push_back(e.rank);
+  EXPECT_EQ(ranks, (std::vector<long>{4, 1, 2, 5, 3}));
+  EXPECT_EQ(s.keptIndices(), (std::vector<int>{1, 2}));
+  EXPECT_EQ(s.episodes[0].name, "a");
+  EXPECT_EQ(s.episodes[1].value, 5.0);
+}
+
+TEST(SelectEpisodes, LowerIsBetterAndUnscoredLast) {
+  // Duration-like: lower = better; c has no value (no valid window) and ranks last.
+  const EpisodeRanking r{"duration", false, {30, 10, std::nan(""), 20, 10}};
+  const EpisodeSelection s = selectEpisodes(r, kNames, drop(2));
+  EXPECT_EQ(s.kept, 3);
+  std::vector<long> ranks;
+  for (const RankedEpisode& e : s.episodes) ranks.push_back(e.rank);
+  EXPECT_EQ(ranks, (std::vector<long>{4, 1, 5, 3, 2}));
+  EXPECT_EQ(s.keptIndices(), (std::vector<int>{1, 3, 4}));
+  const std::string csv = selectionCsv(s);
+  EXPECT_EQ(csv,
+            "episode,value,rank,status\na,30,4,dropped\nb,10,1,kept\nc,,5,dropped\n"
+            "d,20,3,kept\ne,10,2,kept\n");
+}
+
+TEST(RandomRanking, SeededAndUniform) {
+  const EpisodeRanking a = randomRanking(50, 3, "random:3");
+  const EpisodeRanking b = randomRanking(50, 3, "random:3");
+  const EpisodeRanking c = randomRanking(50, 4, "random:4");
+  EXPECT_EQ(a.values, b.values);
+  EXPECT_NE(a.values, c.values);
+  EXPECT_EQ(a.name, "random:3");
+  std::set<double> distinct(a.values.begin(), a.values.end());
+  EXPECT_EQ(distinct.size(), 50u);
+  for (double v : a.values) EXPECT_TRUE(v >= 0.0 && v < 1.0);
+}
+
+TEST(ScoresFile, ReadsAndNamesEveryProblem) {
+  const synil_test::TempDir dir("synil_curation_scores");
+  auto write = [&](const std::string& text) {
+    synil_test::writeFile(dir.file("s.csv"), text);
+    return dir.file("s.csv");
+  };
+  const std::vector<std::string> names{"a", "b", "c"};
+  const EpisodeRanking r = rankingFromCsv(write("episode,score\nc,3\na,1.5\nb,-2\n"), names, "f");
+  EXPECT_EQ(r.values, (std::vector<double>{1.5, -2, 3}));
+  EXPECT_TRUE(r.higherIsBetter);
+  const std::string missing =
+      inputErrorOf([&] { rankingFromCsv(write("episode,score\nb,1\n"), names, "f"); });
+  EXPECT_TRUE(contains(missing, "misses 2 of the dataset's 3 episodes (a, c)")) << missing;
+  const std::string unknown =
+      inputErrorOf([&] { rankingFromCsv(write("episode,score\nz,1\n"), names, "f"); });
+  EXPECT_TRUE(contains(unknown, "s.csv:2: episode 'z' is not in the dataset")) << unknown;
+  const std::string twice =
+      inputErrorOf([&] { rankingFromCsv(write("episode,score\na,1\nb,2\na,3\n"), names, "f"); });
+  EXPECT_TRUE(contains(twice, "s.csv:4: episode 'a' already has a score (line 2)")) << twice;
+  const std::string bad =
+      inputErrorOf([&] { rankingFromCsv(write("episode,score\na,nan\n"), names, "f"); });
+  EXPECT_TRUE(contains(bad, "score 'nan' of episode 'a' is not a finite number")) << bad;
+  EXPECT_TRUE(
+      contains(inputErrorOf([&] { rankingFromCsv(write("name,value\na,1\n"), names, "f"); }),
+               "expected the header 'episode,score'"));
+  EXPECT_TRUE(
+      contains(inputErrorOf([&] { rankingFromCsv(write("episode,score\na,1,2\n"), names, "f"); }),
+               "3 fields"));
+  EXPECT_TRUE(contains(inputErrorOf([&] { rankingFromCsv(dir.file("none.csv"), names, "f"); }),
+                       "cannot open"));
+}
+
+}  // namespace
+}  // namespace synil
