@@ -42,11 +42,14 @@ def plot_curves(report, path):
         area = c["area"]
         ax.set_title(f'{r["name"]}: area {area:+.3g}' if area is not None else r["name"],
                      fontsize=8)
-        ax.invert_xaxis()
+    axes[0, 0].invert_xaxis()  # shared: once for all panels; removal runs left to right
     for ax in axes.flat[len(rows):]:
         ax.axis("off")
-    for ax in axes[-1]:
-        ax.set_xlabel("share of episodes kept", fontsize=8)
+    for col in range(cols):  # the lowest drawn panel of each column carries the axis
+        used = [axes[line, col] for line in range(lines) if line * cols + col < len(rows)]
+        if used:
+            used[-1].xaxis.set_tick_params(labelbottom=True)
+            used[-1].set_xlabel("share of episodes kept", fontsize=8)
     for ax in axes[:, 0]:
         ax.set_ylabel("mean label of the kept", fontsize=8)
     boot = report["bootstrap"]
