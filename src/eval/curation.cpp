@@ -147,9 +147,11 @@ long keptCount(const CurationRule& rule, long episodes) {
   if (rule.byFraction == rule.byDrop)
     throw InputError("give exactly one of --keep-fraction F and --drop K");
   if (rule.byFraction) {
-    if (!(rule.keepFraction > 0.0 && rule.keepFraction <= 1.0))
-      throw InputError("--keep-fraction: must be in (0, 1], got " +
-                       std::to_string(rule.keepFraction));
+    if (!(rule.keepFraction > 0.0 && rule.keepFraction <= 1.0)) {
+      char given[32];
+      std::snprintf(given, sizeof given, "%g", rule.keepFraction);
+      throw InputError(std::string("--keep-fraction: must be in (0, 1], got ") + given);
+    }
     return keptCountForFraction(rule.keepFraction, episodes);
   }
   if (rule.drop < 0) throw InputError("--drop: must be >= 0, got " + std::to_string(rule.drop));

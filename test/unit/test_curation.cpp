@@ -58,7 +58,8 @@ TEST(KeptCount, RulesAndTheirErrors) {
   EXPECT_EQ(keptCount(drop(0), 4), 4);
   EXPECT_EQ(keptCount(drop(3), 4), 1);
   EXPECT_TRUE(contains(inputErrorOf([] { keptCount(fraction(0.0), 4); }), "must be in (0, 1]"));
-  EXPECT_TRUE(contains(inputErrorOf([] { keptCount(fraction(1.5), 4); }), "must be in (0, 1]"));
+  EXPECT_TRUE(
+      contains(inputErrorOf([] { keptCount(fraction(1.5), 4); }), "must be in (0, 1], got 1.5"));
   EXPECT_TRUE(contains(inputErrorOf([] { keptCount(fraction(-0.2), 4); }), "must be in (0, 1]"));
   const std::string all = inputErrorOf([] { keptCount(drop(4), 4); });
   EXPECT_TRUE(contains(all, "--drop 4: the dataset has only 4 episodes")) << all;
