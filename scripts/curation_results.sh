@@ -47,8 +47,11 @@ tables=()
 for run in "${runs[@]}"; do
   name=${run%%=*} dir=${run#*=}
   mkdir -p "$out/$dir"
-  cp "$work/real_human/$dir"/{validate.json,validate.md,intervals.png,kept_label_curves.png} \
-    "$out/$dir/"
+  cp "$work/real_human/$dir"/{intervals.png,kept_label_curves.png} "$out/$dir/"
+  # Paths relative to the repository, as the commands above name them (not this checkout's).
+  for file in validate.json validate.md; do
+    sed "s|$here/||g" "$work/real_human/$dir/$file" >"$out/$dir/$file"
+  done
   tables+=("$name ($dir)=$out/$dir")
 done
 {
