@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """A per-episode curation list turned into what a LeRobot user runs (docs/lerobot.md).
 
-Reads a CSV with (at least) the columns `episode` and `kept` (true/false, yes/no or 1/0, any
+Reads synil_curate's list (`--list`: columns episode,value,rank,status with status kept or
+dropped), or any CSV with the columns `episode` and `kept` (true/false, yes/no or 1/0, any
 case), where `episode` is the episode's name in synil, which for a LeRobot dataset is its
 episode_index. Prints the episode indices to drop and LeRobot's own command that deletes them,
 `lerobot-edit-dataset --operation.type delete_episodes` (flags as in lerobot's
@@ -16,8 +17,8 @@ import os
 import shlex
 import sys
 
-TRUE = {"true", "1", "yes"}
-FALSE = {"false", "0", "no"}
+TRUE = {"true", "1", "yes", "kept"}
+FALSE = {"false", "0", "no", "dropped"}
 
 
 class InputError(Exception):
@@ -25,7 +26,8 @@ class InputError(Exception):
 
 
 def read_drop_list(path):
-    """The episode indices whose `kept` is false, in file order, and the number of rows."""
+    """The episode indices whose `status` is dropped (or `kept` false), in file order, and the
+    number of rows."""
     try:
         handle = open(path, newline="")
     except OSError as e:
@@ -33,13 +35,16 @@ def read_drop_list(path):
     with handle:
         reader = csv.DictReader(handle)
         fields = reader.fieldnames or []
-        for column in ("episode", "kept"):
-            if column not in fields:
-                raise InputError(f"{path}:1: no '{column}' column (the header has: {', '.join(fields)})")
+        if "episode" not in fields:
+            raise InputError(f"{path}:1: no 'episode' column (the header has: {', '.join(fields)})")
+        flag = "status" if "status" in fields else "kept"
+        if flag not in fields:
+            raise InputError(f"{path}:1: no 'status' (synil_curate's list) or 'kept' column "
+                             f"(the header has: {', '.join(fields)})")
         drop, seen = [], set()
         for row in reader:
             line = reader.line_num
-            name, kept = row["episode"].strip(), row["kept"].strip().lower()
+            name, kept = row["episode"].strip(), row[flag].strip().lower()
             try:
                 index = int(name)
             except ValueError:
@@ -50,7 +55,8 @@ def read_drop_list(path):
             if kept in FALSE:
                 drop.append(index)
             elif kept not in TRUE:
-                raise InputError(f"{path}:{line}: kept is '{row['kept']}' (true/false, yes/no or 1/0)")
+                raise InputError(f"{path}:{line}: {flag} is '{row[flag]}' (kept/dropped, true/false, "
+                                 "yes/no or 1/0)")
     return drop, len(seen)
 
 
@@ -67,7 +73,8 @@ def dataset_episodes(root):
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("curation", help="CSV with columns episode, kept")
+    parser.add_argument("curation", help="synil_curate's --list CSV (episode,value,rank,status), "
+                        "or a CSV with columns episode, kept")
     parser.add_argument("--dataset", required=True, help="the LeRobot dataset directory (meta/info.json)")
     parser.add_argument("--repo-id", required=True, help="its Hugging Face repo id, e.g. user/name")
     parser.add_argument("--new-repo-id", help="the curated copy's repo id (default: REPO_ID_curated)")

@@ -384,7 +384,28 @@ TEST(LerobotDropCommand, BadListsAreNamed) {
   std::ofstream(tmp.file("nokept.csv")) << "episode,score\n1,3\n";
   r = synil_test::runCapture(script + tmp.file("nokept.csv") + args, tmp.path());
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("no 'kept' column"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no 'status' (synil_curate's list) or 'kept' column"), std::string::npos)
+      << r.err;
+}
+
+// synil_curate's own list (episode,value,rank,status) is read as it is written.
+TEST(LerobotDropCommand, ReadsSynilCuratesList) {
+  TempDir tmp;
+  std::ofstream(tmp.file("list.csv")) << "episode,value,rank,status
+      0,
+      -0.1, 1,
+      kept
+      "
+      "4,-0.5,3,dropped
+      2,
+      -0.2, 2,
+      kept ";
+      const auto r = synil_test::runCapture("/usr/bin/python3 " + kScripts +
+                                                "/lerobot_drop_command.py " + tmp.file("list.csv") +
+                                                " --dataset " + kFixture + " --repo-id user/g1",
+                                            tmp.path());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("--operation.episode_indices '[4]'"), std::string::npos) << r.out;
 }
 
 }  // namespace
