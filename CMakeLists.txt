@@ -805,3 +805,27 @@ endif()
 
 # The Python binding, `import synil` (issue 34): its own file, so it merges apart from the rest.
 include(cmake/python_binding.cmake)
+
+# --- peer scorers (issue 46) ---
+# Label-free scorers from the literature beside synergy (docs/peer_scorers.md): the KSG mutual
+# information estimator and DemInf's per-episode score over it, and SPARC (Eigen's FFT module).
+# eval layer, Eigen only: no ROS, no torch.
+add_library(synil_peer_scorers src/eval/ksg.cpp src/eval/deminf_score.cpp src/eval/sparc.cpp)
+target_link_libraries(synil_peer_scorers PUBLIC synil_core)
+add_executable(synil_peer_scores src/tools/synil_peer_scores.cpp)
+target_link_libraries(synil_peer_scores synil_cli synil_peer_scorers synil_data)
+install(TARGETS synil_peer_scorers synil_peer_scores
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  synil_add_unit_test(test_ksg synil_peer_scorers)
+  target_include_directories(test_ksg SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
+  synil_add_unit_test(test_deminf_score synil_peer_scorers)
+  synil_add_unit_test(test_sparc synil_peer_scorers)
+  synil_add_unit_test(test_synil_peer_scores_cli synil_data)
+  target_compile_definitions(test_synil_peer_scores_cli PRIVATE
+    SYNIL_PEER_SCORES_BIN="$<TARGET_FILE:synil_peer_scores>")
+  add_dependencies(test_synil_peer_scores_cli synil_peer_scores)
+endif()
+# --- end peer scorers ---

@@ -1,0 +1,178 @@
+// synil_peer_scores: one label-free score per episode from a scorer of the literature beside
+// synergy (docs/peer_scorers.md), as the CSV `episode,score` that synil_curate's file:CSV
+// ranking reads.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "dataset_load_args.h"
+#include "synil/cli/command_line.h"
+#include "synil/cli/run_tool.h"
+#include "synil/core/atomic_file.h"
+#include "synil/core/errors.h"
+#include "synil/eval/deminf_score.h"
+#include "synil/eval/sparc.h"
+
+namespace {
+
+const char* kUsage =
+    R"(usage: synil_peer_scores --input DATA --scorer NAME --output scores.csv
+                         [--rate HZ] [--dims D1,D2,..]
+                         [--seed N] [--batch-size B] [--repeats R]
+                         [--format auto|csv|bags|bag|robomimic|d4rl] [--obs-keys K1,K2,..]
+                         [--filter-key KEY] [--topics topics.yaml]
+
+Scores every episode with one scorer and writes scores.csv: the header 'episode,score', then one
+line per episode in dataset order (higher = better), the form synil_curate's --ranking
+file:scores.csv reads. Scorers (docs/peer_scorers.md):
+
+  sparc                   spectral arc length of the speed |s_{t+1} - s_t| * HZ over the state
+                          columns --dims (Balasubramanian et al. 2012/2015: f_c 10 Hz, amplitude
+                          threshold 0.05, zero padding 4); closer to 0 = smoother
+  mutual_information_raw  DemInf's score (Hejna et al. 2025: each sample's KSG contribution to
+                          I(S;A), k = 5, 6, 7, in batches of B over R shuffled passes, clipped at
+                          the 1st/99th percentiles, standardised, averaged per episode) on the
+                          per-column standardised states and actions themselves, not on VAE
+                          latents as DemInf does
+
+  --input PATH        any dataset synil reads (as synil_score)
+  --scorer NAME       sparc | mutual_information_raw
+  --output FILE       the CSV to write (replaced whole, never half-written)
+  --rate HZ           sparc: the dataset's sampling rate (required for sparc)
+  --dims LIST         sparc: state columns by name (the dataset's state names, e.g.
+                      agent_pos_0, or s_3) or index; default all
+  --seed N            mutual_information_raw: the batches' shuffles (default 0)
+  --batch-size B      mutual_information_raw: samples per batch (default 1024, DemInf's)
+  --repeats R         mutual_information_raw: shuffled passes (default 4, DemInf's)
+  -h, --help          this text
+
+exit status: 0 ok, 2 bad input (e.g. an episode the scorer cannot score), 1 internal error
+)";
+
+std::vector<int> stateColumns(const std::string& list, const synil::Dataset& data) {
+  std::vector<int> dims;
+  for (const std::string& item : synil::commaList(list)) {
+    int found = -1;
+    for (int d = 0; d < data.stateDim; ++d)
+      if ((d < static_cast<int>(data.stateNames.size()) && data.stateNames[d] == item) ||
+          item == "s_" + std::to_string(d) || item == std::to_string(d))
+        found = d;
+    if (found < 0) {
+      std::string names;
+      for (const std::string& n : data.stateNames) names += (names.empty() ? "" : ", ") + n;
+      throw synil::InputError("--dims: '" + item + "' is not a state column (" + names + ")");
+    }
+    dims.push_back(found);
+  }
+  return dims;
+}
+
+std::vector<double> sparcScores(const synil::Dataset& data, const std::vector<int>& dims,
+                                double rate, const std::string& input) {
+  std::vector<double> scores;
+  for (const synil::Episode& e : data.episodes) {
+    const Eigen::VectorXd speed = synil::speedProfile(e, dims, rate);
+    if (speed.size() < 2)
+      throw synil::InputError(input + ": episode '" + e.name + "' has " +
+                              std::to_string(e.steps()) + " steps; SPARC needs at least 3");
+    if (speed.maxCoeff() <= 0.0)
+      throw synil::InputError(input + ": episode '" + e.name +
+                              "' never moves in the --dims columns; SPARC is undefined");
+    scores.push_back(synil::sparc(speed, rate));
+  }
+  return scores;
+}
+
+std::vector<double> rawMutualInformationScores(const synil::Dataset& data,
+                                               const synil::DemInfParams& params,
+                                               const std::string& input) {
+  const long n = data.totalSteps();
+  synil::RowMatrix s(n, data.stateDim), a(n, data.actionDim);
+  std::vector<int> episodeOf;
+  long row = 0;
+  for (std::size_t e = 0; e < data.episodes.size(); ++e) {
+    const synil::Episode& ep = data.episodes[e];
+    s.middleRows(row, ep.steps()) = ep.states;
+    a.middleRows(row, ep.steps()) = ep.actions;
+    row += ep.steps();
+    episodeOf.insert(episodeOf.end(), ep.steps(), static_cast<int>(e));
+  }
+  const int kMax = *std::max_element(params.ks.begin(), params.ks.end());
+  if (n < kMax + 1)
+    throw synil::InputError(input + ": " + std::to_string(n) + " samples; the KSG estimator (k = " +
+                            std::to_string(kMax) + ") needs at least " + std::to_string(kMax + 1));
+  const synil::DemInfResult r =
+      synil::demInfEpisodeScores(synil::standardizedColumns(s), synil::standardizedColumns(a),
+                                 episodeOf, static_cast<int>(data.episodes.size()), params);
+  std::fprintf(stderr,
+               "mutual_information_raw: %ld samples, %ld batches of %ld, %ld scores, %ld "
+               "undefined (k or more identical samples) dropped\n",
+               n, r.batches, r.batchSize, r.scores, r.undefinedScores);
+  std::vector<double> scores(r.episodeScores.data(),
+                             r.episodeScores.data() + r.episodeScores.size());
+  for (std::size_t e = 0; e < scores.size(); ++e)
+    if (!std::isfinite(scores[e]))
+      throw synil::InputError(input + ": episode '" + data.episodes[e].name +
+                              "' got no defined KSG score (its samples all coincide)");
+  return scores;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return synil::runTool([&]() -> int {
+    std::string input, scorer, output, dimsList;
+    double rate = 0.0;
+    synil::DatasetLoadOptions load;
+    synil::DemInfParams deminf;
+    synil::CommandLine args(argc, argv, kUsage);
+    while (args.next()) {
+      if (args.is("--input"))
+        input = args.value();
+      else if (args.is("--scorer"))
+        scorer = args.value();
+      else if (args.is("--output"))
+        output = args.value();
+      else if (args.is("--rate"))
+        rate = args.number();
+      else if (args.is("--dims"))
+        dimsList = args.value();
+      else if (args.is("--seed"))
+        deminf.seed = static_cast<std::uint32_t>(args.unsignedInteger());
+      else if (args.is("--batch-size"))
+        deminf.batchSize = args.integer(8);
+      else if (args.is("--repeats"))
+        deminf.repeats = args.integer(1);
+      else if (!synil::parseDatasetLoadOption(args, load))
+        args.unknown();
+    }
+    synil::requireOption(input, "--input");
+    synil::requireOption(scorer, "--scorer");
+    synil::requireOption(output, "--output");
+    if (scorer != "sparc" && scorer != "mutual_information_raw")
+      throw synil::InputError("--scorer: '" + scorer +
+                              "' is not a scorer (sparc, mutual_information_raw)");
+    if (scorer == "sparc" && !(rate > 0.0))
+      throw synil::InputError("--rate: sparc needs the dataset's sampling rate in Hz (> 0)");
+
+    const synil::Dataset data = synil::loadDataset(input, load);
+    if (data.episodes.empty()) throw synil::InputError(input + ": no episodes");
+    for (const synil::Episode& e : data.episodes)
+      if (e.name.find_first_of(",\n\r") != std::string::npos || e.name.empty())
+        throw synil::InputError(input + ": episode name '" + e.name +
+                                "' cannot be a CSV field (empty, or holds a comma or newline)");
+    const std::vector<double> scores =
+        scorer == "sparc" ? sparcScores(data, stateColumns(dimsList, data), rate, input)
+                          : rawMutualInformationScores(data, deminf, input);
+    synil::writeCFileAtomically(output, [&](std::FILE* out) {
+      std::fputs("episode,score\n", out);
+      for (std::size_t e = 0; e < scores.size(); ++e)
+        std::fprintf(out, "%s,%.17g\n", data.episodes[e].name.c_str(), scores[e]);
+    });
+    std::fprintf(stderr, "wrote %s: %zu episodes (%s)\n", output.c_str(), scores.size(),
+                 scorer.c_str());
+    return synil::kExitOk;
+  });
+}
