@@ -13,6 +13,7 @@
 #include "synil/core/atomic_file.h"
 #include "synil/core/errors.h"
 #include "synil/eval/deminf_score.h"
+#include "synil/eval/deminf_scorer.h"
 #include "synil/eval/sparc.h"
 
 namespace {
@@ -31,6 +32,11 @@ file:scores.csv reads. Scorers (docs/peer_scorers.md):
   sparc                   spectral arc length of the speed |s_{t+1} - s_t| * HZ over the state
                           columns --dims (Balasubramanian et al. 2012/2015: f_c 10 Hz, amplitude
                           threshold 0.05, zero padding 4); closer to 0 = smoother
+  mutual_information      DemInf (Hejna et al. 2025): a beta-VAE for the states and one for the
+                          actions (2 x 512 ReLU, latent = columns - 1, KL weight 0.05, Adam
+                          1e-4, batch 256, at most 50 000 steps, stopped on 10 % of the
+                          episodes held out), then each sample's KSG contribution to I(S;A) over
+                          the pairs of encoder means, as mutual_information_raw below
   mutual_information_raw  DemInf's score (Hejna et al. 2025: each sample's KSG contribution to
                           I(S;A), k = 5, 6, 7, in batches of B over R shuffled passes, clipped at
                           the 1st/99th percentiles, standardised, averaged per episode) on the
@@ -38,14 +44,16 @@ file:scores.csv reads. Scorers (docs/peer_scorers.md):
                           latents as DemInf does
 
   --input PATH        any dataset synil reads (as synil_score)
-  --scorer NAME       sparc | mutual_information_raw
+  --scorer NAME       sparc | mutual_information | mutual_information_raw
   --output FILE       the CSV to write (replaced whole, never half-written)
   --rate HZ           sparc: the dataset's sampling rate (required for sparc)
   --dims LIST         sparc: state columns by name (the dataset's state names, e.g.
                       agent_pos_0, or s_3) or index; default all
-  --seed N            mutual_information_raw: the batches' shuffles (default 0)
-  --batch-size B      mutual_information_raw: samples per batch (default 1024, DemInf's)
-  --repeats R         mutual_information_raw: shuffled passes (default 4, DemInf's)
+  --seed N            mutual_information(_raw): the batches' shuffles, the held-out episodes
+                      and the VAEs' initialisation (default 0)
+  --batch-size B      mutual_information(_raw): samples per KSG batch (default 1024, DemInf's)
+  --repeats R         mutual_information(_raw): shuffled passes (default 4, DemInf's)
+  --vae-max-steps N   mutual_information: cap on each VAE's training steps (default 50000)
   -h, --help          this text
 
 exit status: 0 ok, 2 bad input (e.g. an episode the scorer cannot score), 1 internal error
@@ -119,6 +127,32 @@ std::vector<double> rawMutualInformationScores(const synil::Dataset& data,
   return scores;
 }
 
+std::vector<double> mutualInformationScores(const synil::Dataset& data,
+                                            const synil::DemInfScorerParams& params,
+                                            const std::string& input) {
+  const synil::DemInfScorerResult r = synil::demInfScoreDataset(data, params);
+  auto report = [](const char* name, const synil::VaeFit& fit) {
+    std::fprintf(stderr,
+                 "mutual_information: %s VAE: %ld steps, held-out squared error %.4g per row "
+                 "(the training mean: %.4g)\n",
+                 name, fit.steps, fit.heldOutReconstruction, fit.heldOutMeanBaseline);
+  };
+  report("state", r.stateFit);
+  report("action", r.actionFit);
+  std::fprintf(stderr,
+               "mutual_information: %zu episodes held out; %ld batches of %ld, %ld scores, %ld "
+               "undefined dropped\n",
+               r.heldOutEpisodes.size(), r.scores.batches, r.scores.batchSize, r.scores.scores,
+               r.scores.undefinedScores);
+  std::vector<double> scores(r.scores.episodeScores.data(),
+                             r.scores.episodeScores.data() + r.scores.episodeScores.size());
+  for (std::size_t e = 0; e < scores.size(); ++e)
+    if (!std::isfinite(scores[e]))
+      throw synil::InputError(input + ": episode '" + data.episodes[e].name +
+                              "' got no defined KSG score (its samples all coincide)");
+  return scores;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -127,6 +161,7 @@ int main(int argc, char** argv) {
     double rate = 0.0;
     synil::DatasetLoadOptions load;
     synil::DemInfParams deminf;
+    long vaeMaxSteps = 50000;
     synil::CommandLine args(argc, argv, kUsage);
     while (args.next()) {
       if (args.is("--input"))
@@ -145,15 +180,18 @@ int main(int argc, char** argv) {
         deminf.batchSize = args.integer(8);
       else if (args.is("--repeats"))
         deminf.repeats = args.integer(1);
+      else if (args.is("--vae-max-steps"))
+        vaeMaxSteps = args.integer(1);
       else if (!synil::parseDatasetLoadOption(args, load))
         args.unknown();
     }
     synil::requireOption(input, "--input");
     synil::requireOption(scorer, "--scorer");
     synil::requireOption(output, "--output");
-    if (scorer != "sparc" && scorer != "mutual_information_raw")
+    if (scorer != "sparc" && scorer != "mutual_information" && scorer != "mutual_information_raw")
       throw synil::InputError("--scorer: '" + scorer +
-                              "' is not a scorer (sparc, mutual_information_raw)");
+                              "' is not a scorer (sparc, mutual_information, "
+                              "mutual_information_raw)");
     if (scorer == "sparc" && !(rate > 0.0))
       throw synil::InputError("--rate: sparc needs the dataset's sampling rate in Hz (> 0)");
 
@@ -163,9 +201,14 @@ int main(int argc, char** argv) {
       if (e.name.find_first_of(",\n\r") != std::string::npos || e.name.empty())
         throw synil::InputError(input + ": episode name '" + e.name +
                                 "' cannot be a CSV field (empty, or holds a comma or newline)");
+    synil::DemInfScorerParams learned;
+    learned.ksg = deminf;
+    learned.vae.seed = deminf.seed;
+    learned.vae.maxSteps = vaeMaxSteps;
     const std::vector<double> scores =
         scorer == "sparc" ? sparcScores(data, stateColumns(dimsList, data), rate, input)
-                          : rawMutualInformationScores(data, deminf, input);
+        : scorer == "mutual_information" ? mutualInformationScores(data, learned, input)
+                                         : rawMutualInformationScores(data, deminf, input);
     synil::writeCFileAtomically(output, [&](std::FILE* out) {
       std::fputs("episode,score\n", out);
       for (std::size_t e = 0; e < scores.size(); ++e)

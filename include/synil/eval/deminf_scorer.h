@@ -1,0 +1,31 @@
+// DemInf's `mutual_information` scorer on a whole dataset: a β-VAE for the states and one for
+// the actions (trained with a held-out share of the episodes), then DemInf's KSG score over the
+// pairs of encoder means (docs/peer_scorers.md).
+#pragma once
+
+#include <vector>
+
+#include "synil/core/dataset.h"
+#include "synil/eval/deminf_score.h"
+#include "synil/learning/vae.h"
+
+namespace synil {
+
+struct DemInfScorerParams {
+  DemInfParams ksg;
+  // latentDim 0: the input size − 1 (at least 1), as the reference's robomimic state VAEs
+  // (13 → 12 state, 7 → 6 action). The action VAE is seeded with vae.seed + 1.
+  VaeParams vae;
+  double heldOutFraction = 0.1;  // of the episodes (at least 1), chosen with vae.seed
+};
+
+struct DemInfScorerResult {
+  DemInfResult scores;  // every episode is scored, the held-out ones included
+  VaeFit stateFit, actionFit;
+  std::vector<int> heldOutEpisodes;
+};
+
+// Throws InputError when the dataset has fewer than 2 episodes.
+DemInfScorerResult demInfScoreDataset(const Dataset& data, const DemInfScorerParams& params = {});
+
+}  // namespace synil
