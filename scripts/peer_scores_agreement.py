@@ -2,7 +2,8 @@
 """Spearman agreement of peer scores (synil_peer_scores CSVs) with labels, beside mean xi and
 duration, as synil_validate computes it: rho of the ranking (higher = better; duration and the
 other lower-is-better rankings negated) against the label, a 95 % percentile bootstrap interval
-over episodes, and the share of resamples in which the ranking beats duration.
+over episodes, the share of resamples in which the ranking beats duration, and the ranking's own
+Spearman with shortness (-duration), to see how much of it is length.
 
 usage: peer_scores_agreement.py VALIDATE_JSON NAME=SCORES.csv [NAME=SCORES.csv ...]
        [--resamples N] [--seed N]
@@ -57,10 +58,11 @@ def main():
     rng = np.random.default_rng(args.seed)
     n = len(episodes)
     draws = [rng.integers(0, n, n) for _ in range(args.resamples)]
-    print(f"{n} episodes, label: {report.get('labels', {}).get('source', 'from validate.json')}, "
+    print(f"{n} episodes, label: {report.get('labels', 'from validate.json')}, "
           f"{args.resamples} resamples, seed {args.seed}")
-    print("| ranking | Spearman rho | 95 % interval | share of resamples beating duration |")
-    print("|---|---|---|---|")
+    print("| ranking | Spearman rho | 95 % interval | share of resamples beating duration "
+          "| rho with shortness (-duration) |")
+    print("|---|---|---|---|---|")
     for name, values in rankings.items():
         rho = spearman(values, labels)
         boot, beats = [], []
@@ -72,7 +74,8 @@ def main():
                 beats.append(r > d)
         lo, hi = np.percentile(boot, [2.5, 97.5])
         share = "—" if name == "duration" else f"{np.mean(beats):.2f}"
-        print(f"| {name} | {rho:+.2f} | [{lo:+.2f}, {hi:+.2f}] | {share} |")
+        short = spearman(values, rankings["duration"])
+        print(f"| {name} | {rho:+.2f} | [{lo:+.2f}, {hi:+.2f}] | {share} | {short:+.2f} |")
 
 
 if __name__ == "__main__":
