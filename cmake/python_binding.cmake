@@ -9,11 +9,11 @@ find_package(pybind11 CONFIG REQUIRED)
 # NO_EXTRAS: no link-time optimisation (its serial-LTRANS note would break the warning-free build).
 pybind11_add_module(synil_python MODULE NO_EXTRAS
   src/python/module.cpp src/python/array_input.cpp src/python/scoring.cpp src/python/data.cpp
-  src/python/models.cpp)
+  src/python/models.cpp src/python/peer_scorers.cpp)
 set_target_properties(synil_python PROPERTIES OUTPUT_NAME _synil
   CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
-target_link_libraries(synil_python PRIVATE synil_doctor_input synil_doctor_lib synil_learning
+target_link_libraries(synil_python PRIVATE synil_peer_scorers synil_doctor_input synil_doctor_lib synil_learning
   synil_data synil_io synil_core)
 add_dependencies(synil_python synil_version)
 install(TARGETS synil_python LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})

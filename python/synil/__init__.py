@@ -6,8 +6,12 @@ from synil._synil import (  # noqa: F401
     RewardModel,
     StreamingScorer,
     __version__,
+    deminf_episode_scores,
     doctor,
     git_hash,
+    ksg_contributions,
+    ksg_mutual_information,
     load_dataset,
     score,
+    sparc,
 )

@@ -29,4 +29,5 @@ PYBIND11_MODULE(_synil, m) {
   synil::python::bindScoring(m);
   synil::python::bindData(m);
   synil::python::bindModels(m);
+  synil::python::bindPeerScorers(m);
 }
