@@ -13,10 +13,10 @@
 #include "synil/core/normalizer.h"
 #include "synil/eval/curation.h"
 #include "synil/eval/doctor_input.h"
-#include "synil/eval/tuned_params.h"
 #include "synil/io/hdf5_curation.h"
 #include "synil/io/hdf5_io.h"
 #include "synil/io/stats_io.h"
+#include "synil/io/tuned_params.h"
 
 namespace {
 
