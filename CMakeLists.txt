@@ -106,7 +106,7 @@ add_library(synil_data
   src/data/bag_io.cpp src/data/bag_writer.cpp src/data/bag_state_action.cpp
   src/data/bag_reindex.cpp src/data/bag_structure.cpp src/data/bag_transforms.cpp
   src/data/ros_conversions.cpp src/data/dataset_io.cpp src/data/training_input.cpp
-  src/data/message_layout.cpp src/data/lerobot_io.cpp)
+  src/data/message_layout.cpp src/data/lerobot_io.cpp src/data/child_process.cpp)
 # roslz4 and bz2: the bag structure check decompresses chunks as rosbag would; tf2: state.tf.
 target_link_libraries(synil_data PUBLIC synil_io synil_core ${SYNIL_BAG_LIBRARIES}
   PRIVATE yaml-cpp ${tf2_LIBRARIES} roslz4 bz2)

@@ -20,6 +20,7 @@
 #include <stdexcept>
 
 #include "bag_common.h"
+#include "child_process.h"
 #include "synil/core/errors.h"
 #include "synil/data/bag_io.h"
 
@@ -35,35 +36,6 @@ std::string directoryOf(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   if (slash == std::string::npos) return ".";
   return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-// Runs argv with stdout+stderr to `logPath`; returns the exit status (-1 if it could not run).
-int run(const std::vector<std::string>& args, const std::string& logPath) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    const int fd = ::open(logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, 1);
-      ::dup2(fd, 2);
-    }
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // Removes the temporary directory and what is in it (one level).
@@ -113,8 +85,8 @@ ReindexResult reindexBag(const std::string& input, const std::string& outputArg)
                              " not found: install Debian's python3-rosbag (rosbag CLI), or "
                              "set SYNIL_ROSBAG_CLI");
   }
-  const int status = run({cli, "reindex", "-q", "--output-dir", tmp, input}, log);
-  const std::string messages = readText(log);
+  const int status = detail::runLogged({cli, "reindex", "-q", "--output-dir", tmp, input}, log);
+  const std::string messages = detail::readText(log);
 
   ReindexResult result;
   result.output = output;

@@ -16,6 +16,7 @@
 #include <map>
 #include <sstream>
 
+#include "child_process.h"
 #include "synil/core/errors.h"
 #include "synil/core/package_paths.h"
 #include "synil/io/csv_io.h"
@@ -29,36 +30,6 @@ namespace fs = std::filesystem;
 std::string envOr(const char* name, const std::string& fallback) {
   const char* value = std::getenv(name);
   return value && *value ? value : fallback;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-// Runs argv with stdout and stderr to `logPath`; the exit status, or -1 if it did not run to an
-// exit (could not start, or a signal).
-int run(const std::vector<std::string>& args, const std::string& logPath) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) return -1;
-  if (pid == 0) {
-    const int fd = ::open(logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, 1);
-      ::dup2(fd, 2);
-    }
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 class TemporaryDirectory {
@@ -243,15 +214,15 @@ LerobotDataset readLerobotDataset(const std::string& dir, const LerobotReadOptio
     args.push_back("--state");
     args.push_back(keys);
   }
-  const int status = run(args, log);
+  const int status = detail::runLogged(args, log);
   if (status == 2) {
-    std::string message = lastLine(readText(log));
+    std::string message = lastLine(detail::readText(log));
     if (message.rfind("error: ", 0) == 0) message = message.substr(7);
     throw InputError(message);
   }
   if (status != 0)
     throw std::runtime_error(dir + ": the LeRobot converter failed (exit " +
-                             std::to_string(status) + "): " + readText(log));
+                             std::to_string(status) + "): " + detail::readText(log));
   return readLerobotConversion(out);
 }
 

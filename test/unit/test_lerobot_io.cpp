@@ -391,19 +391,12 @@ TEST(LerobotDropCommand, BadListsAreNamed) {
 // synil_curate's own list (episode,value,rank,status) is read as it is written.
 TEST(LerobotDropCommand, ReadsSynilCuratesList) {
   TempDir tmp;
-  std::ofstream(tmp.file("list.csv")) << "episode,value,rank,status
-      0,
-      -0.1, 1,
-      kept
-      "
-      "4,-0.5,3,dropped
-      2,
-      -0.2, 2,
-      kept ";
-      const auto r = synil_test::runCapture("/usr/bin/python3 " + kScripts +
-                                                "/lerobot_drop_command.py " + tmp.file("list.csv") +
-                                                " --dataset " + kFixture + " --repo-id user/g1",
-                                            tmp.path());
+  std::ofstream(tmp.file("list.csv")) << "episode,value,rank,status\n0,-0.1,1,kept\n"
+                                         "4,-0.5,3,dropped\n2,-0.2,2,kept\n";
+  const auto r = synil_test::runCapture("/usr/bin/python3 " + kScripts +
+                                            "/lerobot_drop_command.py " + tmp.file("list.csv") +
+                                            " --dataset " + kFixture + " --repo-id user/g1",
+                                        tmp.path());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("--operation.episode_indices '[4]'"), std::string::npos) << r.out;
 }
