@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "synil/core/correlation.h"
@@ -91,6 +92,42 @@ TEST(Bootstrap, BeatsTheReferenceShare) {
   const auto a = bootstrapAgreement({labels, noisy(25, 4.0)}, labels, units, o, 1);
   EXPECT_DOUBLE_EQ(a[0].beatsReferenceShare, 1.0);
   EXPECT_DOUBLE_EQ(a[1].beatsReferenceShare, 0.0);  // never strictly above itself
+}
+
+// The interval endpoints against an independent computation on the same resample indices:
+// SciPy's Spearman and Kendall per draw, NumPy's percentile
+// (test/scripts/check_bootstrap_numpy.py). Tied values (rounded rankings) and a few operators'
+// groups make the draws non-trivial.
+TEST(Bootstrap, EndpointsMatchNumPyOnTheSameDraws) {
+  std::vector<double> labels = noisy(40, 0.0), a = noisy(40, 1.0), b = noisy(40, 2.5);
+  for (double& v : a) v = std::round(v / 4.0);  // ties
+  std::vector<std::string> groups;
+  for (int i = 0; i < 40; ++i) groups.push_back("op" + std::to_string(i % 8));
+  const auto units = resamplingUnits(40, groups);
+  BootstrapOptions o;
+  o.resamples = 400;
+  o.seed = 11;
+  const std::vector<std::vector<int>> draws = bootstrapDraws(units, o);
+  const auto ours = bootstrapAgreement({a, b}, labels, units, o, -1);
+  const std::string path = writeFile(
+      "bootstrap.json",
+      nlohmann::json(
+          {{"rankings", {a, b}}, {"labels", labels}, {"draws", draws}, {"level", o.level}})
+          .dump());
+  const synil_test::RunResult r =
+      synil_test::runCapture(std::string(SYNIL_PYTHON) + " " + SYNIL_SOURCE_DIR +
+                                 "/test/scripts/check_bootstrap_numpy.py " + path,
+                             synil_test::freshTempDir("synil_bootstrap_numpy"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json numpy = nlohmann::json::parse(r.out);
+  for (std::size_t k = 0; k < ours.size(); ++k) {
+    EXPECT_EQ(ours[k].usedResamples, numpy["used"][k].get<long>()) << k;
+    EXPECT_NEAR(ours[k].spearmanInterval.low, numpy["spearman"][k][0].get<double>(), 1e-12) << k;
+    EXPECT_NEAR(ours[k].spearmanInterval.high, numpy["spearman"][k][1].get<double>(), 1e-12) << k;
+    EXPECT_NEAR(ours[k].kendallInterval.low, numpy["kendall"][k][0].get<double>(), 1e-12) << k;
+    EXPECT_NEAR(ours[k].kendallInterval.high, numpy["kendall"][k][1].get<double>(), 1e-12) << k;
+    EXPECT_LT(ours[k].spearmanInterval.low, ours[k].spearmanInterval.high) << "a degenerate case";
+  }
 }
 
 TEST(Bootstrap, GroupResamplingWidensWhenGroupsDominate) {
