@@ -41,10 +41,16 @@ def read_run(path):
             markdown_table(path, lines, RETURN_HEADER))
 
 
+# The SSRR fit column, as tables since 2026-12-25 (the test split) and before (held-out) name it.
+FIT_COLUMN = ("SSRR fit R² (test)", "SSRR fit R² (held-out)")
+
+
 def column(path, row, name):
-    if name not in row:
-        sys.exit(f"error: {path}: no column '{name}' (dataset {row.get('dataset')})")
-    return row[name]
+    """The cell of column `name` (or the first present of a tuple of names); exits naming it."""
+    for n in (name if isinstance(name, tuple) else (name,)):
+        if n in row:
+            return row[n]
+    sys.exit(f"error: {path}: no column '{name}' (dataset {row.get('dataset')})")
 
 
 def mean_part(cell):
@@ -75,7 +81,7 @@ def compare(paths, labels):
         return lines
 
     out = side_by_side(0, [("windows", "windows"), ("SSRR Pearson", "SSRR r"), ("ξ", "ξ r"),
-                           ("SSRR fit R² (held-out)", "fit R²")], "paper",
+                           (FIT_COLUMN, "fit R²")], "paper",
                        lambda row: column(paths[0], row, paper_corr).split(" ")[0])
     out.append("")
     out += side_by_side(1, [("BC", "BC"), ("SynIL", "SynIL"), ("IQL (true reward)", "IQL-true")],

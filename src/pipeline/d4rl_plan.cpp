@@ -93,9 +93,11 @@ const std::vector<D4rlMethod>& d4rlMethods() {
       // The offset ablation (the D4RL profiles' default is shift_nonnegative: falls end their
       // episodes) and the controls (docs/reward_scale.md).
       {"synil_offset_none", "SynIL, offset none", "iql", "synergy", {"--reward-offset", "none"}},
-      {"synil_shuffled", "SynIL, shuffled reward", "iql", "shuffled"},
-      {"iql_time", "IQL, r = -1 (time penalty)", "iql", "constant:-1"},
-      {"iql_survival", "IQL, r = +1 (survival)", "iql", "constant:1"},
+      // clang-format off
+      {"synil_shuffled", "SynIL, shuffled reward", "iql", "shuffled", {}, "", "", "", kShuffledControl},
+      {"iql_time", "IQL, r = -1 (time penalty)", "iql", "constant:-1", {}, "", "", "", kConstantControl},
+      {"iql_survival", "IQL, r = +1 (survival)", "iql", "constant:1", {}, "", "", "", kConstantControl},
+      // clang-format on
   };
   return methods;
 }

@@ -148,8 +148,9 @@ void writeD4rlTable(const PipelineProfile& profile, const PipelineLayout& layout
   const auto inPaper = [&](const D4rlMethod& m) { return column(m) < 3; };
   std::stable_sort(methods.begin(), methods.end(),
                    [&](const D4rlMethod& a, const D4rlMethod& b) { return column(a) < column(b); });
-  md << "\n## Normalised return 100 (R − R_random) / (R_expert − R_random), mean ± std over "
-        "seeds\n\nR_random and R_expert: this run's own reference returns (above), not D4RL's.\n\n"
+  md << "\n## Normalised return 100 (R − R_random) / (R_expert − R_random), mean ± population "
+        "std (ddof 0) over seeds\n\nR_random and R_expert: this run's own reference returns "
+        "(above), not D4RL's.\n\n"
      << "| dataset |";
   for (const D4rlMethod& m : methods) md << " " << m.label << " |";
   size_t columns = methods.size();
@@ -188,9 +189,12 @@ void writeD4rlTable(const PipelineProfile& profile, const PipelineLayout& layout
       }
       md << "\n";
     }
+  if (const std::string controls = controlsSection(methods); !controls.empty())
+    md << "\n" << controls;
 
   // Advantage weights of every IQL row, as the arm table has them (docs/reward_scale.md).
-  md << "\n## Advantage weights at the end of training (IQL rows, mean ± std over seeds)\n\n"
+  md << "\n## Advantage weights at the end of training (IQL rows, mean ± population std over "
+        "seeds)\n\n"
         "ESS / n of w = min(exp(beta A), clip) (1: every weight equal, i.e. BC), the share "
         "clipped, and the reward's normalisation factor.\n\n| dataset | method | reward "
         "normalisation | ESS / n | share clipped | mean A | std A "

@@ -96,9 +96,9 @@ const std::vector<PipelineMethod>& pipelineMethods() {
       // The offset ablation (the arm's default is none: success ends its episodes) and the
       // controls: what the synergy signal adds beyond "be quick" (docs/reward_scale.md).
       {"synil_shift", "SynIL, reward offset shift_nonnegative", "iql", "synergy", {"--reward-offset", "shift_nonnegative"}},
-      {"synil_shuffled", "SynIL, shuffled reward (null control)", "iql", "shuffled"},
-      {"iql_time", "IQL, time penalty only (r = -1)", "iql", "constant:-1"},
-      {"iql_survival", "IQL, survival only (r = +1)", "iql", "constant:1"},
+      {"synil_shuffled", "SynIL, shuffled reward (null control)", "iql", "shuffled", {}, "", "", "", kShuffledControl},
+      {"iql_time", "IQL, time penalty only (r = -1)", "iql", "constant:-1", {}, "", "", "", kConstantControl},
+      {"iql_survival", "IQL, survival only (r = +1)", "iql", "constant:1", {}, "", "", "", kConstantControl},
   };
   // clang-format on
   return methods;

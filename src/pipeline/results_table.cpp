@@ -109,7 +109,7 @@ void writeResultsTable(const PipelineProfile& profile, const PipelineLayout& lay
      << "- " << utcNow() << "; " << machineDescription() << "\n\n";
 
   const bool square = profile.task == "square";
-  md << "## Success rate (%, mean ± std over seeds)\n\n"
+  md << "## Success rate (%, mean ± population std (ddof 0) over seeds)\n\n"
      << "| method | success % | per seed | paper, Robomimic " << (square ? "Square-MH" : "Can-MH")
      << " |\n|---|---|---|---|\n";
   std::ostringstream times;
@@ -146,9 +146,10 @@ void writeResultsTable(const PipelineProfile& profile, const PipelineLayout& lay
           << format("%.0f ± %.0f", t.mean, t.std) << " | " << format("%.1f ± %.1f", v.mean, v.std)
           << " |\n";
   }
-  md << "\n" << times.str() << "\n";
+  md << "\n" << controlsSection(selectedMethods(profile)) << times.str() << "\n";
 
-  md << "## Advantage weights at the end of training (IQL methods, mean ± std over seeds)\n\n"
+  md << "## Advantage weights at the end of training (IQL methods, mean ± population std over "
+        "seeds)\n\n"
      << "w = min(exp(beta A), clip) on up to " << IqlLearner::kDiagnosticBatch
      << " evenly spaced training transitions, A = min(Q1, Q2)(s, a) - V(s). ESS: effective "
         "sample size (sum w)^2 / (n sum w^2) as a fraction of n (1: every weight equal, i.e. "

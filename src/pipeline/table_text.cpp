@@ -67,6 +67,14 @@ std::string stagesSection(const std::string& stampDir, const std::vector<std::st
   return md + format("| sum (stages ran up to %.0f side by side) | %.1f |\n", jobs, total);
 }
 
+std::string controlsSection(const std::vector<PlanMethod>& methods) {
+  std::string text;
+  for (const PlanMethod& m : methods)
+    if (!m.control.empty()) text += "- " + m.label + ": " + m.control + ".\n";
+  return text.empty() ? text
+                      : "**Controls** (each differs from SynIL in one thing):\n\n" + text + "\n";
+}
+
 void writeTableFile(const std::string& runDir, const std::string& text) {
   const std::string path = runDir + "/table.md";
   std::ofstream out(path);

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "synil/pipeline/plan_method.h"
+
 namespace synil {
 
 struct MeanStd {
@@ -20,6 +22,9 @@ std::string utcNow();
 // "## Stages": each stage's wall seconds from its stamp ("—" without one) and their sum.
 std::string stagesSection(const std::string& stampDir, const std::vector<std::string>& stageIds,
                           int jobs);
+// "**Controls**": each control row among `methods` and what it shares with its treatment; ""
+// when there is none.
+std::string controlsSection(const std::vector<PlanMethod>& methods);
 // RUN_DIR/table.md; std::runtime_error naming it if it cannot be written.
 void writeTableFile(const std::string& runDir, const std::string& text);
 

@@ -60,3 +60,17 @@ def test_not_a_d4rl_table_is_named(tmp_path):
     result = run(a, a)
     assert result.returncode != 0
     assert f"{a}: no table starting '| dataset | windows | SSRR Pearson |'" in result.stderr
+
+
+def test_a_test_split_table_beside_a_held_out_one(tmp_path):
+    # Tables since the SSRR test split name the fit column "(test)"; older ones "(held-out)".
+    a, b = str(tmp_path / "a.md"), str(tmp_path / "b.md")
+    table(a, [("hopper-medium-expert", 1508, "0.6098", "0.597", "0.982", "85.8 ± 5.1")])
+    table(b, [("hopper-medium-expert", 1700, "0.8100", "0.650", "0.900", "70.1 ± 3.3")])
+    with open(b) as f:
+        text = f.read().replace("SSRR fit R² (held-out)", "SSRR fit R² (test)")
+    with open(b, "w") as f:
+        f.write(text)
+    result = run(a, b)
+    assert result.returncode == 0, result.stderr
+    assert "| 0.982 | 0.900 |" in result.stdout

@@ -153,6 +153,12 @@ TEST_F(D4rlPipelineTest, TableHasEveryCellAndThePapersNumbers) {
       << table;
   // This profile has no test split: the fit cells say theirs is the validation score.
   EXPECT_NE(table.find(" (val.) |"), std::string::npos) << table;
+  // The controls say what they share with SynIL.
+  EXPECT_NE(table.find("- SynIL, shuffled reward: shares SynIL's reward model"), std::string::npos)
+      << table;
+  EXPECT_NE(table.find("- IQL, r = -1 (time penalty): shares SynIL's IQL settings"),
+            std::string::npos)
+      << table;
 }
 
 TEST_F(D4rlPipelineTest, RerunSkipsEveryStage) {

@@ -167,7 +167,7 @@ TEST_F(PipelineTest, EveryArtefactExistsLoadsAndIsSane) {
   // The raw score beside the SSRR reward, and the reward model's fit record.
   for (const char* line : {"| SSRR window sum | ", "| xi (the raw score, no model) | ",
                            "| ln sigma (per step, the paper's literal reading) | ",
-                           "SSRR fit of the window sums to xi", "| train | ", "| held-out | "})
+                           "SSRR fit of the window sums to xi", "| train | ", "| validation | "})
     EXPECT_NE(correlation.find(line), std::string::npos) << line << "\n" << correlation;
   const std::string table = readAll(run() + "/table.md");
   for (const char* label :
@@ -177,6 +177,15 @@ TEST_F(PipelineTest, EveryArtefactExistsLoadsAndIsSane) {
         "| SynIL, shuffled reward (null control) | ", "| IQL, time penalty only (r = -1) | ",
         "| IQL, survival only (r = +1) | "})
     EXPECT_NE(table.find(label), std::string::npos) << label << "\n" << table;
+  // Each control says what it shares with its treatment; the ± says its ddof.
+  EXPECT_NE(table.find("**Controls** (each differs from SynIL in one thing):\n\n- SynIL, "
+                       "shuffled reward (null control): shares SynIL's reward model"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("- IQL, survival only (r = +1): shares SynIL's IQL settings"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("mean ± population std (ddof 0) over seeds"), std::string::npos) << table;
   EXPECT_NE(table.find("94.0 ± 3.3"), std::string::npos);   // the paper's column
   EXPECT_NE(table.find("| 20-step |"), std::string::npos);  // the correlation table inside
 

@@ -8,6 +8,15 @@
 
 namespace synil {
 
+// What the controls of both tables share with their treatment, the SynIL row.
+inline constexpr const char* kShuffledControl =
+    "shares SynIL's reward model, reward normalisation and offset (the factor and offset are "
+    "computed on SynIL's rewards before the permutation); differs in the order of the per-step "
+    "rewards alone, permuted across the dataset (seeded by the policy seed)";
+inline constexpr const char* kConstantControl =
+    "shares SynIL's IQL settings, data and reward normalisation; differs in the reward, a "
+    "constant at every step (no offset), instead of the SSRR model's";
+
 struct PlanMethod {
   std::string id;     // file and stage names: bc, synil, iql_true
   std::string label;  // the table's row or column
@@ -21,6 +30,9 @@ struct PlanMethod {
   std::vector<std::string> trainArgs = {};
   // The paper's Robomimic numbers of an arm row, mean ± std over 3 seeds ("": none).
   std::string paperCanMh = "", paperExecutionSeconds = "", paperSquareMh = "";
+  // A control row: its treatment, what it shares with it and the one thing it changes (the
+  // table prints it under the results); "" for every other row.
+  std::string control = "";
 
   // Trains on the dataset's SSRR model, so waits for it (and is n/a where it has no window).
   bool usesRewardModel() const { return reward == "synergy" || reward == "shuffled"; }
