@@ -54,7 +54,7 @@ def test_clean_tree_passes(workdir):
 
 @pytest.mark.parametrize("relative, line, include, reason", [
     # a lower layer reaching up, as learning into eval before correlation.h moved to the core
-    ("src/learning/ssrr.cpp", 3, '#include "synil/core/correlation.h"', "a layer above it"),
+    ("src/learning/ssrr.cpp", 3, '#include "synil/eval/correlation.h"', "a layer above it"),
     ("include/synil/core/dataset.h", 2, "#include <synil/learning/policy.h>", "a layer above it"),
     # beside: data and learning share a rank
     ("src/data/bag.cpp", 2, '#include "synil/learning/policy.h"', "a layer beside it"),
