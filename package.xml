@@ -56,6 +56,8 @@
   <test_depend>python3-numpy</test_depend>
   <test_depend>python3-sklearn</test_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <!-- the LeRobot reader runs scripts/lerobot/lerobot_to_synil.mjs (docs/lerobot.md) -->
+  <exec_depend>nodejs</exec_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

@@ -58,6 +58,7 @@ DEBIAN = {
     "libmujoco-dev": SHLIBS,
     "python3-matplotlib": "python3-matplotlib",
     "python3-numpy": "python3-numpy",  # the Python binding (import synil)
+    "nodejs": "nodejs",  # the LeRobot reader's converter (scripts/lerobot/, docs/lerobot.md)
 }
 # Python modules synil's own scripts import (the .py nodes and plots), which package.xml's
 # rosdep keys above do not pull in by themselves.

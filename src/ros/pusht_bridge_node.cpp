@@ -8,8 +8,8 @@
 #include "synil/ArmObservation.h"
 #include "synil/StateAction.h"
 #include "synil/core/errors.h"
-#include "synil/sim/pusht_task_reward.h"
 #include "synil/ros/ros_params.h"
+#include "synil/sim/pusht_task_reward.h"
 
 namespace synil {
 

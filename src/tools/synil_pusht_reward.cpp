@@ -11,8 +11,8 @@
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
 #include "synil/core/errors.h"
-#include "synil/sim/pusht_coverage.h"
 #include "synil/io/hdf5_io.h"
+#include "synil/sim/pusht_coverage.h"
 
 namespace {
 

@@ -12,8 +12,8 @@
 #include "synil/ArmObservation.h"
 #include "synil/ResetArm.h"
 #include "synil/StateAction.h"
-#include "synil/sim/pusht_task_reward.h"
 #include "synil/sim/pusht_task.h"
+#include "synil/sim/pusht_task_reward.h"
 
 namespace {
 

@@ -8,10 +8,10 @@
 #include <string>
 
 #include "pusht_replay.h"
-#include "synil/sim/pusht_task_reward.h"
 #include "synil/io/hdf5_io.h"
 #include "synil/sim/numpy_random_state.h"
 #include "synil/sim/pusht_task.h"
+#include "synil/sim/pusht_task_reward.h"
 
 namespace {
 
