@@ -17,8 +17,9 @@
 
 namespace synil {
 
-// --path-dims: state columns by name (the dataset's state names, or s_N) or index.
-inline std::vector<int> parsePathDims(const std::string& list, const Dataset& data) {
+// --path-dims (or `option`): state columns by name (the dataset's state names, or s_N) or index.
+inline std::vector<int> parsePathDims(const std::string& list, const Dataset& data,
+                                      const std::string& option = "--path-dims") {
   std::vector<int> dims;
   for (const std::string& item : commaList(list)) {
     int found = -1;
@@ -29,7 +30,7 @@ inline std::vector<int> parsePathDims(const std::string& list, const Dataset& da
     if (found < 0) {
       std::string names;
       for (const std::string& n : data.stateNames) names += (names.empty() ? "" : ", ") + n;
-      throw InputError("--path-dims: '" + item + "' is not a state column (" + names + ")");
+      throw InputError(option + ": '" + item + "' is not a state column (" + names + ")");
     }
     dims.push_back(found);
   }

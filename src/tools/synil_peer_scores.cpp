@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dataset_load_args.h"
+#include "ranking_sources.h"
 #include "synil/cli/command_line.h"
 #include "synil/cli/run_tool.h"
 #include "synil/core/atomic_file.h"
@@ -58,24 +59,6 @@ file:scores.csv reads. Scorers (docs/peer_scorers.md):
 
 exit status: 0 ok, 2 bad input (e.g. an episode the scorer cannot score), 1 internal error
 )";
-
-std::vector<int> stateColumns(const std::string& list, const synil::Dataset& data) {
-  std::vector<int> dims;
-  for (const std::string& item : synil::commaList(list)) {
-    int found = -1;
-    for (int d = 0; d < data.stateDim; ++d)
-      if ((d < static_cast<int>(data.stateNames.size()) && data.stateNames[d] == item) ||
-          item == "s_" + std::to_string(d) || item == std::to_string(d))
-        found = d;
-    if (found < 0) {
-      std::string names;
-      for (const std::string& n : data.stateNames) names += (names.empty() ? "" : ", ") + n;
-      throw synil::InputError("--dims: '" + item + "' is not a state column (" + names + ")");
-    }
-    dims.push_back(found);
-  }
-  return dims;
-}
 
 std::vector<double> sparcScores(const synil::Dataset& data, const std::vector<int>& dims,
                                 double rate, const std::string& input) {
@@ -206,7 +189,8 @@ int main(int argc, char** argv) {
     learned.vae.seed = deminf.seed;
     learned.vae.maxSteps = vaeMaxSteps;
     const std::vector<double> scores =
-        scorer == "sparc" ? sparcScores(data, stateColumns(dimsList, data), rate, input)
+        scorer == "sparc"
+            ? sparcScores(data, synil::parsePathDims(dimsList, data, "--dims"), rate, input)
         : scorer == "mutual_information" ? mutualInformationScores(data, learned, input)
                                          : rawMutualInformationScores(data, deminf, input);
     synil::writeCFileAtomically(output, [&](std::FILE* out) {
