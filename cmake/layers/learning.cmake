@@ -10,7 +10,7 @@ add_library(synil_learning
   src/learning/reward_model.cpp src/learning/ssrr_trainer.cpp src/learning/transitions.cpp
   src/learning/policy.cpp src/learning/policy_actor.cpp src/learning/iql.cpp
   src/learning/awr_diagnostics.cpp src/learning/sac.cpp src/learning/sac_replay_buffer.cpp
-  src/learning/sac_policy.cpp)
+  src/learning/sac_policy.cpp src/learning/optimizer_state.cpp)
 target_include_directories(synil_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(synil_learning PUBLIC synil_learning_config synil_core
   PRIVATE yaml-cpp ${TORCH_LIBRARIES})

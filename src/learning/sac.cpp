@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "optimizer_state.h"
 #include "progress.h"
 #include "sac_replay_buffer.h"
 #include "synil/core/errors.h"
@@ -43,7 +44,10 @@ std::vector<double> toVector(const torch::Tensor& t) {
   return std::vector<double>(c.data_ptr<double>(), c.data_ptr<double>() + c.numel());
 }
 
-constexpr const char* kCheckpointFormat = "synil_sac_checkpoint 1";
+// Format 2 saves the actor's and the critics' Adam over their flat buffers; format 1 (before
+// the flat buffers) saved it per parameter and is converted on load.
+constexpr const char* kCheckpointFormat = "synil_sac_checkpoint 2";
+constexpr const char* kCheckpointFormatPerParameterAdam = "synil_sac_checkpoint 1";
 
 // The hyperparameters a resumed run must share with its checkpoint (the run's length, its
 // evaluation and checkpoint intervals and the thread count may change).
@@ -65,11 +69,16 @@ void writeOptimizer(torch::serialize::OutputArchive& archive, const std::string&
   archive.write(key, sub);
 }
 
-void readOptimizer(torch::serialize::InputArchive& archive, const std::string& key,
-                   torch::optim::Optimizer& optimizer, const std::string& path) {
-  torch::serialize::InputArchive sub;
-  if (!archive.try_read(key, sub)) throw InputError(path + ": missing optimiser '" + key + "'");
-  optimizer.load(sub);
+// Module::load rebinds each parameter to the storage it read (Tensor::set_), which would cut
+// the parameter off its flat buffer: read into a copy, then copy the values in.
+void readModuleValues(torch::serialize::InputArchive& archive, const std::string& key,
+                      torch::nn::Sequential& net, const std::string& path) {
+  torch::nn::Sequential copy = detail::cloneNet(net);
+  detail::readModule(archive, key, *copy, path);
+  torch::NoGradGuard noGrad;
+  const std::vector<torch::Tensor> from = copy->parameters();
+  std::vector<torch::Tensor> to = net->parameters();
+  for (size_t i = 0; i < to.size(); ++i) to[i].copy_(from[i]);
 }
 
 }  // namespace
@@ -92,6 +101,9 @@ struct SacLearner::Impl {
   torch::nn::Sequential actor{nullptr}, q1{nullptr}, q2{nullptr};
   torch::nn::Sequential q1Target{nullptr}, q2Target{nullptr};
   torch::Tensor logAlpha;
+  // The actor's and the critics' optimisers each step one flat buffer their parameters are
+  // views of; the targets' buffer is laid out as the critics' (q1's, then q2's).
+  torch::Tensor actorFlat, qFlat, qTargetFlat;
   std::unique_ptr<torch::optim::Adam> actorOpt, qOpt, alphaOpt;
 
   std::vector<torch::Tensor> qParameters() const {
@@ -157,8 +169,10 @@ struct SacLearner::Impl {
     qOpt->zero_grad();
     criticLoss.backward();
     qOpt->step();
-    detail::polyak(*q1Target, *q1, config.polyak);
-    detail::polyak(*q2Target, *q2, config.polyak);
+    {
+      torch::NoGradGuard noGrad;
+      qTargetFlat.mul_(1.0 - config.polyak).add_(qFlat, config.polyak);
+    }
     ++updates;
     return out;
   }
@@ -231,10 +245,19 @@ SacLearner::SacLearner(int observationDim, int actionDim, const SacConfig& confi
     for (auto& p : (*net)->parameters()) p.set_requires_grad(false);
   const double initialLogAlpha = config.autoTemperature ? 0.0 : std::log(config.fixedAlpha);
   m.logAlpha = torch::full({1}, initialLogAlpha, torch::requires_grad(config.autoTemperature));
-  m.actorOpt = std::make_unique<torch::optim::Adam>(m.actor->parameters(),
+  m.actorFlat = detail::flattenParameters(m.actor->parameters());
+  m.qFlat = detail::flattenParameters(m.qParameters());
+  std::vector<torch::Tensor> targets = m.q1Target->parameters();
+  for (const auto& p : m.q2Target->parameters()) targets.push_back(p);
+  // The targets are never trained: no gradient buffers.
+  m.qTargetFlat = detail::flattenParameters(targets);
+  for (auto& p : targets) p.mutable_grad() = torch::Tensor();
+  m.qTargetFlat.mutable_grad() = torch::Tensor();
+  m.qTargetFlat.set_requires_grad(false);
+  m.actorOpt = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{m.actorFlat},
                                                     torch::optim::AdamOptions(config.lr));
-  m.qOpt =
-      std::make_unique<torch::optim::Adam>(m.qParameters(), torch::optim::AdamOptions(config.lr));
+  m.qOpt = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{m.qFlat},
+                                                torch::optim::AdamOptions(config.lr));
   m.alphaOpt = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{m.logAlpha},
                                                     torch::optim::AdamOptions(config.lr));
 }
@@ -354,17 +377,20 @@ void SacLearner::loadCheckpoint(const std::string& path) {
   Impl& m = *impl_;
   torch::serialize::InputArchive archive;
   detail::openArchive(archive, path);
-  if (detail::readString(archive, "format", path) != kCheckpointFormat)
-    throw InputError(path + ": not a " + std::string(kCheckpointFormat) + " file");
+  const std::string format = detail::readString(archive, "format", path);
+  const bool perParameterAdam = format == kCheckpointFormatPerParameterAdam;
+  if (format != kCheckpointFormat && !perParameterAdam)
+    throw InputError(path + ": format '" + format + "', not '" + kCheckpointFormat + "' (or '" +
+                     kCheckpointFormatPerParameterAdam + "', which is converted)");
   const std::string saved = detail::readString(archive, "config", path);
   if (saved != fingerprint(m.config, m.ds, m.da))
     throw InputError(path + ": made with other SAC settings (" + saved + ") than this run's (" +
                      fingerprint(m.config, m.ds, m.da) + ")");
-  detail::readModule(archive, "actor", *m.actor, path);
-  detail::readModule(archive, "q1", *m.q1, path);
-  detail::readModule(archive, "q2", *m.q2, path);
-  detail::readModule(archive, "q1_target", *m.q1Target, path);
-  detail::readModule(archive, "q2_target", *m.q2Target, path);
+  readModuleValues(archive, "actor", m.actor, path);
+  readModuleValues(archive, "q1", m.q1, path);
+  readModuleValues(archive, "q2", m.q2, path);
+  readModuleValues(archive, "q1_target", m.q1Target, path);
+  readModuleValues(archive, "q2_target", m.q2Target, path);
   torch::Tensor logAlpha, noiseState, updates, evaluations;
   if (!archive.try_read("log_alpha", logAlpha) ||
       !archive.try_read("noise_generator", noiseState) || !archive.try_read("updates", updates) ||
@@ -374,9 +400,15 @@ void SacLearner::loadCheckpoint(const std::string& path) {
     torch::NoGradGuard noGrad;
     m.logAlpha.copy_(logAlpha);
   }
-  readOptimizer(archive, "optimiser/actor", *m.actorOpt, path);
-  readOptimizer(archive, "optimiser/q", *m.qOpt, path);
-  readOptimizer(archive, "optimiser/alpha", *m.alphaOpt, path);
+  if (perParameterAdam) {
+    detail::readPerParameterAdamAsFlat(archive, "optimiser/actor", m.actor->parameters(),
+                                       *m.actorOpt, path);
+    detail::readPerParameterAdamAsFlat(archive, "optimiser/q", m.qParameters(), *m.qOpt, path);
+  } else {
+    detail::readFlatAdam(archive, "optimiser/actor", *m.actorOpt, path);
+    detail::readFlatAdam(archive, "optimiser/q", *m.qOpt, path);
+  }
+  detail::readOptimizer(archive, "optimiser/alpha", *m.alphaOpt, path);
   std::istringstream rng(detail::readString(archive, "rng", path));
   rng >> m.rng;
   if (!rng) throw InputError(path + ": 'rng' is not a std::mt19937_64 state");

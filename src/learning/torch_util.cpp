@@ -159,13 +159,6 @@ void readModule(torch::serialize::InputArchive& archive, const std::string& key,
   }
 }
 
-void polyak(torch::nn::Module& target, const torch::nn::Module& source, double rate) {
-  torch::NoGradGuard noGrad;
-  const auto from = source.parameters();
-  auto to = target.parameters();
-  for (size_t i = 0; i < to.size(); ++i) to[i].mul_(1.0 - rate).add_(from[i], rate);
-}
-
 torch::Tensor flattenParameters(const std::vector<torch::Tensor>& parameters) {
   if (parameters.empty()) throw std::logic_error("flattenParameters: no parameters");
   int64_t total = 0;

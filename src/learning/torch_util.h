@@ -35,9 +35,6 @@ void openArchive(torch::serialize::InputArchive& archive, const std::string& pat
 // Writes via PATH.partial and a rename, so a crash never leaves a half-written artefact.
 void saveArchive(torch::serialize::OutputArchive& archive, const std::string& path);
 
-// target <- (1 - rate) target + rate source, parameter by parameter (the critics' target
-// networks of IQL and SAC).
-void polyak(torch::nn::Module& target, const torch::nn::Module& source, double rate);
 // Moves `parameters` into one contiguous buffer (each becomes a view of it, with its gradient a
 // view of a second buffer) and returns that buffer as a leaf whose gradient is the second one.
 // An optimiser over the buffer does per op one kernel over all of them instead of one per

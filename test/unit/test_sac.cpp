@@ -2,11 +2,14 @@
 // the critic, actor and temperature losses on a tiny batch against a float64 re-computation
 // from the learner's own weights; the soft Q of one-step MDPs against its analytic value, with a
 // terminal (no bootstrap) and a time-limit cut (bootstrap); a run of K steps equal to K/2 steps,
-// a checkpoint, a resume in a new learner and K/2 more; snapshot files round-trip.
+// a checkpoint, a resume in a new learner and K/2 more, also from a checkpoint of the format
+// before the flat optimisers; snapshot files round-trip.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <string>
 
 #include "synil/core/portable_random.h"
 #include "synil/learning/sac.h"
@@ -279,6 +282,37 @@ TEST(SacCheckpoint, HalfARunResumedFromItsCheckpointEqualsTheWholeRun) {
     EXPECT_EQ(a.evaluations()[i].envSteps, c.evaluations()[i].envSteps);
     EXPECT_EQ(a.evaluations()[i].meanReturn, c.evaluations()[i].meanReturn);
   }
+}
+
+// test/data/sac_checkpoint_format1.pt is the half run's checkpoint of the test above as the
+// per-parameter Adam build wrote it (format 1, 65 updates in): DISABLED_WriteTheHalfRunCheckpoint
+// below, run with that build's libsynil_learning.so first on LD_LIBRARY_PATH, made it. Resumed by
+// this build (its optimiser state converted to the flat buffers), it must end bit-identical to
+// this build's whole run: the conversion and the flat optimiser both change nothing.
+const std::string kFormat1Checkpoint =
+    std::string(SYNIL_SOURCE_DIR) + "/test/data/sac_checkpoint_format1.pt";
+constexpr long kResumeSteps = 250;
+
+TEST(SacCheckpoint, AFormat1CheckpointResumesAsTheWholeRun) {
+  TempDir dir("synil_sac");
+  PointMass whole, rest;
+  SacLearner a(2, 2, resumeConfig(kResumeSteps));
+  a.run(whole.environment(), {false, "", evaluateOnce});
+  SacLearner c(2, 2, resumeConfig(kResumeSteps));
+  c.loadCheckpoint(kFormat1Checkpoint);
+  ASSERT_EQ(c.envSteps(), kResumeSteps / 2);
+  ASSERT_GT(c.updates(), 0);  // the optimisers' state was there to convert
+  c.run(rest.environment(), {false, dir.file("sac.pt"), evaluateOnce});
+  EXPECT_EQ(a.updates(), c.updates());
+  EXPECT_EQ(a.allWeights(), c.allWeights());
+}
+
+TEST(SacCheckpoint, DISABLED_WriteTheHalfRunCheckpoint) {
+  const char* out = std::getenv("SYNIL_WRITE_SAC_CHECKPOINT");
+  if (out == nullptr) GTEST_SKIP() << "set SYNIL_WRITE_SAC_CHECKPOINT to the file to write";
+  PointMass first;
+  SacLearner b(2, 2, resumeConfig(kResumeSteps / 2));
+  b.run(first.environment(), {false, out, evaluateOnce});
 }
 
 TEST(SacCheckpoint, OtherSettingsOrAMissingFileAreNamedErrors) {
