@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,6 +47,30 @@ inline LearnerBenchArgs parseLearnerBenchArgs(int argc, char** argv, const char*
   }
   return a;
 }
+
+// The wall and the process CPU time of a timed loop. 'RESULT cpu_per_wall_<name>' is how many
+// cores the process kept busy during it: under 1, other processes had the rest of its core; above
+// 1, its own threads ran beside it (scripts/bench_side_by_side.py reads it).
+class TimedLoop {
+ public:
+  TimedLoop() : wall_(std::chrono::steady_clock::now()), cpu_(processCpuSeconds()) {}
+  // Wall seconds since construction; prints the RESULT line.
+  double finish(const std::string& name) const {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_).count();
+    std::printf("RESULT cpu_per_wall_%s %.4f\n", name.c_str(), (processCpuSeconds() - cpu_) / wall);
+    return wall;
+  }
+
+ private:
+  static double processCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  }
+  std::chrono::steady_clock::time_point wall_;
+  double cpu_;
+};
 
 // FNV-1a of the weights' bytes after a measurement, printed as 'DIGEST <name> <hex>': two builds
 // whose digests agree trained bit-identical networks (scripts/bench_ab.py compares them).

@@ -66,10 +66,9 @@ double stepsPerSecond(const synil::Transitions& t, const synil::NormalizationSta
   info.algo = algo;
   synil::IqlLearner learner(t, stats, config, info, kSeed);
   for (long i = 0; i < warmup; ++i) learner.step();
-  const auto start = std::chrono::steady_clock::now();
+  const synil::TimedLoop timed;
   for (long i = 0; i < steps; ++i) learner.step();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = timed.finish(digestName);
   synil::printWeightsDigest(digestName, learner.allWeights());
   return steps / seconds;
 }

@@ -68,14 +68,14 @@ double stepsPerSecond(const std::vector<Draw>& draws, int threads, long steps, l
     const Draw& d = draws[i % draws.size()];
     learner.update(d.batch, d.noise, d.nextNoise);
   }
-  const auto start = std::chrono::steady_clock::now();
+  const synil::TimedLoop timed;
   for (long i = 0; i < steps; ++i) {
     const Draw& d = draws[i % draws.size()];
     learner.update(d.batch, d.noise, d.nextNoise);
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  synil::printWeightsDigest("sac_threads_" + std::to_string(threads), learner.allWeights());
+  const std::string name = "sac_threads_" + std::to_string(threads);
+  const double seconds = timed.finish(name);
+  synil::printWeightsDigest(name, learner.allWeights());
   return steps / seconds;
 }
 
