@@ -56,6 +56,13 @@ def run_together(command, copies):
              for _ in range(copies)]
     threads = {p.pid: [] for p in procs}
     outcome = {}
+
+    def fail(message):
+        for other in procs:  # the copies this call started, not yet reaped
+            if other.pid not in outcome and other.poll() is None:
+                other.kill()
+        sys.exit(message)
+
     while len(outcome) < copies:
         for p in procs:
             if p.pid in outcome:
@@ -69,10 +76,12 @@ def run_together(command, copies):
             wall = time.monotonic() - started
             out, err = p.stdout.read(), p.stderr.read()
             if os.waitstatus_to_exitcode(status) != 0:
-                sys.exit(f"error: {' '.join(command)} failed:\n{err}")
+                outcome[p.pid] = None
+                fail(f"error: {' '.join(command)} failed:\n{err}")
             rate = re.search(r"^RESULT synil_steps_per_s_threads_1 (\S+)$", out, re.MULTILINE)
             if rate is None:
-                sys.exit(f"error: {command[0]} printed no 'RESULT synil_steps_per_s_threads_1'")
+                outcome[p.pid] = None
+                fail(f"error: {command[0]} printed no 'RESULT synil_steps_per_s_threads_1'")
             timed = re.search(r"^RESULT cpu_per_wall_(?:iql|sac)_threads_1 (\S+)$", out,
                               re.MULTILINE)
             cpu = float(timed.group(1)) if timed else (usage.ru_utime + usage.ru_stime) / wall
