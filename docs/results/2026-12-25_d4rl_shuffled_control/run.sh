@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Re-measures the D4RL shuffled control on the hopper (2026-12-21_d4rl_quick_hopper_controls'
+# profile, unchanged: the same datasets, seeds 0-2, 5 000 steps) with the control as the code
+# now makes it: SynIL's rewards normalised with SynIL's own return_range factor and offset,
+# then permuted (issue 43). Only that row is run (--methods synil_shuffled): no other row reads
+# the shuffled reward, and the reward models it permutes are re-trained here at the profile's
+# test_fraction 0, so their fit shows they are the committed ones. Then gaps.py writes gaps.md
+# (scripts/method_gaps.py, Holm) against the committed rows; table.md is the pipeline's own.
+#   usage: run.sh [WORK_DIR]   (default results/d4rl_shuffled_control)
+set -euo pipefail
+cd "$(dirname "$0")/../../.."
+here=docs/results/2026-12-25_d4rl_shuffled_control
+work=$(realpath -m "${1:-results/d4rl_shuffled_control}")
+bin=${SYNIL_BIN:-build/ws/devel/lib/synil}
+mkdir -p "$work" "$here/eval"
+# DATASETS=medium,medium-replay: only those (the pipeline's --datasets); for a run stopped at a
+# deadline, re-running with the finished ones writes their table.md (every stage skipped).
+profile=docs/results/2026-12-21_d4rl_quick_hopper_controls/profile.yaml
+nice -n 10 "$bin/synil_pipeline" --profile "$profile" --results "$work" --run-id hopper \
+  --methods synil_shuffled --jobs 1 ${DATASETS:+--datasets "$DATASETS"}
+run=$work/hopper
+cp "$run/table.md" "$here/table.md"
+mkdir -p "$here/logs"
+for stamp in "$run"/stages/reward_*.done; do
+  name=$(basename "$stamp" .done)
+  cp "$run/logs/$name.log" "$here/logs/"
+done
+# The per-seed evaluations (small JSON), so gaps.md regenerates from the repository alone; a
+# dataset only with all three seeds (an interrupted run has fewer).
+for dir in "$run"/eval/*/; do
+  name=$(basename "$dir")
+  if [[ $(ls "$dir" | grep -c '^synil_shuffled_seed[0-2]\.json$') == 3 ]]; then
+    mkdir -p "$here/eval/$name"
+    cp "$dir"/synil_shuffled_seed[0-2].json "$here/eval/$name/"
+  fi
+done
+/usr/bin/python3 "$here/gaps.py" > "$here/gaps.md.partial"
+mv "$here/gaps.md.partial" "$here/gaps.md"
+echo "d4rl_shuffled_control: $here/table.md, $here/gaps.md"
