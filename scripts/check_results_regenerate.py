@@ -16,6 +16,10 @@ The checks (each needs only committed files; pusht-fidelity also needs the built
                     committed D4RL tables (its run.sh: holm_from_summary.py, method_gaps.py)
   pusht-fidelity    docs/results/2026-12-25_pusht_fidelity/fidelity.txt, from the committed
                     Push-T human demonstrations (synil_pusht_fidelity, as its run.sh calls it)
+  ssrr-test-split   docs/results/2026-12-25_ssrr_test_split/table.md, from its committed
+                    synil_train_reward logs (its make_table.py)
+  shuffled-gaps     docs/results/2026-12-25_d4rl_shuffled_control/gaps.md, from its committed
+                    per-seed evaluations and tables (its gaps.py, on scripts/method_gaps.py)
 
 Tables whose inputs are not committed (the pipeline's per-seed eval files) cannot be checked here.
 
@@ -164,9 +168,22 @@ def pusht_fidelity(root, bin_dir):
     return path, committed, generated
 
 
+def printed_by(script, table):
+    """A folder's own script that prints its table: the committed table against its output."""
+    def check(root, bin_dir):
+        path = os.path.join(root, table)
+        return path, read_lines(path), run_text(["/usr/bin/python3", os.path.join(root, script)],
+                                                cwd=root)
+    return check
+
+
 CHECKS = [("curation-tables", curation_tables), ("d4rl-side-by-side", d4rl_side_by_side),
           ("soak-verdict", soak_verdict), ("d4rl-holm", d4rl_holm),
-          ("pusht-fidelity", pusht_fidelity)]
+          ("pusht-fidelity", pusht_fidelity),
+          ("ssrr-test-split", printed_by("docs/results/2026-12-25_ssrr_test_split/make_table.py",
+                                         "docs/results/2026-12-25_ssrr_test_split/table.md")),
+          ("shuffled-gaps", printed_by("docs/results/2026-12-25_d4rl_shuffled_control/gaps.py",
+                                       "docs/results/2026-12-25_d4rl_shuffled_control/gaps.md"))]
 
 
 def main(argv):
