@@ -2,7 +2,8 @@
 """How far one method's score is from each other method's, per dataset, with a 95 % interval:
 the difference of the per-seed means and Welch's t interval (unequal variances,
 Welch-Satterthwaite degrees of freedom, scipy.stats.t) over the seeds. Reads a pipeline's
-results directory: eval/<method>_seed<k>.json (the arm: success_mean, in %) or
+results directory: eval/<method>_seed<k>.json (the arm: success_mean, in %; Push-T: its score,
+max_reward_mean, in %, since no Push-T policy here succeeds) or
 eval/<dataset>/<method>_seed<k>.json (D4RL: normalized_mean). With 3 seeds an interval is wide;
 it says whether the seeds alone could explain the gap.
 
@@ -48,6 +49,8 @@ def per_seed_scores(results):
             e = json.load(f)
         if "normalized_mean" in e:
             score = e["normalized_mean"]
+        elif e.get("task") == "pusht":
+            score = 100.0 * e["max_reward_mean"]
         elif "success_mean" in e:
             score = 100.0 * e["success_mean"]
         else:

@@ -45,6 +45,13 @@ def test_reads_the_arm_and_the_d4rl_layouts(tmp_path):
     assert arm[""]["bc"] == pytest.approx([50.0, 40.0, 30.0])
     d4rl = method_gaps.per_seed_scores(str(tmp_path / "d4rl"))
     assert d4rl["hopper-medium"]["synil"] == [80.0, 90.0]
+    # Push-T: the score (mean max reward) in %, not the success rate beside it.
+    (tmp_path / "pusht" / "eval").mkdir(parents=True)
+    for k, s in enumerate([0.166, 0.152]):
+        (tmp_path / "pusht" / "eval" / f"bc_seed{k}.json").write_text(json.dumps(
+            {"task": "pusht", "max_reward_mean": s, "success_mean": 0.0}))
+    pusht = method_gaps.per_seed_scores(str(tmp_path / "pusht"))
+    assert pusht[""]["bc"] == pytest.approx([16.6, 15.2])
 
 
 def _d4rl_run(root, rows):
