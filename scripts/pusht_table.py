@@ -114,6 +114,7 @@ def table(run_dir):
                              % (d, d - h, d + h, p))
             if cells:
                 lines.append("| %s | %s |" % (label, " | ".join(cells)))
+    lines += curation_section(run_dir)
     lines += ["", "Context only, not comparable: the Diffusion Policy paper's state-based Push-T numbers "
               "(Chi et al., arXiv:2303.04137v5, Table 1, Push-T column; coverage score, (max over "
               "checkpoints) / (mean of the last 10), 3 seeds x 50 initial conditions). Their "
@@ -124,6 +125,26 @@ def table(run_dir):
               "| Diffusion Policy paper, state-based | max | last 10 |", "|---|---|---|"]
     lines += ["| %s | %s | %s |" % row for row in DP_STATE_PUSHT]
     return "\n".join(lines) + "\n"
+
+
+def curation_section(run_dir):
+    """The curation rows' gap tables (curation/gaps_kept<percent>.md, scripts/method_gaps.py),
+    when the run has pipeline.curation; no lines otherwise."""
+    paths = sorted(glob.glob(os.path.join(run_dir, "curation", "gaps_kept*.md")))
+    if not paths:
+        return []
+    lines = ["", "## Curation: BC on the kept demonstrations", "",
+             "Each row trains BC (the BC row's budget, seeds and evaluation) on the demos "
+             "synil_curate keeps by its ranking; the oracle ranks by the largest coverage reward "
+             "toward the environment's goal (docs/pusht.md). score: the mean max reward in %. "
+             "Gaps: the row's mean minus the other's, Welch 95 % interval over the seeds, "
+             "Holm-adjusted p over each table (scripts/method_gaps.py). The kept-label curves: "
+             "curation/validate.md."]
+    for path in paths:
+        percent = re.search(r"gaps_kept(\d+)\.md$", path).group(1)
+        with open(path) as f:
+            lines += ["", "### Kept %s %%" % percent, "", f.read().rstrip("\n")]
+    return lines
 
 
 def read_curve(path):

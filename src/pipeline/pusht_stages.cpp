@@ -1,6 +1,7 @@
 // The pusht plan (pusht_plan.h): its data stage, its rows' training and evaluation, its table.
 #include <filesystem>
 
+#include "curation_stages.h"
 #include "stage_key.h"
 #include "synil/core/errors.h"
 #include "synil/pipeline/pusht_plan.h"
@@ -14,11 +15,17 @@ namespace fs = std::filesystem;
 // The goal the recorded demonstrations end at (docs/pusht.md: PushTEnv's done holds at the last
 // step of all 151 for it); synil_evaluate --task pusht and the learning curve use the same one.
 constexpr const char* kDemoGoal = "356,356,0.7853981633974483";
+// The curation rows' oracle (docs/pusht.md): an episode's largest coverage reward toward the
+// environment's goal, the Push-T label fixed before docs/peer_scorers.md measured anything. At
+// the demos' own goal every one of the 151 reaches coverage > 0.95, so that label is 1 for all.
+constexpr const char* kOracleLabel = "max-reward";
 constexpr long kDemos = 151;
 constexpr long kWindowsPerDemo = 8;  // 24 644 steps, H = S = 20
 // Rough costs on one core of the shared 2-core machine, for the ETA only.
 constexpr double kSecondsPerEpisode = 0.2;
 constexpr double kRewardSecondsPerWindowEpoch = 1.24e-4;
+constexpr double kCurateSeconds = 4.0;
+constexpr double kValidateSeconds = 30.0;
 
 PipelineTask dataStage(const PipelineLayout& layout) {
   const std::string demos = layout.sourceDir + "/" + kPushTHumanDemos;
@@ -37,6 +44,29 @@ PipelineTask dataStage(const PipelineLayout& layout) {
                   "--unit-actions",
                   "--successor-rewards"};
   data.outputs = {pushTDataset(layout)};
+  data.keyText = fileText(demos);
+  data.estimatedSeconds = 3.0;
+  createsOutputDirs(data);
+  return data;
+}
+
+// The same demonstrations, states and unit actions as pusht_data's, with the reward toward the
+// environment's goal (256, 256, pi/4, synil_pusht_reward's default) as PushTEnv's own rewards
+// are: the oracle label's source. Rewards of the recorded states, as the peer scorers' label.
+PipelineTask labelDataStage(const PipelineLayout& layout) {
+  const std::string demos = layout.sourceDir + "/" + kPushTHumanDemos;
+  PipelineTask data;
+  data.id = "pusht_label_data";
+  data.description =
+      "the 151 human demos with the coverage reward toward the environment's goal (256, 256, "
+      "pi/4): the curation oracle's label (synil_pusht_reward)";
+  data.command = {layout.binDir + "/synil_pusht_reward",
+                  "--input",
+                  demos,
+                  "--output",
+                  pushTLabelDataset(layout),
+                  "--unit-actions"};
+  data.outputs = {pushTLabelDataset(layout)};
   data.keyText = fileText(demos);
   data.estimatedSeconds = 3.0;
   createsOutputDirs(data);
@@ -69,6 +99,8 @@ RunStages pushTRun(const PipelineProfile& profile, const PipelineLayout& layout,
                          std::to_string(profile.curveEpisodes), "--task", "pusht", "--quiet"});
   append(train.command, m.trainArgs);
   train.outputs.push_back(layout.curve(m.id, seed));
+  // A curated row's data is a copy of the dataset with the kept demos under mask/curated.
+  if (m.curated()) append(train.command, {"--filter-key", "curated"});
   const std::string reward = m.algo == "bc" ? "none" : m.rewardArgument(layout.reward());
   if (m.algo == "iql") {
     append(train.command, {"--reward", reward, "--weights-out", layout.weights(m.id, seed)});
@@ -118,22 +150,53 @@ std::string pushTDataset(const PipelineLayout& layout) {
   return layout.runDir + "/pusht/pusht-demos.hdf5";
 }
 
+std::string pushTLabelDataset(const PipelineLayout& layout) {
+  return layout.runDir + "/pusht/pusht-demos-env-goal.hdf5";
+}
+
 std::vector<PipelineTask> planPushTPipeline(const PipelineProfile& profile,
                                             const PipelineLayout& layout) {
   if (profile.benchmark != Benchmark::kPushT)
     throw InputError(profile.path + ": not a Push-T profile (pipeline.benchmark: pusht)");
+  const bool curation = !profile.curation.rankings.empty();
   std::vector<PipelineTask> tasks{dataStage(layout)};
+  if (curation) tasks.push_back(labelDataStage(layout));
   const StageDataset data = demonstrations(profile, layout);
+  // The oracle's rankings read the label dataset; BC trains on its states and actions, which are
+  // pusht_data's (only the rewards differ, and BC reads none).
+  StageDataset labelled = data;
+  labelled.input = pushTLabelDataset(layout);
+  labelled.sourceId = "pusht_label_data";
   tasks.push_back(scoreStage(profile, layout, data));
   tasks.push_back(rewardStage(profile, layout, data));
-  const PlannedRuns runs = addRuns(
-      tasks, rowsNamed(pushTMethods(), profile.methods), profile.seeds,
-      [&](const PlanMethod& m, uint64_t seed) { return pushTRun(profile, layout, data, m, seed); });
+
+  std::vector<PlanMethod> methods = rowsNamed(pushTMethods(), profile.methods);
+  append(methods, curationMethods(profile.curation));
+  for (const PlanMethod& m : methods)
+    if (m.curated()) {
+      const bool oracle = m.curateRanking.rfind("label:", 0) == 0;
+      tasks.push_back(curateStage(profile, layout, oracle ? labelled : data, m));
+      tasks.back().estimatedSeconds = kCurateSeconds;
+    }
+  const PlannedRuns runs =
+      addRuns(tasks, methods, profile.seeds, [&](const PlanMethod& m, uint64_t seed) {
+        return pushTRun(profile, layout, m.curated() ? curatedData(layout, data, m) : data, m,
+                        seed);
+      });
   PipelineTask table = plotStage(
       layout, "table", "table.md and the learning curves (scripts/pusht_table.py)",
       "pusht_table.py", {layout.runDir},
       {layout.runDir + "/table.md", layout.runDir + "/learning_curves.png"}, runs.evalIds);
   append(table.deps, runs.trainIds);
+  if (curation) {
+    tasks.push_back(curationValidateStage(profile, layout, labelled, kOracleLabel));
+    tasks.back().estimatedSeconds = kValidateSeconds;
+    table.deps.push_back(tasks.back().id);
+    for (PipelineTask& gaps : curationGapStages(profile, layout, methods, runs.evalIds)) {
+      table.deps.push_back(gaps.id);
+      tasks.push_back(std::move(gaps));
+    }
+  }
   tasks.push_back(table);
   addCodeKeys(tasks, layout);
   return tasks;

@@ -137,5 +137,57 @@ TEST(PushTPlan, MethodsAreCheckedAgainstItsOwnRows) {
       InputError);
 }
 
+// config/pusht_curation.yaml: its BC row plus 6 rankings x 2 fractions of curated BC, each
+// trained on the kept copy synil_curate writes (mask/curated), the oracle's kept set chosen on
+// the label dataset (the environment's goal), gaps to BC and to duration per fraction.
+TEST(PushTPlan, CurationRowsTrainOnTheKeptCopyAndTheOracleReadsTheLabelData) {
+  const PipelineProfile p = loadPipelineProfile(kSrc + "/config/pusht_curation.yaml");
+  EXPECT_EQ(p.methods, std::vector<std::string>{"bc"});
+  EXPECT_EQ(p.learning.policy.steps, 4000);  // BC's budget, as config/pusht.yaml
+  const std::vector<PipelineTask> tasks = planPushTPipeline(p, synil_test::planLayout());
+  // pusht_data, pusht_label_data, score, reward, 12 curate, 13 rows x 3 seeds x (train, eval),
+  // validate, 2 gap tables, table.
+  EXPECT_EQ(tasks.size(), 4u + 12u + 13u * 3u * 2u + 1u + 2u + 1u);
+  const auto ids = byId(tasks);
+  for (const PipelineTask& t : tasks)
+    for (const std::string& dep : t.deps) EXPECT_TRUE(ids.count(dep)) << t.id << " -> " << dep;
+  const PipelineTask& label = ids.at("pusht_label_data");
+  EXPECT_EQ(after(label.command, "--goal"), "");  // synil_pusht_reward's default: PushTEnv's
+  EXPECT_TRUE(has(label.command, "--unit-actions"));
+  const std::string labelData = after(label.command, "--output");
+  EXPECT_NE(labelData, "/run/pusht/pusht-demos.hdf5");
+
+  const PipelineTask& oracle = ids.at("curate_bc_kept33_oracle_max-reward");
+  EXPECT_EQ(after(oracle.command, "--input"), labelData);
+  EXPECT_EQ(after(oracle.command, "--ranking"), "label:max-reward");
+  EXPECT_TRUE(has(oracle.deps, "pusht_label_data"));
+  const PipelineTask& byXi = ids.at("curate_bc_kept67_mean_xi");
+  EXPECT_EQ(after(byXi.command, "--input"), "/run/pusht/pusht-demos.hdf5");
+  EXPECT_EQ(after(byXi.command, "--keep-fraction"), "0.66700000000000004");
+  for (const std::string row : {"bc_kept33_mean_xi", "bc_kept67_oracle_max-reward"}) {
+    const PipelineTask& curate = ids.at("curate_" + row);
+    const PipelineTask& train = ids.at("train_" + row + "_seed1");
+    EXPECT_EQ(after(train.command, "--input"), after(curate.command, "--output")) << row;
+    EXPECT_EQ(after(train.command, "--filter-key"), "curated") << row;
+    EXPECT_EQ(after(train.command, "--algo"), "bc");
+    EXPECT_EQ(after(train.command, "--stats-in"), "/run/stats.yaml");  // the full data's
+    EXPECT_TRUE(has(train.deps, curate.id)) << row;
+  }
+  EXPECT_EQ(after(ids.at("train_bc_seed0").command, "--filter-key"), "");
+  const PipelineTask& validate = ids.at("validate_curation");
+  EXPECT_EQ(after(validate.command, "--input"), labelData);
+  EXPECT_EQ(after(validate.command, "--label-from"), "max-reward");
+  const PipelineTask& gaps = ids.at("gaps_kept33");
+  EXPECT_EQ(after(gaps.command, "--against"), "bc,bc_kept33_duration");
+  EXPECT_NE(after(gaps.command, "--methods").find("bc_kept33_random2"), std::string::npos);
+  EXPECT_TRUE(has(gaps.deps, "eval_bc_seed2"));
+  EXPECT_TRUE(has(ids.at("table").deps, "gaps_kept67"));
+  EXPECT_TRUE(has(ids.at("table").deps, "validate_curation"));
+  // Without pipeline.curation there is no label dataset (config/pusht.yaml's plan is unchanged).
+  const auto plain = byId(planPushTPipeline(loadPipelineProfile(kSrc + "/config/pusht.yaml"),
+                                            synil_test::planLayout()));
+  EXPECT_EQ(plain.count("pusht_label_data"), 0u);
+}
+
 }  // namespace
 }  // namespace synil

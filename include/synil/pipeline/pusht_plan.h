@@ -3,7 +3,9 @@
 // coverage reward toward the goal they end at and actions on [-1, 1] (synil_pusht_reward); then
 // synergy scores, the SSRR reward model, BC / SynIL / IQL with the true coverage reward / IQL with
 // the sparse success reward per seed, each with a learning curve and evaluated on 50 seeded
-// resets; table.md and the curves (scripts/pusht_table.py).
+// resets; table.md and the curves (scripts/pusht_table.py). pipeline.curation adds BC rows on the
+// demos synil_curate keeps (curation_stages.h), the oracle's label being the max coverage reward
+// toward the environment's goal.
 #pragma once
 
 #include <string>
@@ -25,6 +27,9 @@ inline constexpr const char* kPushTHumanDemos = "data/real_human/pusht_human/pus
 
 // Where a pusht run keeps its dataset, under layout.runDir (the rest is PipelineLayout's).
 std::string pushTDataset(const PipelineLayout& layout);
+// With pipeline.curation: the same demos rewarded toward the environment's goal, the oracle's
+// label source (docs/pusht.md).
+std::string pushTLabelDataset(const PipelineLayout& layout);
 
 // InputError unless the profile's pipeline.benchmark is pusht.
 std::vector<PipelineTask> planPushTPipeline(const PipelineProfile& profile,
