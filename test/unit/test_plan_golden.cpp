@@ -28,6 +28,7 @@
 #include "synil/pipeline/d4rl_plan.h"
 #include "synil/pipeline/pipeline_plan.h"
 #include "synil/pipeline/pipeline_profile.h"
+#include "synil/pipeline/pusht_plan.h"
 #include "test_util.h"
 
 namespace synil {
@@ -67,6 +68,8 @@ const std::vector<GoldenCase>& goldenCases() {
       {"d4rl_sac_quick", "config/d4rl_sac_quick.yaml"},
       {"d4rl_sac_quick_100k", "config/d4rl_sac_quick_100k.yaml"},
       {"tiny_d4rl", "test/data/tiny_d4rl.yaml"},
+      {"pusht", "config/pusht.yaml"},
+      {"pusht_curation", "config/pusht_curation.yaml"},
   };
   return cases;
 }
@@ -77,8 +80,8 @@ void writeText(const std::string& path, const std::string& text) {
 }
 
 // A source tree holding the names the planners read (config/operators.yaml, config/mujoco/*,
-// scripts/*, the SAC bundles' bundle.json) with fixed stand-in text, and a bin directory (with a
-// stand-in synil library beside it) holding every program a stage may run.
+// scripts/*, the SAC bundles' bundle.json, the Push-T human demos) with fixed stand-in text, and a
+// bin directory (with a stand-in synil library beside it) holding every program a stage may run.
 struct StandInTree {
   synil_test::TempDir root{"synil_plan_golden"};
   std::string src = root.file("src"), bin = root.file("lib/bin");
@@ -92,6 +95,7 @@ struct StandInTree {
       if (e.is_regular_file()) add(src + "/scripts/" + e.path().filename().string());
     for (const std::string& robot : d4rlRobotNames())
       add(src + "/data/d4rl_sac/" + robot + "/bundle.json");
+    add(src + "/" + kPushTHumanDemos);
     add(root.file("lib/libsynil_stand_in.so"));
     for (const std::string& program : kNodePrograms) add(bin + "/" + program);
   }
@@ -127,8 +131,9 @@ PipelineProfile loadCase(const GoldenCase& c) {
 
 std::vector<PipelineTask> planCase(const GoldenCase& c, const StandInTree& tree) {
   const PipelineProfile p = loadCase(c);
-  return p.benchmark == Benchmark::kD4rl ? planD4rlPipeline(p, tree.layout())
-                                         : planPipeline(p, tree.layout());
+  if (p.benchmark == Benchmark::kD4rl) return planD4rlPipeline(p, tree.layout());
+  if (p.benchmark == Benchmark::kPushT) return planPushTPipeline(p, tree.layout());
+  return planPipeline(p, tree.layout());
 }
 
 std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
