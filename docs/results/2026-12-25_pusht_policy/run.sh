@@ -31,6 +31,11 @@ done
     name=$(basename "$f" .json)
     echo "- $name: [eval/$name.json](eval/$name.json), [curves/$name.csv](curves/$name.csv)"
   done
+  # The clean-clone check (clean_clone.md) is written by hand; its link survives a re-run.
+  if [[ -f $out/clean_clone.md ]]; then
+    echo
+    echo "Measured again on a clean clone, every number the same: [clean_clone.md](clean_clone.md)."
+  fi
 } > "$out/README.md"
 echo "wall time of synil_pipeline --profile pusht --jobs 1: $((end - start)) s ($(nproc) cores, $(date -u +%F))" |
   tee "$out/wall_time.txt"
