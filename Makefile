@@ -22,7 +22,8 @@ help:
 	@echo "make bench  - benchmarks (machine DGEMM floor; synergy scorer vs NumPy; the Python binding"
 	@echo "              vs the C++ scorer and its overhead per call; synil_score on"
 	@echo "              300 bags; scoring-node latency, remote and nodelet; reward service;"
-	@echo "              sim speed and 300-demo generation; IQL step and SAC update vs PyTorch and the 2-core floor)"
+	@echo "              sim speed and 300-demo generation; IQL step and SAC update vs PyTorch and the 2-core floor;"
+	@echo "              DemInf's mutual_information on the 300 arm demos vs PyTorch, phase by phase)"
 	@echo "make soak   - the live graph (bridge 100 Hz, recorder, scoring x2, reward service) for"
 	@echo "              MINUTES=N (default 30): RSS, fds, latency, drops every 10 s; CSV, PNG,"
 	@echo "              verdict in results/soak/ (ARGS=\"--help\" for the options)"
@@ -61,6 +62,10 @@ bench: build
 	@$(RUN) /usr/bin/python3 scripts/bench_iql.py --synil-bin $(BIN)/synil_bench_iql
 	@echo
 	@$(RUN) /usr/bin/python3 scripts/bench_sac.py --synil-bin $(BIN)/synil_bench_sac
+	@echo
+	@if [[ -d results/quick/demos ]]; then $(RUN) /usr/bin/python3 scripts/bench_deminf.py \
+	  --synil-bin $(BIN)/synil_bench_deminf --input results/quick/demos; \
+	else echo "bench_deminf: skipped (no results/quick/demos; make demo records the 300 arm demos)"; fi
 
 MINUTES ?= 30
 soak: build

@@ -1,7 +1,9 @@
 #include "synil/eval/deminf_scorer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numeric>
 #include <random>
 
@@ -24,6 +26,24 @@ RowMatrix stacked(const Dataset& data, const std::vector<int>& episodes, bool st
   }
   return out;
 }
+
+// Times the phases of one call: each lap() returns the seconds since the previous one.
+class PhaseClock {
+ public:
+  PhaseSeconds lap() {
+    const auto wall = std::chrono::steady_clock::now();
+    const std::clock_t cpu = std::clock();
+    const PhaseSeconds s{std::chrono::duration<double>(wall - wall_).count(),
+                         static_cast<double>(cpu - cpu_) / CLOCKS_PER_SEC};
+    wall_ = wall;
+    cpu_ = cpu;
+    return s;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point wall_ = std::chrono::steady_clock::now();
+  std::clock_t cpu_ = std::clock();
+};
 
 }  // namespace
 
@@ -51,18 +71,23 @@ DemInfScorerResult demInfScoreDataset(const Dataset& data, const DemInfScorerPar
   if (stateParams.latentDim == 0) stateParams.latentDim = std::max(1, data.stateDim - 1);
   if (actionParams.latentDim == 0) actionParams.latentDim = std::max(1, data.actionDim - 1);
   actionParams.seed = params.vae.seed + 1;
+  PhaseClock clock;
   const Vae stateVae =
       Vae::train(stacked(data, trainEpisodes, true), stacked(data, result.heldOutEpisodes, true),
                  stateParams, &result.stateFit);
+  result.timings.stateVae = clock.lap();
   const Vae actionVae =
       Vae::train(stacked(data, trainEpisodes, false), stacked(data, result.heldOutEpisodes, false),
                  actionParams, &result.actionFit);
+  result.timings.actionVae = clock.lap();
 
   std::vector<int> episodeOf;
   for (int e = 0; e < episodes; ++e) episodeOf.insert(episodeOf.end(), data.episodes[e].steps(), e);
-  result.scores = demInfEpisodeScores(stateVae.encodeMean(stacked(data, all, true)),
-                                      actionVae.encodeMean(stacked(data, all, false)), episodeOf,
-                                      episodes, params.ksg);
+  const RowMatrix zs = stateVae.encodeMean(stacked(data, all, true));
+  const RowMatrix za = actionVae.encodeMean(stacked(data, all, false));
+  result.timings.encode = clock.lap();
+  result.scores = demInfEpisodeScores(zs, za, episodeOf, episodes, params.ksg);
+  result.timings.ksg = clock.lap();
   return result;
 }
 

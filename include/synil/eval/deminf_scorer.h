@@ -19,10 +19,24 @@ struct DemInfScorerParams {
   double heldOutFraction = 0.1;  // of the episodes (at least 1), chosen with vae.seed
 };
 
+// Seconds of one phase: wall clock, and the process's CPU time (std::clock), which a loaded
+// machine inflates less.
+struct PhaseSeconds {
+  double wall = 0.0, cpu = 0.0;
+};
+
+// Where the time goes (synil_bench_deminf prints it).
+struct DemInfTimings {
+  PhaseSeconds stateVae, actionVae;  // Vae::train, held-out checks included
+  PhaseSeconds encode;               // the encoder means of every sample
+  PhaseSeconds ksg;                  // demInfEpisodeScores: the neighbour counts, the aggregation
+};
+
 struct DemInfScorerResult {
   DemInfResult scores;  // every episode is scored, the held-out ones included
   VaeFit stateFit, actionFit;
   std::vector<int> heldOutEpisodes;
+  DemInfTimings timings;
 };
 
 // Throws InputError when the dataset has fewer than 2 episodes.
