@@ -60,6 +60,19 @@ TEST(DemInfScorer, InformativeEpisodesRankFirstAndEveryEpisodeIsScored) {
       << r.scores.episodeScores.transpose();
 }
 
+// The phases synil_bench_deminf prints are timed, and only the VAEs train: their phases hold
+// the training steps, so each takes longer than the encoding of the same rows.
+TEST(DemInfScorer, TimesEachPhase) {
+  const DemInfScorerResult r = demInfScoreDataset(mixedDataset(), smallParams());
+  const DemInfTimings& t = r.timings;
+  for (const PhaseSeconds* s : {&t.stateVae, &t.actionVae, &t.encode, &t.ksg}) {
+    EXPECT_GT(s->wall, 0.0);
+    EXPECT_GE(s->cpu, 0.0);
+  }
+  EXPECT_GT(t.stateVae.wall, t.encode.wall);
+  EXPECT_GT(t.actionVae.wall, t.encode.wall);
+}
+
 TEST(DemInfScorer, SameSeedSameBits) {
   DemInfScorerParams p = smallParams();
   p.vae.maxSteps = 300;
