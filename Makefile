@@ -23,7 +23,8 @@ help:
 	@echo "              vs the C++ scorer and its overhead per call; synil_score on"
 	@echo "              300 bags; scoring-node latency, remote and nodelet; reward service;"
 	@echo "              sim speed and 300-demo generation; IQL step and SAC update vs PyTorch and the 2-core floor;"
-	@echo "              two IQL trainings side by side against one alone)"
+	@echo "              two IQL trainings side by side against one alone;"
+	@echo "              DemInf's mutual_information on the 300 arm demos vs PyTorch, phase by phase)"
 	@echo "make soak   - the live graph (bridge 100 Hz, recorder, scoring x2, reward service) for"
 	@echo "              MINUTES=N (default 30): RSS, fds, latency, drops every 10 s; CSV, PNG,"
 	@echo "              verdict in results/soak/ (ARGS=\"--help\" for the options)"
@@ -65,6 +66,10 @@ bench: build
 	@echo
 	@$(RUN) /usr/bin/python3 scripts/bench_side_by_side.py --bench $(BIN)/synil_bench_iql \
 	  --reps 3 -- --steps 300 --warmup 30 --no-parallel
+	@echo
+	@if [[ -d results/quick/demos ]]; then $(RUN) /usr/bin/python3 scripts/bench_deminf.py \
+	  --synil-bin $(BIN)/synil_bench_deminf --input results/quick/demos; \
+	else echo "bench_deminf: skipped (no results/quick/demos; make demo records the 300 arm demos)"; fi
 
 MINUTES ?= 30
 soak: build
