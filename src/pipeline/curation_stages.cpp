@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
-#include "arm_stages.h"
 #include "stage_key.h"
 
 namespace synil {
@@ -21,7 +21,9 @@ constexpr double kValidateSecondsPerDemo = 0.2;  // 2000 bootstrap resamples of 
 
 long percentOf(double fraction) { return std::lround(100.0 * fraction); }
 
-std::string rankingLabel(const std::string& ranking) {
+}  // namespace
+
+std::string curationRankingLabel(const std::string& ranking) {
   if (ranking == "mean_xi") return "mean ξ";
   if (ranking == "doctor_score") return "synil_doctor's score";
   if (ranking == "ssrr_reward_sum") return "SSRR episode sum";
@@ -31,6 +33,8 @@ std::string rankingLabel(const std::string& ranking) {
   if (ranking == "label:return") return "episode return (oracle)";
   return ranking;
 }
+
+namespace {
 
 bool usesRewardModel(const std::string& ranking) { return ranking.rfind("ssrr_", 0) == 0; }
 
@@ -65,7 +69,7 @@ std::vector<PlanMethod> curationMethods(const CurationProfile& curation) {
     for (const std::string& ranking : curation.rankings) {
       PlanMethod row;
       row.id = "bc_kept" + std::to_string(percentOf(fraction)) + "_" + curationRankingId(ranking);
-      row.label = "BC, kept " + keepFractionText(fraction) + " by " + rankingLabel(ranking);
+      row.label = "BC, kept " + keepFractionText(fraction) + " by " + curationRankingLabel(ranking);
       row.algo = "bc";
       row.curateRanking = ranking;
       row.keepFraction = fraction;
@@ -78,15 +82,19 @@ std::string CurationLayout::gaps(double fraction) const {
   return validateDir() + "/gaps_kept" + std::to_string(percentOf(fraction)) + ".md";
 }
 
-std::string curateTaskId(const PlanMethod& row) { return "curate_" + row.id; }
+std::string curateTaskId(const StageDataset& data, const PlanMethod& row) {
+  return data.id("curate_" + row.id);
+}
 
 PipelineTask curateStage(const PipelineProfile& profile, const PipelineLayout& layout,
-                         const StageDataset& data, const PlanMethod& row) {
-  const CurationLayout files{layout.runDir};
-  const std::string kept = files.keptDir(row.id), list = files.list(row.id);
+                         const CurationLayout& files, const StageDataset& data,
+                         const PlanMethod& row, double episodes) {
+  const std::string kept = files.kept(row.id), list = files.list(row.id);
   PipelineTask curate;
-  curate.id = curateTaskId(row);
-  curate.description = "the demos " + row.label + " trains on (synil_curate)";
+  curate.id = curateTaskId(data, row);
+  curate.description =
+      data.describe(std::string(data.name.empty() ? "the demos " : "the episodes ") + row.label +
+                    " trains on (synil_curate)");
   curate.command = {layout.binDir + "/synil_curate",
                     "--input",
                     data.input,
@@ -111,30 +119,32 @@ PipelineTask curateStage(const PipelineProfile& profile, const PipelineLayout& l
     curate.keyText += profile.rewardText;
   }
   curate.outputs = {kept, list};
-  // synil_curate never overwrites: a re-run starts from an empty directory.
+  // synil_curate never overwrites: a re-run starts from an empty directory (or no file).
   curate.prepare = [kept, list] {
     fs::remove_all(kept);
     fs::remove(list);
     fs::create_directories(fs::path(kept).parent_path());
   };
-  curate.estimatedSeconds = 1.0 + kCurateSecondsPerDemo * kArmOperators * profile.demosPerOperator;
+  curate.estimatedSeconds = 1.0 + kCurateSecondsPerDemo * episodes;
   return curate;
 }
 
-StageDataset curatedData(const PipelineLayout& layout, const StageDataset& data,
+StageDataset curatedData(const CurationLayout& files, const StageDataset& data,
                          const PlanMethod& row) {
   StageDataset kept = data;
-  kept.input = CurationLayout{layout.runDir}.keptDir(row.id);
-  kept.sourceId = curateTaskId(row);
+  kept.input = files.kept(row.id);
+  kept.sourceId = curateTaskId(data, row);
   return kept;
 }
 
 PipelineTask curationValidateStage(const PipelineProfile& profile, const PipelineLayout& layout,
-                                   const StageDataset& data, const std::string& label) {
-  const std::string dir = CurationLayout{layout.runDir}.validateDir();
+                                   const CurationLayout& files, const StageDataset& data,
+                                   const std::string& label, double episodes) {
+  const std::string dir = files.validateDir();
   PipelineTask validate;
   validate.id = data.id("validate_curation");
-  validate.description = "kept-" + label + " curve of every ranking (synil_validate)";
+  validate.description =
+      data.describe("kept-" + label + " curve of every ranking (synil_validate)");
   validate.command = {layout.binDir + "/synil_validate",
                       "--input",
                       data.input,
@@ -153,8 +163,7 @@ PipelineTask curationValidateStage(const PipelineProfile& profile, const Pipelin
   validate.deps = {data.sourceId, data.id("score"), data.id("reward")};
   append(validate.deps, data.paramDeps);
   validate.keyText = profile.synergyText + profile.rewardText + "validate " + label;
-  validate.estimatedSeconds =
-      2.0 + kValidateSecondsPerDemo * kArmOperators * profile.demosPerOperator;
+  validate.estimatedSeconds = 2.0 + kValidateSecondsPerDemo * episodes;
   createsOutputDirs(validate);
   return validate;
 }
@@ -162,8 +171,10 @@ PipelineTask curationValidateStage(const PipelineProfile& profile, const Pipelin
 std::vector<PipelineTask> curationGapStages(const PipelineProfile& profile,
                                             const PipelineLayout& layout,
                                             const std::vector<PlanMethod>& rows,
+                                            const std::vector<std::string>& datasetNames,
                                             const std::vector<std::string>& evalIds) {
   const CurationLayout files{layout.runDir};
+  const std::set<std::string> planned(evalIds.begin(), evalIds.end());
   std::vector<PipelineTask> stages;
   for (double fraction : profile.curation.fractions) {
     std::vector<std::string> ids{"bc"};
@@ -174,13 +185,17 @@ std::vector<PipelineTask> curationGapStages(const PipelineProfile& profile,
         ids.push_back(row.id);
         if (row.curateRanking == "duration") duration = row.id;
       }
+    // The evaluations of these rows that the plan has, in its order.
+    std::set<std::string> wanted;
+    for (const std::string& name : datasetNames) {
+      StageDataset data;
+      data.name = name;
+      for (const std::string& id : ids)
+        for (uint64_t seed : profile.seeds) wanted.insert(data.runId("eval", id, seed));
+    }
     std::vector<std::string> deps;
     for (const std::string& evalId : evalIds)
-      for (const std::string& id : ids)
-        if (evalId.rfind("eval_" + id + "_seed", 0) == 0 &&
-            evalId.find_first_not_of("0123456789", ("eval_" + id + "_seed").size()) ==
-                std::string::npos)
-          deps.push_back(evalId);
+      if (wanted.count(evalId)) deps.push_back(evalId);
     const std::string out = files.gaps(fraction);
     stages.push_back(
         plotStage(layout, "gaps_kept" + std::to_string(percentOf(fraction)),
@@ -194,7 +209,19 @@ std::vector<PipelineTask> curationGapStages(const PipelineProfile& profile,
   return stages;
 }
 
-std::string curationTableSection(const PipelineProfile& profile, const PipelineLayout& layout) {
+std::string curationGapSection(const PipelineProfile& profile, const PipelineLayout& layout) {
+  const CurationLayout files{layout.runDir};
+  std::ostringstream md;
+  for (double fraction : profile.curation.fractions) {
+    md << "### Kept " << keepFractionText(fraction) << "\n\n";
+    const std::string gaps = readOrEmpty(files.gaps(fraction));
+    md << (gaps.empty() ? "(no gap table: " + files.gaps(fraction) + " missing)\n" : gaps) << "\n";
+  }
+  return md.str();
+}
+
+std::string curationTableSection(const PipelineProfile& profile, const PipelineLayout& layout,
+                                 const std::string& label) {
   if (profile.curation.rankings.empty()) return "";
   const CurationLayout files{layout.runDir};
   std::ostringstream md;
@@ -204,13 +231,9 @@ std::string curationTableSection(const PipelineProfile& profile, const PipelineL
         "normalisation statistics stay the full data's, so only the episodes differ from BC's. "
         "Their success rates are in the table above. Gaps: the row's mean minus the other's, "
         "Welch 95 % interval over the seeds, Holm-adjusted p over each table "
-        "(`scripts/method_gaps.py`).\n\n";
-  for (double fraction : profile.curation.fractions) {
-    md << "### Kept " << keepFractionText(fraction) << "\n\n";
-    const std::string gaps = readOrEmpty(files.gaps(fraction));
-    md << (gaps.empty() ? "(no gap table: " + files.gaps(fraction) + " missing)\n" : gaps) << "\n";
-  }
-  md << "### Kept-" << kArmOracleLabel << " curve of every ranking (synil_validate)\n\n"
+        "(`scripts/method_gaps.py`).\n\n"
+     << curationGapSection(profile, layout);
+  md << "### Kept-" << label << " curve of every ranking (synil_validate)\n\n"
      << "Plot: `curation/kept_label_curves.png`; full report: `curation/validate.md`.\n\n";
   const std::string validate = readOrEmpty(files.validateDir() + "/validate.md");
   // Its own headings one level down, under this section.

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "curation_stages.h"
 #include "d4rl_stages.h"
 #include "stage_key.h"
 #include "synil/core/errors.h"
@@ -17,6 +18,10 @@ namespace {
 constexpr double kScoreSecondsPerTransition = 1e-5;
 constexpr double kRewardSecondsPerTransitionEpoch = 1.24e-5;  // hidden 256
 constexpr double kSecondsPerEvaluationEpisode = 0.3;
+constexpr double kStepsPerEpisode = 500.0;  // about, for the curation stages' estimates
+
+// The oracle label of a D4RL dataset's episodes (synil_validate --label-from).
+constexpr const char* kD4rlOracleLabel = "return";
 
 // Transitions of a dataset file (medium-replay: at most the thinning target, else an estimate).
 double datasetTransitions(const D4rlProfile& d, const std::string& kind) {
@@ -49,13 +54,20 @@ StageDataset d4rlDataset(const PipelineProfile& profile, const PipelineLayout& l
   return data;
 }
 
+// A dataset's curation files (curation_stages.h): the kept rows go in a new D4RL file.
+CurationLayout d4rlCuration(const PipelineLayout& layout, const StageDataset& data) {
+  return {layout.runDir, data.name, ".hdf5"};
+}
+
 // A row's training run on a dataset (its learning curve on the robot itself when
-// policy.eval_every > 0) and its evaluation on the robot.
+// policy.eval_every > 0) and its evaluation on the robot; a curation row trains on what its
+// curate stage kept.
 RunStages d4rlRun(const PipelineProfile& profile, const PipelineLayout& layout,
-                  const StageDataset& data, const std::string& robot, const PlanMethod& m,
+                  const StageDataset& all, const std::string& robot, const PlanMethod& m,
                   uint64_t seed) {
   const D4rlPaths paths(layout);
   const IqlConfig& pol = profile.learning.policy;
+  const StageDataset data = m.curated() ? curatedData(d4rlCuration(layout, all), all, m) : all;
   PipelineTask train =
       trainStage(profile, layout, data, m, seed, paths.policy(data.name, m.id, seed));
   train.command.push_back("--quiet");
@@ -63,6 +75,8 @@ RunStages d4rlRun(const PipelineProfile& profile, const PipelineLayout& layout,
   if (!reward.empty()) append(train.command, {"--reward", reward});
   append(train.command, m.trainArgs);
   train.keyText += m.reward + " " + std::to_string(seed) + m.trainArgsText();
+  if (m.curated())
+    train.keyText += " curated " + m.curateRanking + " " + exactNumber(m.keepFraction);
   const std::vector<std::string> robotArgs{"--task", robot, "--reference", paths.reference(robot)};
   if (pol.evalEvery > 0) {
     const std::string curve = paths.curve(data.name, m.id, seed);
@@ -104,6 +118,10 @@ const std::vector<D4rlMethod>& d4rlMethods() {
 
 std::vector<D4rlMethod> selectedD4rlMethods(const PipelineProfile& profile) {
   return rowsNamed(d4rlMethods(), profile.methods);
+}
+
+std::vector<D4rlMethod> d4rlCurationMethods(const PipelineProfile& profile) {
+  return curationMethods(profile.curation);
 }
 
 const std::vector<std::string>& d4rlRobotNames() {
@@ -165,10 +183,15 @@ std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
   std::vector<PipelineTask> tasks;
   for (const std::string& robot : d.robots) tasks.push_back(d4rlDataStage(profile, layout, robot));
 
-  std::vector<std::string> evalIds, correlationIds, trainIds;
+  // The fixed rows, then pipeline.curation's (BC on what synil_curate keeps).
+  std::vector<D4rlMethod> methods = selectedD4rlMethods(profile);
+  const std::vector<D4rlMethod> curated = d4rlCurationMethods(profile);
+  append(methods, curated);
+  std::vector<std::string> evalIds, correlationIds, trainIds, curationIds, datasetNames;
   for (const std::string& robot : d.robots) {
     for (const std::string& kind : d.datasets) {
       const StageDataset data = d4rlDataset(profile, layout, robot, kind);
+      datasetNames.push_back(data.name);
       tasks.push_back(scoreStage(profile, layout, data));
       PipelineTask reward = rewardStage(profile, layout, data);
       const int horizon = profile.learning.synergy.horizon;
@@ -183,10 +206,19 @@ std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
           "synil_reward_correlation", paths.reportDir(data.name),
           {"windows.csv", "correlation.json"}, 1.0 + 2e-5 * datasetTransitions(d, kind)));
       correlationIds.push_back(tasks.back().id);
-      const PlannedRuns runs = addRuns(tasks, selectedD4rlMethods(profile), profile.seeds,
-                                       [&](const PlanMethod& m, uint64_t seed) {
-                                         return d4rlRun(profile, layout, data, robot, m, seed);
-                                       });
+      if (!curated.empty()) {
+        const double episodes = datasetTransitions(d, kind) / kStepsPerEpisode;
+        const CurationLayout files = d4rlCuration(layout, data);
+        for (const D4rlMethod& m : curated)
+          tasks.push_back(curateStage(profile, layout, files, data, m, episodes));
+        tasks.push_back(
+            curationValidateStage(profile, layout, files, data, kD4rlOracleLabel, episodes));
+        curationIds.push_back(tasks.back().id);
+      }
+      const PlannedRuns runs =
+          addRuns(tasks, methods, profile.seeds, [&](const PlanMethod& m, uint64_t seed) {
+            return d4rlRun(profile, layout, data, robot, m, seed);
+          });
       append(trainIds, runs.trainIds);
       append(evalIds, runs.evalIds);
     }
@@ -212,6 +244,13 @@ std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
   }
   append(tableDeps, correlationIds);
   tableDeps.push_back(plot.id);
+  if (!curated.empty()) {
+    append(tableDeps, curationIds);
+    for (PipelineTask& gaps : curationGapStages(profile, layout, methods, datasetNames, evalIds)) {
+      tableDeps.push_back(gaps.id);
+      tasks.push_back(std::move(gaps));
+    }
+  }
   PipelineTask table = tableTask(tasks, tableDeps, profile, layout, writeTable);
   table.acceptsNotApplicableDeps = true;
   tasks.push_back(table);

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "curation_stages.h"
 #include "synil/learning/policy.h"
 #include "synil/learning/reward_model.h"
 #include "synil/pipeline/d4rl_plan.h"
@@ -42,6 +43,58 @@ double optional(const nlohmann::json& json, std::initializer_list<const char*> k
 }
 
 std::string cell(const char* pattern, double v);
+
+// Mean ± population std of a row's normalised return over the profile's seeds.
+std::string returnCell(const PipelineProfile& profile, const D4rlPaths& paths,
+                       const std::string& name, const std::string& method) {
+  std::vector<double> scores;
+  for (uint64_t seed : profile.seeds) {
+    const std::string path = paths.evaluation(name, method, seed);
+    scores.push_back(number(readJson(path, "synil_evaluate result"), "normalized_mean", path));
+  }
+  const MeanStd s = meanStd(scores);
+  return format("%.1f ± %.1f", s.mean, s.std);
+}
+
+// The curation rows (pipeline.curation): one line per dataset and keep fraction, one column per
+// ranking, BC on every episode beside them; then the gap tables and where the curves are.
+std::string curationSection(const PipelineProfile& profile, const PipelineLayout& layout) {
+  const std::vector<D4rlMethod> rows = d4rlCurationMethods(profile);
+  if (rows.empty()) return "";
+  const D4rlPaths paths(layout);
+  const CurationProfile& c = profile.curation;
+  std::ostringstream md;
+  md << "## Curation: BC on the kept episodes (normalised return, mean ± population std over "
+        "seeds)\n\n"
+        "Each curation row trains BC (the BC row's budget, seeds and evaluation starts) on the "
+        "episodes `synil_curate` keeps of the dataset by its ranking "
+        "(`curated/<dataset>/<row>.hdf5`, the list beside it); the normalisation statistics "
+        "stay the full dataset's, so only the episodes differ from BC's. The oracle ranks by "
+        "the episode return. Gaps: the row's mean minus the other's, Welch 95 % interval over "
+        "the seeds, Holm-adjusted p over each table (`scripts/method_gaps.py`).\n\n"
+     << "| dataset | kept | BC (all) |";
+  for (const std::string& ranking : c.rankings) md << " " << curationRankingLabel(ranking) << " |";
+  md << "\n|---|---|---|";
+  for (size_t i = 0; i < c.rankings.size(); ++i) md << "---|";
+  md << "\n";
+  for (const std::string& robot : profile.d4rl.robots)
+    for (const std::string& kind : profile.d4rl.datasets) {
+      const std::string name = d4rlDatasetName(robot, kind);
+      for (double fraction : c.fractions) {
+        md << "| " << name << " | " << keepFractionText(fraction) << " | "
+           << returnCell(profile, paths, name, "bc") << " |";
+        for (const D4rlMethod& m : rows)
+          if (m.keepFraction == fraction)
+            md << " " << returnCell(profile, paths, name, m.id) << " |";
+        md << "\n";
+      }
+    }
+  md << "\n"
+     << curationGapSection(profile, layout)
+     << "Kept-return curves and length-controlled statistics of every ranking (synil_validate): "
+        "`curation/<dataset>/validate.md`, `curation/<dataset>/kept_label_curves.png`.\n\n";
+  return md.str();
+}
 
 // The SSRR fit column: the test R², or what stands in for it (see the table's text).
 std::string fitCell(const nlohmann::json& correlation) {
@@ -232,6 +285,8 @@ void writeD4rlTable(const PipelineProfile& profile, const PipelineLayout& layout
            << format("%.3g ± %.2g", sd.mean, sd.std) << " |\n";
       }
     }
+
+  md << "\n" << curationSection(profile, layout);
 
   if (!noWindow.empty()) {
     std::string list;

@@ -49,7 +49,7 @@ StageDataset demonstrations(const PipelineProfile& profile, const PipelineLayout
 RunStages armRun(const PipelineProfile& profile, const PipelineLayout& layout,
                  const StageDataset& all, const PlanMethod& m, uint64_t seed) {
   const IqlConfig& pol = profile.learning.policy;
-  const StageDataset data = m.curated() ? curatedData(layout, all, m) : all;
+  const StageDataset data = m.curated() ? curatedData(CurationLayout{layout.runDir}, all, m) : all;
   PipelineTask train = trainStage(profile, layout, data, m, seed, layout.policy(m.id, seed));
   append(train.command, {"--curve", layout.curve(m.id, seed), "--curve-episodes",
                          std::to_string(profile.curveEpisodes)});
@@ -142,8 +142,9 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile, const Pip
   tasks.push_back(rewardStage(profile, layout, data));
 
   const std::vector<PipelineMethod> methods = selectedMethods(profile);
+  const CurationLayout curation{layout.runDir};
   for (const PipelineMethod& m : methods)
-    if (m.curated()) tasks.push_back(curateStage(profile, layout, data, m));
+    if (m.curated()) tasks.push_back(curateStage(profile, layout, curation, data, m, demos));
 
   std::vector<std::string> iqlTrainIds;
   const PlannedRuns runs =
@@ -177,17 +178,20 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile, const Pip
                             {reportDir + "/reward_scatter.png", reportDir + "/tier_scores.png"},
                             {"report"}));
   tasks.push_back(learningCurvesTask(layout, runs.trainIds, "learning curves (success vs steps)"));
-  tasks.push_back(plotStage(layout, "plot_weights",
-                            "distributions of the final advantage weights per IQL method",
-                            "plot_weights.py", {layout.runDir},
-                            {layout.runDir + "/weight_distributions.png"}, iqlTrainIds));
-
   std::vector<std::string> tableDeps = runs.evalIds;
-  append(tableDeps, {"report", "plot_report", "plot_curves", "plot_weights"});
-  if (!profile.curation.rankings.empty()) {
-    tasks.push_back(curationValidateStage(profile, layout, data, kArmOracleLabel));
+  append(tableDeps, {"report", "plot_report", "plot_curves"});
+  // Advantage weights exist only where an IQL row trains (not under --methods bc, say).
+  if (!iqlTrainIds.empty()) {
+    tasks.push_back(plotStage(layout, "plot_weights",
+                              "distributions of the final advantage weights per IQL method",
+                              "plot_weights.py", {layout.runDir},
+                              {layout.runDir + "/weight_distributions.png"}, iqlTrainIds));
     tableDeps.push_back(tasks.back().id);
-    for (PipelineTask& gaps : curationGapStages(profile, layout, methods, runs.evalIds)) {
+  }
+  if (!profile.curation.rankings.empty()) {
+    tasks.push_back(curationValidateStage(profile, layout, curation, data, kArmOracleLabel, demos));
+    tableDeps.push_back(tasks.back().id);
+    for (PipelineTask& gaps : curationGapStages(profile, layout, methods, {""}, runs.evalIds)) {
       tableDeps.push_back(gaps.id);
       tasks.push_back(std::move(gaps));
     }

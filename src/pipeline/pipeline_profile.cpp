@@ -325,8 +325,10 @@ PipelineProfile loadPipelineProfile(const std::string& path) {
   }
   // `curation: ~` (config/reference.yaml) is the default: no curation rows.
   if (const YAML::Node curation = section["curation"]; curation && !curation.IsNull()) {
-    if (p.benchmark != Benchmark::kArm)
-      throw InputError(path + ": field 'pipeline.curation' applies to the arm benchmark only");
+    if (p.benchmark != Benchmark::kArm && p.benchmark != Benchmark::kD4rl)
+      throw InputError(path +
+                       ": field 'pipeline.curation' applies to the arm and D4RL "
+                       "benchmarks only");
     p.curation = loadCurationSection(curation, path);
   }
   if (!d4rl && p.learning.policy.evalEvery <= 0)

@@ -148,7 +148,7 @@ void writeResultsTable(const PipelineProfile& profile, const PipelineLayout& lay
           << " |\n";
   }
   md << "\n" << controlsSection(selectedMethods(profile)) << times.str() << "\n";
-  md << curationTableSection(profile, layout);
+  md << curationTableSection(profile, layout, kArmOracleLabel);
 
   md << "## Advantage weights at the end of training (IQL methods, mean ± population std over "
         "seeds)\n\n"

@@ -13,6 +13,7 @@
 #include "../../src/pipeline/curation_stages.h"
 #include "pipeline_test_util.h"
 #include "synil/core/errors.h"
+#include "synil/pipeline/d4rl_plan.h"
 #include "synil/pipeline/pipeline_plan.h"
 #include "synil/pipeline/pipeline_profile.h"
 #include "test_util.h"
@@ -47,7 +48,9 @@ TEST(CurationPlan, QuickCurationKeepsEveryQuickStage) {
     EXPECT_EQ(c.command, t.command) << t.id;
     EXPECT_EQ(c.keyText, t.keyText) << t.id;
     // Only the summaries also wait for the curation rows.
-    if (t.id != "plot_curves" && t.id != "table") EXPECT_EQ(c.deps, t.deps) << t.id;
+    if (t.id != "plot_curves" && t.id != "table") {
+      EXPECT_EQ(c.deps, t.deps) << t.id;
+    }
   }
   // 2 fractions x 8 rankings rows, each with a curate stage and 3 seeds of train + eval; the
   // curve and 2 gap tables.
@@ -84,7 +87,7 @@ TEST(CurationPlan, RowsTrainBcOnTheirCuratedBags) {
     EXPECT_TRUE(has(train.deps, "curate_" + row.id)) << row.id;
     EXPECT_FALSE(has(train.deps, "collect")) << row.id;
     // BC's budget, seed, statistics and config; only the input and the key's curation differ.
-    for (const std::string& flag : {"--seed", "--stats-in", "--config", "--curve-episodes"})
+    for (const char* flag : {"--seed", "--stats-in", "--config", "--curve-episodes"})
       EXPECT_EQ(after(train.command, flag), after(bc.command, flag)) << row.id << " " << flag;
     EXPECT_EQ(train.keyText.substr(0, train.keyText.find("\ncode")),
               bc.keyText.substr(0, bc.keyText.find("\ncode")) + " curated " + row.curateRanking +
@@ -116,7 +119,7 @@ TEST(CurationPlan, CurveAndGapStages) {
   EXPECT_TRUE(has(gaps.deps, "eval_bc_kept33_random2_seed0"));
   for (const std::string& d : gaps.deps) EXPECT_EQ(d.find("kept67"), std::string::npos) << d;
   const PipelineTask& table = tasks.at("table");
-  for (const std::string& d :
+  for (const char* d :
        {"validate_curation", "gaps_kept33", "gaps_kept67", "eval_bc_kept67_oracle_tier_seed2"})
     EXPECT_TRUE(has(table.deps, d)) << d;
 }
@@ -128,6 +131,101 @@ TEST(CurationPlan, MethodsSelectTheFixedRowsOnly) {
   ASSERT_EQ(rows.size(), 17u);
   EXPECT_EQ(rows.front().id, "bc");
   EXPECT_TRUE(rows.back().curated());
+}
+
+TEST(CurationPlan, NoAdvantageWeightPlotWithoutAnIqlRow) {
+  PipelineProfile profile = loadPipelineProfile(kSrc + "/config/quick_curation.yaml");
+  const auto all = byId(planPipeline(profile, synil_test::planLayout()));
+  ASSERT_TRUE(all.count("plot_weights"));
+  EXPECT_TRUE(has(all.at("table").deps, "plot_weights"));
+  profile.methods = {"bc"};  // --methods bc: BC and the curation rows, no IQL row
+  const auto bcOnly = byId(planPipeline(profile, synil_test::planLayout()));
+  EXPECT_FALSE(bcOnly.count("plot_weights"));
+  EXPECT_FALSE(has(bcOnly.at("table").deps, "plot_weights"));
+  EXPECT_TRUE(has(bcOnly.at("table").deps, "plot_curves"));
+  profile.methods = {"bc", "iql_sparse"};
+  EXPECT_TRUE(byId(planPipeline(profile, synil_test::planLayout())).count("plot_weights"));
+}
+
+// config/d4rl_sac_quick_curation.yaml: d4rl_sac_quick's BC row on medium-replay and
+// medium-expert, unchanged, and per dataset the curation rows on a kept D4RL file.
+TEST(CurationPlan, D4rlRowsTrainBcOnTheirKeptFile) {
+  const PipelineProfile sac = loadPipelineProfile(kSrc + "/config/d4rl_sac_quick.yaml");
+  const PipelineProfile profile =
+      loadPipelineProfile(kSrc + "/config/d4rl_sac_quick_curation.yaml");
+  const auto plain = byId(planD4rlPipeline(sac, synil_test::planLayout()));
+  const auto tasks = byId(planD4rlPipeline(profile, synil_test::planLayout()));
+  const auto rows = d4rlCurationMethods(profile);
+  ASSERT_EQ(rows.size(), 16u);
+  EXPECT_EQ(rows[7].id, "bc_kept33_oracle_return");
+  EXPECT_EQ(rows[7].label, "BC, kept 1/3 by episode return (oracle)");
+  // Per robot its data stage; per dataset score, reward, correlation, 16 curate stages, the
+  // curve, and 17 rows x 3 seeds of train + eval; the plot, 2 gap tables and the table.
+  EXPECT_EQ(tasks.size(), 3u + 6u * (3u + 16u + 1u + 17u * 3u * 2u) + 1u + 2u + 1u);
+  const std::vector<std::string> names{"half_cheetah-medium-replay", "hopper-medium-expert",
+                                       "walker2d-medium-replay"};
+  for (const std::string& name : names) {
+    SCOPED_TRACE(name);
+    const std::string robot = name.substr(0, name.find('-'));
+    const std::string dataset = "/run/d4rl/" + robot + "/" + name + ".hdf5";
+    // The BC row is d4rl_sac_quick's, stage for stage: the same budget, seeds and evaluation.
+    for (const std::string& id : {"train_bc_" + name + "_seed2", "eval_bc_" + name + "_seed2"}) {
+      ASSERT_TRUE(plain.count(id) && tasks.count(id)) << id;
+      EXPECT_EQ(tasks.at(id).command, plain.at(id).command) << id;
+      EXPECT_EQ(tasks.at(id).keyText, plain.at(id).keyText) << id;
+    }
+    const PipelineTask& bc = tasks.at("train_bc_" + name + "_seed2");
+    const PipelineTask& bcEval = tasks.at("eval_bc_" + name + "_seed2");
+    for (const PlanMethod& row : rows) {
+      const std::string kept = "/run/curated/" + name + "/" + row.id + ".hdf5";
+      const PipelineTask& curate = tasks.at("curate_" + row.id + "_" + name);
+      EXPECT_EQ(after(curate.command, "--input"), dataset);
+      EXPECT_EQ(after(curate.command, "--ranking"), row.curateRanking);
+      EXPECT_EQ(after(curate.command, "--output"), kept);
+      EXPECT_EQ(after(curate.command, "--list"), "/run/curated/" + name + "/" + row.id + ".csv");
+      EXPECT_EQ(after(curate.command, "--stats-in"), "/run/stats/" + name + ".yaml");
+      EXPECT_EQ(after(curate.command, "--horizon"), "200");
+      EXPECT_TRUE(has(curate.deps, "d4rl_" + robot) && has(curate.deps, "score_" + name));
+      const bool ssrr = row.curateRanking == "ssrr_reward_sum";
+      EXPECT_EQ(has(curate.deps, "reward_" + name), ssrr) << row.id;
+      EXPECT_EQ(after(curate.command, "--reward-model"), ssrr ? "/run/rewards/" + name + ".pt" : "")
+          << row.id;
+
+      const PipelineTask& train = tasks.at("train_" + row.id + "_" + name + "_seed2");
+      EXPECT_EQ(after(train.command, "--input"), kept) << row.id;
+      EXPECT_TRUE(has(train.deps, curate.id)) << row.id;
+      // BC's command but the input and the policy file; its key but the curation.
+      std::vector<std::string> expected = bc.command;
+      std::replace(expected.begin(), expected.end(), dataset, kept);
+      std::replace(expected.begin(), expected.end(), "/run/policies/" + name + "/bc_seed2.pt",
+                   "/run/policies/" + name + "/" + row.id + "_seed2.pt");
+      EXPECT_EQ(train.command, expected) << row.id;
+      EXPECT_EQ(train.keyText.substr(0, train.keyText.find("\ncode")),
+                bc.keyText.substr(0, bc.keyText.find("\ncode")) + " curated " + row.curateRanking +
+                    " " + after(curate.command, "--keep-fraction"))
+          << row.id;
+      // Evaluated as BC is: the same robot, starts and episodes.
+      const PipelineTask& evaluate = tasks.at("eval_" + row.id + "_" + name + "_seed2");
+      for (const char* flag : {"--task", "--reference", "--episodes", "--seeds"})
+        EXPECT_EQ(after(evaluate.command, flag), after(bcEval.command, flag)) << flag;
+    }
+    const PipelineTask& validate = tasks.at("validate_curation_" + name);
+    EXPECT_EQ(after(validate.command, "--label-from"), "return");
+    EXPECT_EQ(after(validate.command, "--input"), dataset);
+    EXPECT_EQ(after(validate.command, "--out-dir"), "/run/curation/" + name);
+    EXPECT_TRUE(has(validate.deps, "reward_" + name));
+    EXPECT_TRUE(has(tasks.at("table").deps, validate.id));
+  }
+  // One gap table per fraction over the six datasets: one Holm family each.
+  const PipelineTask& gaps = tasks.at("gaps_kept67");
+  EXPECT_EQ(after(gaps.command, "--against"), "bc,bc_kept67_duration");
+  EXPECT_EQ(after(gaps.command, "--out"), "/run/curation/gaps_kept67.md");
+  EXPECT_EQ(gaps.deps.size(), 6u * 9u * 3u);
+  EXPECT_TRUE(has(gaps.deps, "eval_bc_hopper-medium-replay_seed0"));
+  EXPECT_TRUE(has(gaps.deps, "eval_bc_kept67_random2_walker2d-medium-expert_seed1"));
+  for (const std::string& d : gaps.deps) EXPECT_EQ(d.find("kept33"), std::string::npos) << d;
+  EXPECT_TRUE(has(tasks.at("table").deps, "gaps_kept33"));
+  EXPECT_FALSE(tasks.count("plot_weights"));
 }
 
 TEST(CurationPlan, ProfileErrorsNameTheField) {

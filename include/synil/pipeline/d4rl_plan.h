@@ -20,6 +20,9 @@ using D4rlMethod = PlanMethod;
 const std::vector<D4rlMethod>& d4rlMethods();
 // The rows a D4RL profile runs (its pipeline.methods, else all), in d4rlMethods()'s order.
 std::vector<D4rlMethod> selectedD4rlMethods(const PipelineProfile& profile);
+// pipeline.curation's rows (curation_stages.h): BC on the episodes synil_curate keeps of each
+// dataset, after the fixed rows; their oracle ranking is "label:return", the episode return.
+std::vector<D4rlMethod> d4rlCurationMethods(const PipelineProfile& profile);
 
 const std::vector<std::string>& d4rlRobotNames();    // hopper, half_cheetah, walker2d
 const std::vector<std::string>& d4rlDatasetKinds();  // random, medium, medium-replay, expert,

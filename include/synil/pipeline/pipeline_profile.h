@@ -61,7 +61,7 @@ struct PipelineProfile {
   std::vector<std::string> methods;
   Benchmark benchmark = Benchmark::kArm;  // pipeline.benchmark: arm (default), d4rl or pusht
   D4rlProfile d4rl;                       // the d4rl: section (benchmark d4rl only)
-  CurationProfile curation;               // pipeline.curation (arm only; off by default)
+  CurationProfile curation;               // pipeline.curation (arm, D4RL; off by default)
   // Canonical YAML text of each section: what a stage's config hash is computed from, so that
   // editing `policy:` re-runs training but not collection or reward learning.
   std::string synergyText, rewardText, policyText;
