@@ -116,6 +116,19 @@ if(CATKIN_ENABLE_TESTING)
   # Every tool the pipeline runs must be built before its test runs.
   add_dependencies(test_synil_pipeline synil_pipeline synil_collect synil_score
     synil_train_reward synil_train_policy synil_evaluate synil_report synil_dataset_stats)
+  # The curation rows end to end on a tiny arm profile (under a minute): the full tier too.
+  catkin_add_executable_with_gtest(test_curation_pipeline test/unit/test_curation_pipeline.cpp
+    EXCLUDE_FROM_ALL)
+  add_dependencies(tests test_curation_pipeline)
+  target_link_libraries(test_curation_pipeline synil_data synil_learning gtest_main)
+  target_compile_definitions(test_curation_pipeline PRIVATE ${SYNIL_TEST_DEFINITIONS}
+    SYNIL_PIPELINE_BIN="$<TARGET_FILE:synil_pipeline>")
+  catkin_run_tests_target(end_to_end test_curation_pipeline gtest-test_curation_pipeline.xml
+    COMMAND "$<TARGET_FILE:test_curation_pipeline> --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/gtest-test_curation_pipeline.xml"
+    DEPENDENCIES test_curation_pipeline)
+  add_dependencies(test_curation_pipeline synil_pipeline synil_collect synil_score
+    synil_train_reward synil_train_policy synil_evaluate synil_report synil_dataset_stats
+    synil_curate synil_validate)
   # A tiny BC policy made at build time for the policy-node rostest (determinism, not quality).
   set(SYNIL_TEST_POLICY ${CMAKE_CURRENT_BINARY_DIR}/test_policy.pt)
   add_custom_command(OUTPUT ${SYNIL_TEST_POLICY}

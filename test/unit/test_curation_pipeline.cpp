@@ -1,0 +1,198 @@
+// The curation rows end to end: synil_pipeline on a tiny arm profile (12 demos in-process, BC
+// only, 2 seeds of 100 steps) with pipeline.curation, run for real through the planner and the
+// scheduler. Each curated row must have trained on exactly the episodes synil_curate listed as
+// kept (checked against the demos themselves: the kept bags, the training's own count of
+// episodes and transitions, the oracle's and duration's choices), and the gap tables must name
+// every row of their fraction; with no IQL row there is no advantage-weight plot.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "synil/data/bag_io.h"
+#include "synil/learning/policy.h"
+#include "test_util.h"
+
+namespace synil {
+namespace {
+
+namespace fs = std::filesystem;
+using synil_test::readAll;
+
+constexpr int kDemos = 12;
+const std::vector<int> kSeeds{0, 1};
+// fraction percent -> kept count, round-half-up(F n): 0.333 * 12 = 3.996 -> 4, 0.667 * 12 -> 8.
+const std::map<std::string, size_t> kKept{{"33", 4}, {"67", 8}};
+const std::vector<std::string> kRankings{"mean_xi", "duration", "oracle_tier"};
+
+const char* kCuration = R"(
+  curation:
+    fractions: [0.333, 0.667]
+    rankings: [mean_xi, duration, "label:tier"]
+)";
+
+struct ListRow {
+  std::string episode;
+  bool kept = false;
+};
+
+// synil_curate's list: episode,value,rank,status.
+std::vector<ListRow> readList(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<ListRow> rows;
+  if (!std::getline(in, line) || line != "episode,value,rank,status") return rows;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::string episode, value, rank, status;
+    std::getline(cells, episode, ',');
+    std::getline(cells, value, ',');
+    std::getline(cells, rank, ',');
+    std::getline(cells, status, ',');
+    rows.push_back({episode, status == "kept"});
+  }
+  return rows;
+}
+
+class CurationPipelineTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::make_unique<synil_test::TempDir>("synil_curation_pipeline_test");
+    const std::string root = dir_->path();
+    // The tiny profile, shortened further (no learning-curve rollouts beyond one point).
+    std::string text = readAll(std::string(SYNIL_SOURCE_DIR) + "/test/data/tiny_pipeline.yaml");
+    for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+             {"steps: 200", "steps: 100"},
+             {"eval_episodes: 3", "eval_episodes: 2"},
+             {"curve_episodes: 2", "curve_episodes: 1"}}) {
+      const size_t at = text.find(from);
+      ASSERT_NE(at, std::string::npos) << from;
+      text.replace(at, from.size(), to);
+    }
+    const std::string profile = root + "/tiny_curation.yaml";
+    synil_test::writeFile(profile, text + kCuration);
+    const std::string log = root + "/pipeline.log";
+    const std::string command = std::string(SYNIL_PIPELINE_BIN) + " --profile " + profile +
+                                " --results " + root + " --run-id run --methods bc >" + log +
+                                " 2>&1";
+    const int status = std::system(command.c_str());
+    exitCode_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    out_ = readAll(log);
+  }
+  static void TearDownTestSuite() { dir_.reset(); }
+  static std::string run() { return dir_->path() + "/run"; }
+
+  static std::unique_ptr<synil_test::TempDir> dir_;
+  static int exitCode_;
+  static std::string out_;
+};
+std::unique_ptr<synil_test::TempDir> CurationPipelineTest::dir_;
+int CurationPipelineTest::exitCode_ = -1;
+std::string CurationPipelineTest::out_;
+
+TEST_F(CurationPipelineTest, EveryRowTrainsOnExactlyTheEpisodesItsListKeeps) {
+  ASSERT_EQ(exitCode_, 0) << out_;
+  EXPECT_NE(out_.find("0 failed or not run"), std::string::npos) << out_;
+  const Dataset demos = readSynilBagDirectory(run() + "/demos");
+  ASSERT_EQ(static_cast<int>(demos.episodes.size()), kDemos);
+  std::map<std::string, const Episode*> byName;
+  for (const Episode& e : demos.episodes) byName[e.name] = &e;
+
+  const std::regex loaded(R"(: (\d+) episodes, (\d+) transitions \((\d+) timeout steps)");
+  for (const auto& [percent, count] : kKept)
+    for (const std::string& ranking : kRankings) {
+      const std::string row = "bc_kept" + percent + "_" + ranking;
+      SCOPED_TRACE(row);
+      // The list names every demo once; `count` of them kept.
+      const std::vector<ListRow> list = readList(run() + "/curated/" + row + ".csv");
+      ASSERT_EQ(list.size(), byName.size());
+      std::set<std::string> kept, dropped;
+      for (const ListRow& r : list) {
+        ASSERT_TRUE(byName.count(r.episode)) << r.episode;
+        (r.kept ? kept : dropped).insert(r.episode);
+      }
+      ASSERT_EQ(kept.size(), count);
+      ASSERT_EQ(kept.size() + dropped.size(), byName.size());
+
+      // The row's training data is the kept bags, byte for byte, and nothing else.
+      const std::string keptDir = run() + "/curated/" + row;
+      std::set<std::string> bags;
+      for (const auto& entry : fs::directory_iterator(keptDir))
+        if (entry.path().extension() == ".bag") {
+          bags.insert(entry.path().stem().string());
+          EXPECT_EQ(readAll(entry.path().string()),
+                    readAll(run() + "/demos/" + entry.path().filename().string()));
+        }
+      EXPECT_EQ(bags, kept);
+      const Dataset curated = readSynilBagDirectory(keptDir);
+      long keptSteps = 0;
+      for (const std::string& name : kept) keptSteps += byName.at(name)->steps();
+
+      for (int seed : kSeeds) {
+        const std::string id = row + "_seed" + std::to_string(seed);
+        const Policy policy = Policy::load(run() + "/policies/" + id + ".pt");
+        EXPECT_EQ(policy.info().trainedOn, keptDir);
+        EXPECT_EQ(policy.info().algo, "bc");
+        // What the training itself read: the kept episodes and their transitions.
+        const std::string log = readAll(run() + "/logs/train_" + id + ".log");
+        std::smatch m;
+        ASSERT_TRUE(std::regex_search(log, m, loaded)) << log;
+        EXPECT_EQ(std::stoul(m[1]), kept.size());
+        long curatedSteps = 0;
+        for (const Episode& e : curated.episodes) curatedSteps += e.steps();
+        // Transitions plus the timeout steps without a next state: every step of the kept ones.
+        EXPECT_EQ(std::stol(m[2]) + std::stol(m[3]), curatedSteps);
+        EXPECT_EQ(curatedSteps, keptSteps);
+        EXPECT_TRUE(fs::exists(run() + "/eval/" + id + ".json"));
+      }
+
+      // Two rankings whose choice can be told from the demos themselves.
+      if (ranking == "oracle_tier") {
+        // 4 demos per tier: the top 1/3 are the better ones, the top 2/3 add the okay ones.
+        for (const std::string& name : kept) {
+          const std::string tier = byName.at(name)->info.tier;
+          EXPECT_TRUE(tier == "better" || (count == 8 && tier == "okay")) << name << " " << tier;
+        }
+      }
+      if (ranking == "duration") {
+        long longestKept = 0, shortestDropped = 1L << 40;
+        for (const std::string& name : kept)
+          longestKept = std::max(longestKept, byName.at(name)->steps());
+        for (const std::string& name : dropped)
+          shortestDropped = std::min(shortestDropped, byName.at(name)->steps());
+        EXPECT_LE(longestKept, shortestDropped);
+      }
+    }
+}
+
+TEST_F(CurationPipelineTest, GapTablesNameEveryRowOfTheirFraction) {
+  ASSERT_EQ(exitCode_, 0) << out_;
+  const std::string table = readAll(run() + "/table.md");
+  for (const auto& [percent, count] : kKept) {
+    const std::string gaps = readAll(run() + "/curation/gaps_kept" + percent + ".md");
+    SCOPED_TRACE(percent);
+    const std::string other = percent == "33" ? "bc_kept67" : "bc_kept33";
+    EXPECT_NE(gaps.find("− bc_kept" + percent + "_duration [95 %]"), std::string::npos) << gaps;
+    for (const std::string& ranking : kRankings) {
+      const std::string row = "| bc_kept" + percent + "_" + ranking + " | ";
+      EXPECT_NE(gaps.find(row), std::string::npos) << row << "\n" << gaps;
+      EXPECT_NE(table.find(row), std::string::npos) << row;
+    }
+    EXPECT_EQ(gaps.find(other), std::string::npos) << gaps;
+    // Each row against BC and duration: 3 rows x 2 columns less duration against itself.
+    EXPECT_NE(gaps.find("5 comparisons in this table"), std::string::npos) << gaps;
+  }
+  EXPECT_TRUE(fs::exists(run() + "/curation/validate.md"));
+  // BC rows only: the advantage-weight plot is not planned, so it neither runs nor fails.
+  EXPECT_FALSE(fs::exists(run() + "/stages/plot_weights.done"));
+  EXPECT_FALSE(fs::exists(run() + "/weight_distributions.png"));
+}
+
+}  // namespace
+}  // namespace synil
