@@ -172,16 +172,17 @@ std::vector<PipelineTask> planPushTPipeline(const PipelineProfile& profile,
 
   std::vector<PlanMethod> methods = rowsNamed(pushTMethods(), profile.methods);
   append(methods, curationMethods(profile.curation));
+  // The arm's file layout (curated/<row>, curated/<row>.csv, curation/): one dataset.
+  const CurationLayout files{layout.runDir};
   for (const PlanMethod& m : methods)
     if (m.curated()) {
       const bool oracle = m.curateRanking.rfind("label:", 0) == 0;
-      tasks.push_back(curateStage(profile, layout, oracle ? labelled : data, m));
+      tasks.push_back(curateStage(profile, layout, files, oracle ? labelled : data, m, kDemos));
       tasks.back().estimatedSeconds = kCurateSeconds;
     }
   const PlannedRuns runs =
       addRuns(tasks, methods, profile.seeds, [&](const PlanMethod& m, uint64_t seed) {
-        return pushTRun(profile, layout, m.curated() ? curatedData(layout, data, m) : data, m,
-                        seed);
+        return pushTRun(profile, layout, m.curated() ? curatedData(files, data, m) : data, m, seed);
       });
   PipelineTask table = plotStage(
       layout, "table", "table.md and the learning curves (scripts/pusht_table.py)",
@@ -189,10 +190,10 @@ std::vector<PipelineTask> planPushTPipeline(const PipelineProfile& profile,
       {layout.runDir + "/table.md", layout.runDir + "/learning_curves.png"}, runs.evalIds);
   append(table.deps, runs.trainIds);
   if (curation) {
-    tasks.push_back(curationValidateStage(profile, layout, labelled, kOracleLabel));
+    tasks.push_back(curationValidateStage(profile, layout, files, labelled, kOracleLabel, kDemos));
     tasks.back().estimatedSeconds = kValidateSeconds;
     table.deps.push_back(tasks.back().id);
-    for (PipelineTask& gaps : curationGapStages(profile, layout, methods, runs.evalIds)) {
+    for (PipelineTask& gaps : curationGapStages(profile, layout, methods, {""}, runs.evalIds)) {
       table.deps.push_back(gaps.id);
       tasks.push_back(std::move(gaps));
     }
