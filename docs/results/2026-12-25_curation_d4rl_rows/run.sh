@@ -30,7 +30,7 @@ cp "$run/curation/"gaps_kept*.md "$out/"
 for dir in "$run/curation/"*/; do
   name=$(basename "$dir")
   mkdir -p "$out/validate/$name"
-  cp "$dir/validate.md" "$out/validate/$name/"
+  cp "$dir/validate.md" "$dir/"*.png "$out/validate/$name/"
 done
 # The reports name paths relative to the repository.
 sed -i "s|$root/||g" "$out/table.md" "$out/"gaps_kept*.md "$out/validate/"*/validate.md

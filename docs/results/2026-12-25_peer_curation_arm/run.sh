@@ -55,13 +55,14 @@ done
 import json, os, re, sys
 src, out = sys.argv[1:]
 os.makedirs(out, exist_ok=True)
-for table, pct in (("table.md", 33), ("table_kept67_subset.md", 67)):
-    for line in open(os.path.join(src, table)):
-        m = re.match(r"\| BC, kept \d/3 by duration \(shorter first\) \| [^|]+\| ([\d, ]+) \|", line)
-        if m:
-            for seed, v in enumerate(int(x) for x in m.group(1).split(",")):
-                with open(f"{out}/bc_kept{pct}_duration_seed{seed}.json", "w") as f:
-                    json.dump({"success_mean": v / 100.0, "source": f"{table}, per seed"}, f)
+table = "table.md"
+for line in open(os.path.join(src, table)):
+    m = re.match(r"\| BC, kept (\d)/3 by duration \(shorter first\) \| [^|]+\| ([\d, ]+) \|", line)
+    if m:
+        pct = {"1": 33, "2": 67}[m.group(1)]
+        for seed, v in enumerate(int(x) for x in m.group(2).split(",")):
+            with open(f"{out}/bc_kept{pct}_duration_seed{seed}.json", "w") as f:
+                json.dump({"success_mean": v / 100.0, "source": f"{table}, per seed"}, f)
 PY
 mkdir -p "$run/bc/eval"
 cp "$quick"/eval/bc_seed[0-9]*.json "$run/bc/eval/"
