@@ -12,6 +12,7 @@ The checks (each needs only committed files; pusht-fidelity also needs the built
                     table.md, from the two committed D4RL tables (scripts/compare_d4rl_tables.py)
   soak-verdict      docs/results/2026-12-22_soak_30min/verdict.md from its verdict.json
                     (scripts/soak/report.py's verdict_markdown)
+  soak-120-verdict  the same for docs/results/2026-12-25_soak_120min
   d4rl-holm         docs/results/2026-12-25_d4rl_holm_from_summary/holm.md, from the four
                     committed D4RL tables (its run.sh: holm_from_summary.py, method_gaps.py)
   pusht-fidelity    docs/results/2026-12-25_pusht_fidelity/fidelity.txt, from the committed
@@ -110,12 +111,9 @@ def d4rl_side_by_side(root, bin_dir):
     return path, committed, [line for line in generated if line.startswith("|")]
 
 
-SOAK_DIR = "docs/results/2026-12-22_soak_30min"
-
-
-def soak_verdict(root, bin_dir):
-    path = os.path.join(root, SOAK_DIR, "verdict.md")
-    json_path = os.path.join(root, SOAK_DIR, "verdict.json")
+def soak_verdict(root, bin_dir, soak_dir="docs/results/2026-12-22_soak_30min"):
+    path = os.path.join(root, soak_dir, "verdict.md")
+    json_path = os.path.join(root, soak_dir, "verdict.json")
     committed = [line for line in read_lines(path) if not line.startswith("<!--")]
     if not os.path.exists(json_path):
         raise Missing("%s does not exist" % json_path)
@@ -178,7 +176,10 @@ def printed_by(script, table):
 
 
 CHECKS = [("curation-tables", curation_tables), ("d4rl-side-by-side", d4rl_side_by_side),
-          ("soak-verdict", soak_verdict), ("d4rl-holm", d4rl_holm),
+          ("soak-verdict", soak_verdict),
+          ("soak-120-verdict",
+           lambda root, bin_dir: soak_verdict(root, bin_dir, "docs/results/2026-12-25_soak_120min")),
+          ("d4rl-holm", d4rl_holm),
           ("pusht-fidelity", pusht_fidelity),
           ("ssrr-test-split", printed_by("docs/results/2026-12-25_ssrr_test_split/make_table.py",
                                          "docs/results/2026-12-25_ssrr_test_split/table.md")),
