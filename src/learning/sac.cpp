@@ -247,13 +247,7 @@ SacLearner::SacLearner(int observationDim, int actionDim, const SacConfig& confi
   m.logAlpha = torch::full({1}, initialLogAlpha, torch::requires_grad(config.autoTemperature));
   m.actorFlat = detail::flattenParameters(m.actor->parameters());
   m.qFlat = detail::flattenParameters(m.qParameters());
-  std::vector<torch::Tensor> targets = m.q1Target->parameters();
-  for (const auto& p : m.q2Target->parameters()) targets.push_back(p);
-  // The targets are never trained: no gradient buffers.
-  m.qTargetFlat = detail::flattenParameters(targets);
-  for (auto& p : targets) p.mutable_grad() = torch::Tensor();
-  m.qTargetFlat.mutable_grad() = torch::Tensor();
-  m.qTargetFlat.set_requires_grad(false);
+  m.qTargetFlat = detail::flattenTargets(m.q1Target, m.q2Target);
   m.actorOpt = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{m.actorFlat},
                                                     torch::optim::AdamOptions(config.lr));
   m.qOpt = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{m.qFlat},

@@ -185,5 +185,16 @@ torch::nn::Sequential cloneNet(const torch::nn::Sequential& net) {
   return std::dynamic_pointer_cast<torch::nn::SequentialImpl>(net->clone());
 }
 
+torch::Tensor flattenTargets(const torch::nn::Sequential& q1Target,
+                             const torch::nn::Sequential& q2Target) {
+  std::vector<torch::Tensor> targets = q1Target->parameters();
+  for (const auto& p : q2Target->parameters()) targets.push_back(p);
+  torch::Tensor flat = flattenParameters(targets);
+  for (auto& p : targets) p.mutable_grad() = torch::Tensor();
+  flat.mutable_grad() = torch::Tensor();
+  flat.set_requires_grad(false);
+  return flat;
+}
+
 }  // namespace detail
 }  // namespace synil

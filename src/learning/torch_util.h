@@ -45,6 +45,11 @@ torch::Tensor flattenParameters(const std::vector<torch::Tensor>& parameters);
 // A deep copy of a network (a target network's start).
 torch::nn::Sequential cloneNet(const torch::nn::Sequential& net);
 
+// The twin critics' target networks in one buffer laid out as flattenParameters(q1 then q2),
+// so one soft update covers both. The targets are never trained: no gradient buffers.
+torch::Tensor flattenTargets(const torch::nn::Sequential& q1Target,
+                             const torch::nn::Sequential& q2Target);
+
 // Module weights in and out of a sub-archive named `key`.
 void writeModule(torch::serialize::OutputArchive& archive, const std::string& key,
                  const torch::nn::Module& module);
