@@ -27,50 +27,40 @@ constexpr double kRewardSecondsPerWindowEpoch = 1.24e-4;
 constexpr double kCurateSeconds = 4.0;
 constexpr double kValidateSeconds = 30.0;
 
-PipelineTask dataStage(const PipelineLayout& layout) {
+// synil_pusht_reward on the 151 human demos into `output`, with `options` after the paths.
+PipelineTask pushTRewardStage(const PipelineLayout& layout, const std::string& id,
+                              const std::string& description, const std::string& output,
+                              const std::vector<std::string>& options) {
   const std::string demos = layout.sourceDir + "/" + kPushTHumanDemos;
   PipelineTask data;
-  data.id = "pusht_data";
-  data.description =
-      "the 151 human demos with the coverage reward toward the goal they end at (356, 356, pi/4) "
-      "and actions on [-1, 1] (synil_pusht_reward)";
-  data.command = {layout.binDir + "/synil_pusht_reward",
-                  "--input",
-                  demos,
-                  "--output",
-                  pushTDataset(layout),
-                  "--goal",
-                  kDemoGoal,
-                  "--unit-actions",
-                  "--successor-rewards"};
-  data.outputs = {pushTDataset(layout)};
+  data.id = id;
+  data.description = description;
+  data.command = {layout.binDir + "/synil_pusht_reward", "--input", demos, "--output", output};
+  append(data.command, options);
+  data.outputs = {output};
   data.keyText = fileText(demos);
   data.estimatedSeconds = 3.0;
   createsOutputDirs(data);
   return data;
 }
 
+PipelineTask dataStage(const PipelineLayout& layout) {
+  return pushTRewardStage(
+      layout, "pusht_data",
+      "the 151 human demos with the coverage reward toward the goal they end at (356, 356, pi/4) "
+      "and actions on [-1, 1] (synil_pusht_reward)",
+      pushTDataset(layout), {"--goal", kDemoGoal, "--unit-actions", "--successor-rewards"});
+}
+
 // The same demonstrations, states and unit actions as pusht_data's, with the reward toward the
 // environment's goal (256, 256, pi/4, synil_pusht_reward's default) as PushTEnv's own rewards
 // are: the oracle label's source. Rewards of the recorded states, as the peer scorers' label.
 PipelineTask labelDataStage(const PipelineLayout& layout) {
-  const std::string demos = layout.sourceDir + "/" + kPushTHumanDemos;
-  PipelineTask data;
-  data.id = "pusht_label_data";
-  data.description =
+  return pushTRewardStage(
+      layout, "pusht_label_data",
       "the 151 human demos with the coverage reward toward the environment's goal (256, 256, "
-      "pi/4): the curation oracle's label (synil_pusht_reward)";
-  data.command = {layout.binDir + "/synil_pusht_reward",
-                  "--input",
-                  demos,
-                  "--output",
-                  pushTLabelDataset(layout),
-                  "--unit-actions"};
-  data.outputs = {pushTLabelDataset(layout)};
-  data.keyText = fileText(demos);
-  data.estimatedSeconds = 3.0;
-  createsOutputDirs(data);
-  return data;
+      "pi/4): the curation oracle's label (synil_pusht_reward)",
+      pushTLabelDataset(layout), {"--unit-actions"});
 }
 
 StageDataset demonstrations(const PipelineProfile& profile, const PipelineLayout& layout) {
