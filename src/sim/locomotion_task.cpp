@@ -19,42 +19,7 @@ constexpr double kObservedVelocityLimit = 10.0;  // Gym's clip of qvel in the ob
 constexpr double kHopperStateLimit = 100.0;      // Gym's healthy range of qpos[2:], qvel
 constexpr double kHopperMinHeight = 0.7, kHopperMaxAngle = 0.2;
 constexpr double kWalkerMinHeight = 0.8, kWalkerMaxHeight = 2.0, kWalkerMaxAngle = 1.0;
-constexpr int kEpisodeSteps = 1000;  // Gym's TimeLimit for all three
-
-const std::vector<LocomotionSpec>& specs() {
-  static const std::vector<LocomotionSpec> all = {
-      {LocomotionRobot::kHopper, "hopper", "config/mujoco/hopper.xml", 6, 6, 3, 11, 0.002, 4, 1e-3,
-       1.0, true, true, 5e-3, kEpisodeSteps},
-      {LocomotionRobot::kHalfCheetah, "half_cheetah", "config/mujoco/half_cheetah.xml", 9, 9, 6, 17,
-       0.01, 5, 0.1, 0.0, false, false, 0.1, kEpisodeSteps},
-      {LocomotionRobot::kWalker2d, "walker2d", "config/mujoco/walker2d.xml", 9, 9, 6, 17, 0.002, 4,
-       1e-3, 1.0, true, true, 5e-3, kEpisodeSteps},
-  };
-  return all;
-}
-
 }  // namespace
-
-const LocomotionSpec& locomotionSpec(LocomotionRobot robot) {
-  for (const auto& s : specs()) {
-    if (s.robot == robot) return s;
-  }
-  throw std::invalid_argument("unknown locomotion robot");
-}
-
-const std::vector<std::string>& locomotionRobotNames() {
-  static const std::vector<std::string> names = {"hopper", "half_cheetah", "walker2d"};
-  return names;
-}
-
-LocomotionRobot locomotionRobotFromName(const std::string& name) {
-  if (name == "halfcheetah") return LocomotionRobot::kHalfCheetah;
-  for (const auto& s : specs()) {
-    if (s.name == name) return s.robot;
-  }
-  throw std::invalid_argument("unknown locomotion robot '" + name +
-                              "' (hopper, half_cheetah or walker2d)");
-}
 
 struct LocomotionTask::Impl {
   mjModel* m = nullptr;
@@ -103,7 +68,7 @@ LocomotionTask::~LocomotionTask() = default;
 LocomotionTask::LocomotionTask(LocomotionTask&&) noexcept = default;
 LocomotionTask& LocomotionTask::operator=(LocomotionTask&&) noexcept = default;
 
-double LocomotionTask::dt() const { return spec_->timestep * spec_->frame_skip; }
+double LocomotionTask::dt() const { return spec_->controlPeriod(); }
 
 std::vector<double> LocomotionTask::reset(uint32_t seed) {
   const mjModel* m = impl_->m;

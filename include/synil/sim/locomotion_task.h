@@ -8,31 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "synil/sim/locomotion_spec.h"
+
 namespace synil {
-
-enum class LocomotionRobot { kHopper, kHalfCheetah, kWalker2d };
-
-// The Gym v2 constants of one robot (gym/envs/mujoco/{hopper,half_cheetah,walker2d}.py).
-struct LocomotionSpec {
-  LocomotionRobot robot;
-  std::string name;       // "hopper", "half_cheetah", "walker2d"
-  std::string mjcf_file;  // relative to the share dir, e.g. "config/mujoco/hopper.xml"
-  int nq, nv, action_dim, observation_dim;  // observation = qpos[1:] then qvel
-  double timestep;                          // MuJoCo timestep the MJCF must declare [s]
-  int frame_skip;                           // physics steps per action
-  double ctrl_cost_weight;                  // reward -= weight · Σ a²
-  double healthy_reward;                    // reward += this every step (0: none)
-  bool terminates;                          // episode ends when unhealthy
-  bool clip_observed_velocity;              // qvel clipped to ±10 in the observation
-  double reset_noise;                       // scale of the reset noise (see reset())
-  int max_episode_steps;                    // time limit; reaching it sets `timeout`
-};
-
-const LocomotionSpec& locomotionSpec(LocomotionRobot robot);
-// "hopper", "half_cheetah" (also "halfcheetah", D4RL's spelling), "walker2d"; throws
-// std::invalid_argument listing the names otherwise.
-LocomotionRobot locomotionRobotFromName(const std::string& name);
-const std::vector<std::string>& locomotionRobotNames();
 
 struct LocomotionStep {
   std::vector<double> observation;  // after the step
