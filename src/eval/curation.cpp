@@ -49,7 +49,8 @@ std::string trimmed(std::string text) {
 std::string knownRankingNames() {
   std::string out;
   for (const std::string& n : episodeRankingNames()) out += n + ", ";
-  out += "doctor_score, ssrr_reward_sum, ssrr_reward_mean (with --reward-model), ";
+  out += std::string(kDurationLongerFirst) +
+         ", doctor_score, ssrr_reward_sum, ssrr_reward_mean (with --reward-model), ";
   for (const std::string& n : peerRankingNames()) out += n + ", ";
   return out +
          "random:SEED, file:CSV, label:KIND (the oracle: return, max-reward, final-reward, "
@@ -73,6 +74,8 @@ RankingSpec parseRankingSpec(const std::string& text) {
   const auto& names = episodeRankingNames();
   if (std::find(names.begin(), names.end(), text) != names.end()) {
     spec.kind = RankingSpec::kEpisode;
+  } else if (text == kDurationLongerFirst) {
+    spec.kind = RankingSpec::kDurationLongerFirst;
   } else if (text == "doctor_score") {
     spec.kind = RankingSpec::kDoctor;
   } else if (text == "ssrr_reward_sum" || text == "ssrr_reward_mean") {
@@ -103,6 +106,12 @@ RankingSpec parseRankingSpec(const std::string& text) {
                      ")");
   }
   return spec;
+}
+
+EpisodeRanking durationLongerFirstRanking(const Dataset& data) {
+  EpisodeRanking out{kDurationLongerFirst, true, {}};
+  for (const Episode& e : data.episodes) out.values.push_back(static_cast<double>(e.steps()));
+  return out;
 }
 
 EpisodeRanking randomRanking(std::size_t episodes, uint64_t seed, const std::string& name) {

@@ -7,8 +7,10 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "stage_key.h"
+#include "synil/eval/curation.h"
 
 namespace synil {
 namespace {
@@ -28,6 +30,8 @@ std::string curationRankingLabel(const std::string& ranking) {
   if (ranking == "doctor_score") return "synil_doctor's score";
   if (ranking == "ssrr_reward_sum") return "SSRR episode sum";
   if (ranking == "duration") return "duration (shorter first)";
+  if (ranking == kDurationLongerFirst) return "duration (longer first)";
+  if (ranking == "sparc") return "SPARC (smoothness)";
   if (ranking.rfind("random:", 0) == 0) return "random (draw " + ranking.substr(7) + ")";
   if (ranking == "label:tier") return "operator tier (oracle)";
   if (ranking == "label:return") return "episode return (oracle)";
@@ -113,6 +117,14 @@ PipelineTask curateStage(const PipelineProfile& profile, const PipelineLayout& l
   append(curate.deps, data.paramDeps);
   curate.keyText =
       profile.synergyText + "curate " + row.curateRanking + " " + exactNumber(row.keepFraction);
+  // SPARC's spectrum is in Hz: the data's own rate (the benchmark's, set where it is planned).
+  if (row.curateRanking == "sparc") {
+    if (!(data.rateHz > 0.0))
+      throw std::logic_error("curateStage: " + curate.id +
+                             " ranks by sparc on data of no known rate");
+    append(curate.command, {"--rate", exactNumber(data.rateHz)});
+    curate.keyText += " rate " + exactNumber(data.rateHz);
+  }
   if (usesRewardModel(row.curateRanking)) {
     append(curate.command, {"--reward-model", data.reward});
     curate.deps.push_back(data.id("reward"));

@@ -9,6 +9,7 @@
 #include "stage_key.h"
 #include "synil/core/errors.h"
 #include "synil/pipeline/stage_builders.h"
+#include "synil/sim/locomotion_spec.h"
 
 namespace synil {
 namespace {
@@ -45,6 +46,7 @@ StageDataset d4rlDataset(const PipelineProfile& profile, const PipelineLayout& l
   data.scores = paths.scores(data.name);
   data.stats = paths.stats(data.name);
   data.reward = paths.reward(data.name);
+  data.rateHz = locomotionSpec(locomotionRobotFromName(robot)).controlRateHz();
   data.quiet = true;
   data.secondsPerEpisode = kSecondsPerEvaluationEpisode;
   data.scoreSeconds = 1.0 + kScoreSecondsPerTransition * transitions;

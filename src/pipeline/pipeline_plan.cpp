@@ -7,6 +7,7 @@
 #include "curation_stages.h"
 #include "stage_key.h"
 #include "synil/pipeline/stage_builders.h"
+#include "synil/sim/arm_task.h"
 
 namespace synil {
 namespace {
@@ -36,6 +37,7 @@ StageDataset demonstrations(const PipelineProfile& profile, const PipelineLayout
   data.scores = layout.runDir + "/scores.csv";
   data.stats = layout.stats();
   data.reward = layout.reward();
+  data.rateHz = kControlHz;  // can and square alike: the arm's action rate
   data.episodeWord = "rollouts";
   data.secondsPerEpisode = kSecondsPerRollout;
   data.scoreSeconds = 1.0 + 0.01 * demos;

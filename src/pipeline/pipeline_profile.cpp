@@ -212,8 +212,18 @@ CurationProfile loadCurationSection(const YAML::Node& node, const std::string& p
   for (const YAML::Node& r : rankings) {
     const std::string name = r.IsScalar() ? r.as<std::string>() : YAML::Dump(r);
     try {
-      if (parseRankingSpec(name).kind == RankingSpec::kFile)
+      const RankingSpec spec = parseRankingSpec(name);
+      if (spec.kind == RankingSpec::kFile)
         throw InputError("a file: ranking is the user's own; the plan's keys cannot follow it");
+      // sparc needs only the data's rate, which every plan passes (curation_stages.cpp). The other
+      // peers train a model: the stage would pass no --peer-seed, keep none of the model's
+      // settings in its key and train it again for every fraction.
+      if (spec.kind == RankingSpec::kPeer && name != "sparc")
+        throw InputError(
+            "a peer scorer that trains a model (docs/peer_scorers.md) is not planned by the "
+            "curate stage (no --peer-seed, one training per fraction); run synil_curate "
+            "--ranking " +
+            name + " by hand (docs/curation.md), or use sparc");
     } catch (const InputError& error) {
       throw InputError(where + ".rankings' holds '" + name + "': " + error.what());
     }

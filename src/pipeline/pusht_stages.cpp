@@ -6,6 +6,7 @@
 #include "synil/core/errors.h"
 #include "synil/pipeline/pusht_plan.h"
 #include "synil/pipeline/stage_builders.h"
+#include "synil/sim/pusht_task.h"
 
 namespace synil {
 namespace {
@@ -71,6 +72,7 @@ StageDataset demonstrations(const PipelineProfile& profile, const PipelineLayout
   data.scores = layout.runDir + "/scores.csv";
   data.stats = layout.stats();
   data.reward = layout.reward();
+  data.rateHz = pusht::kControlHz;  // the human demos were recorded at the env's control rate
   data.quiet = true;
   data.episodeWord = "episodes";
   data.secondsPerEpisode = kSecondsPerEpisode;

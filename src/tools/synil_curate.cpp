@@ -39,15 +39,16 @@ them in the input's own form (docs/curation.md), with a list of every episode.
   --ranking NAME      mean_xi, mean_ln_zeta, mean_ln_sigma (higher = better), duration,
                       path_length, idle_share, mean_squared_jerk (lower = better),
                       doctor_score, ssrr_reward_sum, ssrr_reward_mean (with --reward-model;
-                      higher = better) as synil_validate computes them; the peer scorers
-                      mutual_information, sparc (with --rate), compatibility, bc_loss,
-                      action_std (docs/peer_scorers.md; they train models: minutes);
-                      random:SEED (uniform
-                      values, std::mt19937 seeded with SEED); file:SCORES.csv (header
-                      'episode,score', one line per episode, higher = better);
-                      label:KIND, the dataset's own label as synil_validate --label-from
-                      reads it (return, max-reward, final-reward, success, tier): the
-                      oracle a label-free ranking is compared with
+                      higher = better) as synil_validate computes them;
+                      duration_longer_first (the steps, longer = better: for data whose
+                      short episodes are the failed ones; synil_curate only); the peer
+                      scorers mutual_information, sparc (with --rate), compatibility,
+                      bc_loss, action_std (docs/peer_scorers.md; they train models:
+                      minutes); random:SEED (uniform values, std::mt19937 seeded with SEED);
+                      file:SCORES.csv (header 'episode,score', one line per episode, higher
+                      = better); label:KIND, the dataset's own label as synil_validate
+                      --label-from reads it (return, max-reward, final-reward, success,
+                      tier): the oracle a label-free ranking is compared with
   --keep-fraction F   keep round-half-up(F n) of the n episodes (at least 1), F in (0, 1]
   --drop K            drop the K worst-ranked (0 <= K < n)
   Ties keep dataset order (the earlier episode ranks better); unscored episodes (no valid
@@ -245,6 +246,9 @@ int main(int argc, char** argv) {
           if (r.name == spec.name) ranking = std::move(r);
         break;
       }
+      case synil::RankingSpec::kDurationLongerFirst:
+        ranking = synil::durationLongerFirstRanking(data);
+        break;
       case synil::RankingSpec::kDoctor:
         ranking = synil::doctorScoreRanking(in, statsIn.empty() ? nullptr : &stats, statsIn,
                                             synergy, input);

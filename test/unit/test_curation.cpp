@@ -3,9 +3,13 @@
 // its errors, and the per-episode list.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <random>
 #include <set>
 
+#include "synil/core/normalizer.h"
 #include "synil/eval/curation.h"
 #include "test_util.h"
 
@@ -22,6 +26,8 @@ TEST(RankingSpec, NamesAndErrors) {
   EXPECT_EQ(parseRankingSpec("mean_xi").kind, RankingSpec::kEpisode);
   EXPECT_EQ(parseRankingSpec("mean_squared_jerk").kind, RankingSpec::kEpisode);
   EXPECT_EQ(parseRankingSpec("doctor_score").kind, RankingSpec::kDoctor);
+  EXPECT_EQ(parseRankingSpec("duration_longer_first").kind, RankingSpec::kDurationLongerFirst);
+  EXPECT_TRUE(contains(knownRankingNames(), "duration_longer_first"));
   EXPECT_EQ(parseRankingSpec("ssrr_reward_sum").kind, RankingSpec::kReward);
   const RankingSpec random = parseRankingSpec("random:42");
   EXPECT_EQ(random.kind, RankingSpec::kRandom);
@@ -105,6 +111,88 @@ TEST(SelectEpisodes, LowerIsBetterAndUnscoredLast) {
   EXPECT_EQ(csv,
             "episode,value,rank,status\na,30,4,dropped\nb,10,1,kept\nc,,5,dropped\n"
             "d,20,3,kept\ne,10,2,kept\n");
+}
+
+// Episodes of the given lengths (2 state columns, 1 action, seeded noise): only their steps
+// matter to a length ranking.
+Dataset episodesOfLengths(const std::vector<long>& lengths) {
+  Dataset data;
+  data.stateDim = 2;
+  data.actionDim = 1;
+  data.stateNames = {"s_0", "s_1"};
+  data.actionNames = {"a_0"};
+  std::mt19937 generator(7);
+  std::normal_distribution<double> noise;
+  for (std::size_t i = 0; i < lengths.size(); ++i) {
+    Episode e;
+    e.name = "ep" + std::to_string(i);
+    e.states.resize(lengths[i], 2);
+    e.actions.resize(lengths[i], 1);
+    for (long t = 0; t < lengths[i]; ++t)
+      e.states(t, 0) = noise(generator), e.states(t, 1) = noise(generator),
+                  e.actions(t, 0) = noise(generator);
+    data.episodes.push_back(e);
+  }
+  return data;
+}
+
+std::vector<std::string> namesOf(const Dataset& data) {
+  std::vector<std::string> names;
+  for (const Episode& e : data.episodes) names.push_back(e.name);
+  return names;
+}
+
+TEST(DurationLongerFirst, HandWorkedSelectionWithTies) {
+  // Lengths 30, 50, 10, 50, 20, 40, 10. Longer first: ep1 and ep3 tie at 50 (dataset order: ep1
+  // first), then ep5 (40), ep0 (30), ep4 (20), and ep2, ep6 tie at 10 (ep2 first).
+  const Dataset data = episodesOfLengths({30, 50, 10, 50, 20, 40, 10});
+  const EpisodeRanking r = durationLongerFirstRanking(data);
+  EXPECT_EQ(r.name, "duration_longer_first");
+  EXPECT_TRUE(r.higherIsBetter);
+  EXPECT_EQ(r.unscored(), 0);
+  const std::vector<std::string> names = namesOf(data);
+  std::vector<long> ranks;
+  for (const RankedEpisode& e : selectEpisodes(r, names, fraction(0.5)).episodes)
+    ranks.push_back(e.rank);
+  EXPECT_EQ(ranks, (std::vector<long>{4, 1, 6, 2, 5, 3, 7}));
+  // 0.5 x 7 = 3.5 rounds up to 4; 0.333 x 7 = 2.331 to 2; 0.667 x 7 = 4.669 to 5.
+  EXPECT_EQ(selectEpisodes(r, names, fraction(0.5)).keptIndices(), (std::vector<int>{0, 1, 3, 5}));
+  EXPECT_EQ(selectEpisodes(r, names, fraction(0.333)).keptIndices(), (std::vector<int>{1, 3}));
+  EXPECT_EQ(selectEpisodes(r, names, fraction(0.667)).keptIndices(),
+            (std::vector<int>{0, 1, 3, 4, 5}));
+  // The tie at the cut: keeping 1 of the two 50-step episodes keeps the earlier one.
+  EXPECT_EQ(selectEpisodes(r, names, drop(6)).keptIndices(), (std::vector<int>{1}));
+  const std::string csv = selectionCsv(selectEpisodes(r, names, drop(6)));
+  EXPECT_EQ(csv.rfind("episode,value,rank,status\nep0,30,4,dropped\nep1,50,1,kept\n", 0), 0u)
+      << csv;
+}
+
+TEST(DurationLongerFirst, TheComplementOrderOfDurationWithoutTies) {
+  // 40 distinct lengths in a seeded shuffled order; duration as synil_validate computes it.
+  std::vector<long> lengths(40);
+  std::iota(lengths.begin(), lengths.end(), 3);
+  std::shuffle(lengths.begin(), lengths.end(), std::mt19937(11));
+  const Dataset data = episodesOfLengths(lengths);
+  const std::vector<std::string> names = namesOf(data);
+  const std::vector<EpisodeRanking> all = episodeRankings(data, computeStats(data), {});
+  const auto duration = std::find_if(all.begin(), all.end(),
+                                     [](const EpisodeRanking& r) { return r.name == "duration"; });
+  ASSERT_NE(duration, all.end());
+  const EpisodeRanking longer = durationLongerFirstRanking(data);
+  const long n = static_cast<long>(names.size());
+  const EpisodeSelection shortSel = selectEpisodes(*duration, names, drop(0));
+  const EpisodeSelection longSel = selectEpisodes(longer, names, drop(0));
+  for (long i = 0; i < n; ++i)
+    EXPECT_EQ(longSel.episodes[i].rank, n + 1 - shortSel.episodes[i].rank) << names[i];
+  // For every k, the k kept longer first are exactly the k that shorter first drops.
+  for (long k = 1; k < n; ++k) {
+    const std::vector<int> keptLong = selectEpisodes(longer, names, drop(n - k)).keptIndices();
+    const std::vector<int> keptShort = selectEpisodes(*duration, names, drop(k)).keptIndices();
+    std::vector<int> complement;
+    for (int i = 0; i < n; ++i)
+      if (!std::binary_search(keptShort.begin(), keptShort.end(), i)) complement.push_back(i);
+    EXPECT_EQ(keptLong, complement) << "k " << k;
+  }
 }
 
 TEST(RandomRanking, SeededAndUniform) {

@@ -1,9 +1,10 @@
 // The curation rows end to end: synil_pipeline on a tiny arm profile (12 demos in-process, BC
 // only, 2 seeds of 100 steps) with pipeline.curation, run for real through the planner and the
-// scheduler. Each curated row must have trained on exactly the episodes synil_curate listed as
+// scheduler. Each curated row (mean xi, duration shorter and longer first, sparc at the rate the
+// stage passes, the oracle) must have trained on exactly the episodes synil_curate listed as
 // kept (checked against the demos themselves: the kept bags, the training's own count of
-// episodes and transitions, the oracle's and duration's choices), and the gap tables must name
-// every row of their fraction; with no IQL row there is no advantage-weight plot.
+// episodes and transitions, the oracle's and both durations' choices), and the gap tables must
+// name every row of their fraction; with no IQL row there is no advantage-weight plot.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -29,16 +30,18 @@ constexpr int kDemos = 12;
 const std::vector<int> kSeeds{0, 1};
 // fraction percent -> kept count, round-half-up(F n): 0.333 * 12 = 3.996 -> 4, 0.667 * 12 -> 8.
 const std::map<std::string, size_t> kKept{{"33", 4}, {"67", 8}};
-const std::vector<std::string> kRankings{"mean_xi", "duration", "oracle_tier"};
+const std::vector<std::string> kRankings{"mean_xi", "duration", "duration_longer_first", "sparc",
+                                         "oracle_tier"};
 
 const char* kCuration = R"(
   curation:
     fractions: [0.333, 0.667]
-    rankings: [mean_xi, duration, "label:tier"]
+    rankings: [mean_xi, duration, duration_longer_first, sparc, "label:tier"]
 )";
 
 struct ListRow {
   std::string episode;
+  std::string value;
   bool kept = false;
 };
 
@@ -55,7 +58,7 @@ std::vector<ListRow> readList(const std::string& path) {
     std::getline(cells, value, ',');
     std::getline(cells, rank, ',');
     std::getline(cells, status, ',');
-    rows.push_back({episode, status == "kept"});
+    rows.push_back({episode, value, status == "kept"});
   }
   return rows;
 }
@@ -160,13 +163,29 @@ TEST_F(CurationPipelineTest, EveryRowTrainsOnExactlyTheEpisodesItsListKeeps) {
           EXPECT_TRUE(tier == "better" || (count == 8 && tier == "okay")) << name << " " << tier;
         }
       }
-      if (ranking == "duration") {
-        long longestKept = 0, shortestDropped = 1L << 40;
-        for (const std::string& name : kept)
-          longestKept = std::max(longestKept, byName.at(name)->steps());
-        for (const std::string& name : dropped)
-          shortestDropped = std::min(shortestDropped, byName.at(name)->steps());
-        EXPECT_LE(longestKept, shortestDropped);
+      long longestKept = 0, shortestKept = 1L << 40, longestDropped = 0, shortestDropped = 1L << 40;
+      for (const std::string& name : kept) {
+        longestKept = std::max(longestKept, byName.at(name)->steps());
+        shortestKept = std::min(shortestKept, byName.at(name)->steps());
+      }
+      for (const std::string& name : dropped) {
+        longestDropped = std::max(longestDropped, byName.at(name)->steps());
+        shortestDropped = std::min(shortestDropped, byName.at(name)->steps());
+      }
+      if (ranking == "duration") EXPECT_LE(longestKept, shortestDropped);
+      if (ranking == "duration_longer_first") EXPECT_GE(shortestKept, longestDropped);
+      if (ranking == "sparc") {
+        // SPARC of every demo (the arm's 20 Hz passed by the stage): a finite arc length <= 0.
+        for (const ListRow& r : list) {
+          ASSERT_FALSE(r.value.empty()) << r.episode;
+          EXPECT_LE(std::stod(r.value), 0.0) << r.episode;
+        }
+        const std::string log = readAll(run() + "/logs/curate_" + row + ".log");
+        EXPECT_NE(log.find("--ranking sparc"), std::string::npos) << log;
+        const std::string command = log.substr(0, log.find('\n') + 1);
+        EXPECT_TRUE(command.find("--rate 20 ") != std::string::npos ||
+                    command.find("--rate 20\n") != std::string::npos)
+            << command;
       }
     }
 }
@@ -185,8 +204,8 @@ TEST_F(CurationPipelineTest, GapTablesNameEveryRowOfTheirFraction) {
       EXPECT_NE(table.find(row), std::string::npos) << row;
     }
     EXPECT_EQ(gaps.find(other), std::string::npos) << gaps;
-    // Each row against BC and duration: 3 rows x 2 columns less duration against itself.
-    EXPECT_NE(gaps.find("5 comparisons in this table"), std::string::npos) << gaps;
+    // Each row against BC and duration: 5 rows x 2 columns less duration against itself.
+    EXPECT_NE(gaps.find("9 comparisons in this table"), std::string::npos) << gaps;
   }
   EXPECT_TRUE(fs::exists(run() + "/curation/validate.md"));
   // BC rows only: the advantage-weight plot is not planned, so it neither runs nor fails.

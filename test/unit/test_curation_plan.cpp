@@ -16,6 +16,7 @@
 #include "synil/pipeline/d4rl_plan.h"
 #include "synil/pipeline/pipeline_plan.h"
 #include "synil/pipeline/pipeline_profile.h"
+#include "synil/pipeline/pusht_plan.h"
 #include "test_util.h"
 
 namespace synil {
@@ -256,6 +257,94 @@ TEST(CurationPlan, ProfileErrorsNameTheField) {
   EXPECT_TRUE(contains(error("{fractions: [0.5]}"), "'pipeline.curation.rankings' must be"));
   EXPECT_TRUE(contains(error("[0.5]"), "must be a map"));
   EXPECT_EQ(error("{fractions: [0.5], rankings: [\"label:tier\", \"random:4\"]}"), "(no error)");
+  // The peers: sparc needs only the data's rate, which the plan passes; the ones that train a
+  // model are refused by name.
+  EXPECT_EQ(error("{fractions: [0.5], rankings: [sparc, duration_longer_first]}"), "(no error)");
+  for (const char* peer : {"mutual_information", "compatibility", "bc_loss", "action_std"}) {
+    const std::string text = error(std::string("{fractions: [0.5], rankings: [") + peer + "]}");
+    EXPECT_TRUE(contains(text, std::string("'pipeline.curation.rankings' holds '") + peer + "'"))
+        << text;
+    EXPECT_TRUE(contains(text, "trains a model")) << text;
+    EXPECT_TRUE(contains(text, std::string("synil_curate --ranking ") + peer)) << text;
+  }
+}
+
+// A sparc row's curate stage passes the benchmark's own sampling rate (hand values: the arm's
+// 20 Hz action rate; a locomotion robot's MuJoCo timestep x frame_skip, Gym's hopper and
+// walker2d 0.002 s x 4, half_cheetah 0.01 s x 5; Push-T's 10 Hz control rate) and keys on it;
+// no other ranking's stage gets --rate, so their commands and keys are as before.
+TEST(CurationPlan, SparcStagesPassTheDatasetsOwnRate) {
+  auto check = [](const std::vector<PipelineTask>& tasks, const std::string& dataset, double hz) {
+    SCOPED_TRACE(dataset);
+    const std::string suffix = dataset.empty() ? "" : "_" + dataset;
+    const auto byTask = byId(tasks);
+    const PipelineTask& sparc = byTask.at("curate_bc_kept50_sparc" + suffix);
+    EXPECT_EQ(after(sparc.command, "--ranking"), "sparc");
+    ASSERT_NE(after(sparc.command, "--rate"), "");
+    EXPECT_NEAR(std::stod(after(sparc.command, "--rate")), hz, 1e-9 * hz);
+    EXPECT_NE(sparc.keyText.find(" rate " + after(sparc.command, "--rate")), std::string::npos);
+    const PipelineTask& duration = byTask.at("curate_bc_kept50_duration" + suffix);
+    EXPECT_EQ(after(duration.command, "--rate"), "");
+    EXPECT_EQ(duration.keyText.find(" rate "), std::string::npos);
+    EXPECT_TRUE(byTask.count("train_bc_kept50_sparc" + suffix + "_seed0"));
+  };
+  const std::vector<std::string> rankings{"sparc", "duration"};
+  for (const char* task : {"can", "square"}) {
+    PipelineProfile p = loadPipelineProfile(kSrc + "/config/quick.yaml");
+    p.task = task;
+    p.curation = {{0.5}, rankings};
+    check(planPipeline(p, synil_test::planLayout()), "", 20.0);
+  }
+  PipelineProfile d4rl = loadPipelineProfile(kSrc + "/config/d4rl_sac_quick_curation.yaml");
+  d4rl.curation = {{0.5}, rankings};
+  const auto d4rlTasks = planD4rlPipeline(d4rl, synil_test::planLayout());
+  for (const char* kind : {"medium-replay", "medium-expert"}) {
+    check(d4rlTasks, std::string("hopper-") + kind, 1.0 / (0.002 * 4));
+    check(d4rlTasks, std::string("walker2d-") + kind, 1.0 / (0.002 * 4));
+    check(d4rlTasks, std::string("half_cheetah-") + kind, 1.0 / (0.01 * 5));
+  }
+  PipelineProfile pusht = loadPipelineProfile(kSrc + "/config/pusht_curation.yaml");
+  pusht.curation = {{0.5}, rankings};
+  check(planPushTPipeline(pusht, synil_test::planLayout()), "", 10.0);
+}
+
+// config/d4rl_sac_quick_curation_length_peer.yaml differs from d4rl_sac_quick_curation.yaml in
+// its rankings only: the stages both plan (data, BC-all, the duration and oracle rows) are the
+// same commands with the same keys, so its BC-all must reproduce the committed rows' BC-all.
+TEST(CurationPlan, LengthPeerProfileChangesOnlyTheRankings) {
+  const auto base =
+      byId(planD4rlPipeline(loadPipelineProfile(kSrc + "/config/d4rl_sac_quick_curation.yaml"),
+                            synil_test::planLayout()));
+  const PipelineProfile profile =
+      loadPipelineProfile(kSrc + "/config/d4rl_sac_quick_curation_length_peer.yaml");
+  EXPECT_EQ(profile.curation.rankings, (std::vector<std::string>{"duration_longer_first", "sparc",
+                                                                 "duration", "label:return"}));
+  const auto tasks = byId(planD4rlPipeline(profile, synil_test::planLayout()));
+  long shared = 0;
+  for (const auto& [id, task] : tasks) {
+    if (!base.count(id) || id == "table" || id.rfind("gaps_", 0) == 0) continue;
+    ++shared;
+    EXPECT_EQ(task.command, base.at(id).command) << id;
+    EXPECT_EQ(task.keyText, base.at(id).keyText) << id;
+  }
+  EXPECT_TRUE(tasks.count("train_bc_hopper-medium-replay_seed2"));
+  EXPECT_TRUE(tasks.count("train_bc_kept33_sparc_walker2d-medium-replay_seed0"));
+  // Per dataset: score, reward, correlation, validate, BC x 3 seeds x 2, and 2 fractions x 2
+  // rankings x (curate + 3 x 2); per robot its data stage; the correlation plot.
+  EXPECT_EQ(shared, 6 * (4 + 6 + 2 * 2 * 7) + 3 + 1);
+}
+
+TEST(CurationPlan, RowLabelsSayWhatTheRankingIs) {
+  EXPECT_EQ(curationRankingLabel("duration"), "duration (shorter first)");
+  EXPECT_EQ(curationRankingLabel("duration_longer_first"), "duration (longer first)");
+  EXPECT_EQ(curationRankingLabel("sparc"), "SPARC (smoothness)");
+  CurationProfile c{{0.333}, {"duration_longer_first", "sparc"}};
+  const std::vector<PlanMethod> rows = curationMethods(c);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].id, "bc_kept33_duration_longer_first");
+  EXPECT_EQ(rows[0].label, "BC, kept 1/3 by duration (longer first)");
+  EXPECT_EQ(rows[1].id, "bc_kept33_sparc");
+  EXPECT_EQ(rows[1].label, "BC, kept 1/3 by SPARC (smoothness)");
 }
 
 }  // namespace

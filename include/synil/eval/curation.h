@@ -15,7 +15,16 @@ namespace synil {
 // What --ranking names. InputError for an unknown name (listing the known ones), a seed that is
 // not a non-negative integer, or file: without a path.
 struct RankingSpec {
-  enum Kind { kEpisode, kDoctor, kReward, kRandom, kFile, kLabel, kPeer } kind = kEpisode;
+  enum Kind {
+    kEpisode,
+    kDoctor,
+    kReward,
+    kRandom,
+    kFile,
+    kLabel,
+    kPeer,
+    kDurationLongerFirst
+  } kind = kEpisode;
   std::string name;   // as given, e.g. "mean_xi", "random:3", "file:scores.csv"
   uint64_t seed = 0;  // kRandom
   std::string path;   // kFile
@@ -31,6 +40,13 @@ std::string knownRankingNames();
 // named): mutual_information, sparc, compatibility, bc_loss, action_std.
 const std::vector<std::string>& peerRankingNames();
 bool isPeerRanking(const std::string& name);
+
+// "duration_longer_first": the episode's steps, longer = better; duration's opposite direction,
+// for data where short episodes are the failed ones (D4RL's falls). A curation-only ranking:
+// synil_validate leaves it out, since its Spearman is minus duration's and its partial Spearman
+// given duration is 0 by construction.
+inline constexpr const char* kDurationLongerFirst = "duration_longer_first";
+EpisodeRanking durationLongerFirstRanking(const Dataset& data);
 
 // A uniform [0, 1) value per episode from std::mt19937(seed) (portable draws): higher = better.
 EpisodeRanking randomRanking(std::size_t episodes, uint64_t seed, const std::string& name);

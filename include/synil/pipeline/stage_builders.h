@@ -29,6 +29,9 @@ struct StageDataset {
   std::vector<std::string> synergyArgs;  // synil_score's synergy parameters
   std::vector<std::string> rewardArgs;   // further synil_train_reward arguments
   std::string scores, stats, reward;     // what score and reward write
+  // The data's sampling rate [Hz], the benchmark's own control rate: synil_curate's --rate for
+  // the sparc ranking (0: not known, and a plan with sparc is refused).
+  double rateHz = 0.0;
   bool quiet = false;                    // the tools' --quiet (long runs, short logs)
   std::string episodeWord = "episodes";  // what an evaluation counts: rollouts, episodes
   double secondsPerEpisode = 0.3;        // ETA of the evaluation
