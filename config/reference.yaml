@@ -64,9 +64,10 @@ pipeline:
   eval_episodes: 50        # final rollouts per trained policy
   curve_episodes: 10       # rollouts per learning-curve point
   jobs: 2                  # stages run side by side (one core each)
-  # Curation rows (arm only; docs/curation.md): ~ is none; {fractions: [0.667, 0.333],
+  # Curation rows (arm, D4RL, Push-T; docs/curation.md): ~ is none; {fractions: [0.667, 0.333],
   # rankings: [mean_xi, duration, random:0, ...]} adds BC on the kept fraction by each
-  # synil_curate ranking (config/quick_curation.yaml).
+  # synil_curate ranking (config/quick_curation.yaml): any but file: and the peers that train a
+  # model; sparc is passed the benchmark's own rate.
   curation: ~
 
 # ---- d4rl: the locomotion data and tables (benchmark: d4rl only; docs/d4rl.md) -----------
