@@ -1,8 +1,8 @@
 // synil_curate as a user runs it: a D4RL file (h5py-written, with the extras real ones carry)
-// curated by the user's own scores, its rows checked byte for byte with h5py; a robomimic file
-// given a filter key that h5py reads with the right demos and that synil reads back (the input
-// untouched; --in-place); a directory of bags whose kept bags are the same bytes; and every named
-// error.
+// curated by the user's own scores and by duration both ways, its rows checked byte for byte with
+// h5py; a robomimic file given a filter key that h5py reads with the right demos and that synil
+// reads back (the input untouched; --in-place); a directory of bags whose kept bags are the same
+// bytes; and every named error.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -101,6 +101,22 @@ TEST(SynilCurateCli, D4rlRowsAreTheSelectedEpisodesByteForByte) {
       curate(dir, "--input " + in + " --ranking duration --drop 1 --output " + shorter).exitCode,
       0);
   EXPECT_EQ(python(dir, "d4rl " + in + " " + shorter + " 6:12").exitCode, 0);
+  // Longer first, keep 0.5 (2 of 4): the 6- and 5-row episodes 0 and 2, rows 0-5 and 10-14; the
+  // list's values are the steps.
+  const std::string longer = dir.file("longer.hdf5");
+  const RunResult l =
+      curate(dir, "--input " + in +
+                      " --ranking duration_longer_first --keep-fraction 0.5 --output " + longer);
+  ASSERT_EQ(l.exitCode, 0) << l.err;
+  EXPECT_TRUE(contains(l.out, "kept 2 of 4 episodes by duration_longer_first")) << l.out;
+  EXPECT_EQ(python(dir, "d4rl " + in + " " + longer + " 0:6,10:5").exitCode, 0);
+  const auto longerRows = synil_test::readCsv(longer + ".curation.csv");
+  ASSERT_EQ(longerRows.size(), 4u);
+  const std::vector<std::string> steps{"6", "4", "5", "3"}, ranks{"1", "3", "2", "4"};
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(longerRows[i].at("value"), steps[i]) << i;
+    EXPECT_EQ(longerRows[i].at("rank"), ranks[i]) << i;
+  }
 }
 
 TEST(SynilCurateCli, RobomimicFilterKeyThatH5pyAndSynilRead) {
