@@ -38,9 +38,9 @@ double robustSpread(const std::vector<double>& v) {
   return kMadToStd * median(dev);
 }
 
-std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
   char buffer[256];
-  std::snprintf(buffer, sizeof(buffer), fmt, a, b, c);
+  std::snprintf(buffer, sizeof(buffer), fmt, a, b, c, d);
   return buffer;
 }
 
@@ -186,7 +186,7 @@ void checkTimestamps(const Episode& e, const EpisodeEvidence& ev, const CheckPar
     out.push_back(make("time.irregular", Severity::kWarn, e, firstIrregular, lastIrregular, share,
                        format("%.1f%% of the step intervals are outside [median/%.2g, median*%.2g]"
                               " (median %.4g s)",
-                              100.0 * share, p.irregularFactor, med)));
+                              100.0 * share, p.irregularFactor, p.irregularFactor, med)));
   if (longest > p.gapFactor * med)
     out.push_back(make("time.pause", Severity::kWarn, e, gapAt - 1, gapAt, longest / med,
                        format("the stream pauses %.3g s between steps %.0f and the next (%.1f x the"

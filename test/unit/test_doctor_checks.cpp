@@ -132,6 +132,10 @@ TEST(DoctorChecks, IrregularIntervalsAndAPauseWarn) {
   const Finding& irregular = only(findings, "time.irregular");
   EXPECT_EQ(irregular.severity, Severity::kWarn);
   EXPECT_NEAR(irregular.value, 0.2, 0.02);
+  // The message names the band and the median the share was counted against.
+  EXPECT_NE(irregular.message.find("outside [median/1.5, median*1.5] (median 0.05 s)"),
+            std::string::npos)
+      << irregular.message;
   const Finding& pause = only(findings, "time.pause");
   EXPECT_EQ(pause.firstStep, 60);
   EXPECT_EQ(pause.lastStep, 61);
