@@ -21,13 +21,7 @@ robots=${ROBOTS:-hopper walker2d half_cheetah}
 fractions=${FRACTIONS:-0.333 0.667} seeds=${SEEDS:-0 1 2}
 ranking=duration_longer_first
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
-step() {  # step LOG OUTPUT CMD..: run CMD unless OUTPUT exists, the command line first in LOG
-  local log=$1 output=$2
-  shift 2
-  [[ -e $output ]] && return 0
-  echo "[$(date -u +%H:%M:%S)] ${log##*/}" >&2
-  { echo "\$ $*"; "$@"; } >"$log" 2>&1 || { tail -20 "$log" >&2; exit 1; }
-}
+source "$here/scripts/run_step.sh"  # step LOG OUTPUT CMD..
 mkdir -p "$run/logs" "$run/compared"
 for robot in $robots; do
   data=$robot-medium-expert
@@ -69,22 +63,7 @@ for f in $fractions; do
     --methods bc_kept${pct}_${ranking},bc_kept${pct}_mean_xi,bc_kept${pct}_oracle_return \
     --against bc,bc_kept${pct}_${ranking} --out "$folder/gaps_kept$pct.md"
 done
-/usr/bin/python3 - "$run" "$folder/returns.md" <<'PY'
-import glob, json, os, re, statistics, sys
-run, out = sys.argv[1:]
-rows = {}
-for d in ("", "compared"):
-    for p in sorted(glob.glob(os.path.join(run, d, "eval", "*", "*_seed*.json"))):
-        m = re.match(r"(.+)_seed(\d+)\.json$", os.path.basename(p))
-        key = (os.path.basename(os.path.dirname(p)), m.group(1))
-        rows.setdefault(key, []).append((int(m.group(2)), json.load(open(p))["normalized_mean"]))
-with open(out, "w") as f:
-    f.write("| dataset | method | normalised return (mean ± population std over seeds) | per seed (0, 1, 2) |\n|---|---|---|---|\n")
-    for (data, name), v in sorted(rows.items()):
-        v = [x for _, x in sorted(v)]
-        f.write(f"| {data} | {name} | {statistics.mean(v):.1f} ± {statistics.pstdev(v):.1f} | "
-                f"{', '.join(f'{x:.1f}' for x in v)} |\n")
-PY
+/usr/bin/python3 "$here/scripts/eval_returns_table.py" "$run" "$run/compared" --out "$folder/returns.md"
 for robot in $robots; do  # the kept lists, one per dataset and fraction
   for c in "$run/curated/$robot-medium-expert/"bc_kept*_$ranking.csv; do
     cp "$c" "$folder/$robot-medium-expert_$(basename "$c")"

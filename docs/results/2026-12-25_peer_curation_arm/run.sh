@@ -20,13 +20,7 @@ bin=${SYNIL_BIN:-$here/build/ws/devel/lib/synil}
 fractions=${FRACTIONS:-0.333 0.667} seeds=${SEEDS:-0 1 2}
 mkdir -p "$run"/{curated,policies,curves,eval,logs}
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
-step() {  # step LOG OUTPUT CMD..: run CMD unless OUTPUT exists, the command line first in LOG
-  local log=$1 output=$2
-  shift 2
-  [[ -e $output ]] && return 0
-  echo "[$(date -u +%H:%M:%S)] ${log##*/}" >&2
-  { echo "\$ $*"; "$@"; } >"$log" 2>&1 || { tail -20 "$log" >&2; exit 1; }
-}
+source "$here/scripts/run_step.sh"  # step LOG OUTPUT CMD..
 for f in $fractions; do
   pct=$(/usr/bin/python3 -c "print(round(100 * $f))")
   id=bc_kept${pct}_sparc

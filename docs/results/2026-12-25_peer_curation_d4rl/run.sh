@@ -30,13 +30,7 @@ for f in "$d4rl/d4rl/hopper/$data.hdf5" "$d4rl/stats/$data.yaml" "$d4rl/config.y
 done
 mkdir -p "$run"/{curated/$data,policies/$data,eval/$data,logs}
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
-step() {  # step LOG OUTPUT CMD..: run CMD unless OUTPUT exists, the command line first in LOG
-  local log=$1 output=$2
-  shift 2
-  [[ -e $output ]] && return 0
-  echo "[$(date -u +%H:%M:%S)] ${log##*/}" >&2
-  { echo "\$ $*"; "$@"; } >"$log" 2>&1 || { tail -20 "$log" >&2; exit 1; }
-}
+source "$here/scripts/run_step.sh"  # step LOG OUTPUT CMD..
 for f in $fractions; do
   pct=$(/usr/bin/python3 -c "print(round(100 * $f))")
   id=bc_kept${pct}_mutual_information
@@ -70,21 +64,6 @@ for f in $fractions; do
     --against bc,bc_kept${pct}_duration_longer_first,bc_kept${pct}_duration,bc_kept${pct}_oracle_return \
     --out "$folder/gaps_kept$pct.md"
 done
-/usr/bin/python3 - "$run" "$folder/returns.md" <<'PY'
-import glob, json, os, re, statistics, sys
-run, out = sys.argv[1:]
-rows = {}
-for d in ("", "compared"):
-    for p in sorted(glob.glob(os.path.join(run, d, "eval", "*", "*_seed*.json"))):
-        m = re.match(r"(.+)_seed(\d+)\.json$", os.path.basename(p))
-        rows.setdefault(m.group(1), []).append((int(m.group(2)), json.load(open(p))["normalized_mean"]))
-with open(out, "w") as f:
-    f.write("hopper-medium-replay (SAC), normalised return\n\n")
-    f.write("| method | normalised return (mean ± population std over seeds) | per seed (0, 1, 2) |\n|---|---|---|\n")
-    for name, v in sorted(rows.items()):
-        v = [x for _, x in sorted(v)]
-        f.write(f"| {name} | {statistics.mean(v):.1f} ± {statistics.pstdev(v):.1f} | "
-                f"{', '.join(f'{x:.1f}' for x in v)} |\n")
-PY
+/usr/bin/python3 "$here/scripts/eval_returns_table.py" "$run" "$run/compared" --out "$folder/returns.md"
 cp "$run/curated/$data/"bc_kept*_mutual_information.csv "$folder/"
 echo "gaps: $folder/gaps_kept*.md, $folder/returns.md"
