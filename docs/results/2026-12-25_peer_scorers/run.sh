@@ -4,6 +4,8 @@
 # rankings (curves, Spearman with intervals, the partial Spearman given duration).
 #   usage: docs/results/2026-12-25_peer_scorers/run.sh [OUT_DIR]   (default results/peer_scorers)
 #   ARM_DEMOS: the 300 arm demos of `make demo` (default results/quick/demos; read only)
+#   SQUARE_DEMOS: the 300 Square demos of `make demo ARGS="--task square"` (default
+#     results/quick_square/demos; read only)
 # One core, seeded; the parameters are the ones below and in docs/peer_scorers.md, fixed before
 # the first run. A score file already present is kept (the run resumes).
 set -euo pipefail
@@ -11,12 +13,13 @@ here=$(cd "$(dirname "$0")/../../.." && pwd)
 out=${1:-$here/results/peer_scorers}
 bin=${SYNIL_BIN:-$here/build/ws/devel/lib/synil}
 arm=${ARM_DEMOS:-$here/results/quick/demos}
+square=${SQUARE_DEMOS:-$here/results/quick_square/demos}
 door=$here/data/real_human/adroit_door_human/door-human.hdf5
 mkdir -p "$out/scores"
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
 
 # The labelled data not in the repository as such: Push-T's coverage rewards (both goals,
-# docs/real_human.md) and hopper medium-replay from the committed SAC bundle.
+# docs/real_human.md) and the three medium-replay datasets from the committed SAC bundles.
 [[ -f $out/pusht-rewards.hdf5 ]] || "$bin/synil_pusht_reward" \
   --input "$here/data/real_human/pusht_human/pusht-human.hdf5" --output "$out/pusht-rewards.hdf5" \
   >"$out/pusht-rewards.log"
@@ -24,9 +27,13 @@ export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
   --input "$here/data/real_human/pusht_human/pusht-human.hdf5" \
   --output "$out/pusht-rewards-endpose.hdf5" --goal 355.76,354.97,0.7833 \
   >"$out/pusht-rewards-endpose.log"
-[[ -f $out/d4rl/hopper-medium-replay.hdf5 ]] || "$bin/synil_make_d4rl" --robot hopper \
-  --out-dir "$out/d4rl" --from-bundle "$here/data/d4rl_sac/hopper" --quiet
+for robot in hopper walker2d half_cheetah; do
+  [[ -f $out/d4rl/$robot-medium-replay.hdf5 ]] || "$bin/synil_make_d4rl" --robot $robot \
+    --out-dir "$out/d4rl" --from-bundle "$here/data/d4rl_sac/$robot" --quiet
+done
 hopper=$out/d4rl/hopper-medium-replay.hdf5
+walker2d=$out/d4rl/walker2d-medium-replay.hdf5
+half_cheetah=$out/d4rl/half_cheetah-medium-replay.hdf5
 pusht=$out/pusht-rewards.hdf5
 
 score() {  # score NAME DATA ARGS..: one synil_peer_scores run, skipped when its file exists
@@ -40,8 +47,20 @@ score() {  # score NAME DATA ARGS..: one synil_peer_scores run, skipped when its
 }
 # The BC ensemble (compatibility, bc_loss, action_std): 5 folds over episodes, 5 members,
 # 1000 steps per fold, seed 0. SPARC at each dataset's rate on all state columns (Push-T also
-# on the pointer). DemInf's mutual_information with its VAEs, seed 0.
+# on the pointer). DemInf's mutual_information with its VAEs, seed 0. The datasets added on
+# 2026-12-25 (Square, walker2d and half_cheetah medium-replay) come first, with the same
+# parameters; each dataset's rate: the arm's and Square's 20 Hz, the Gym robots' timestep x
+# frame_skip (synil/sim/locomotion_spec.h), door 100 Hz, Push-T 10 Hz.
 ens=(--scorer compatibility,bc_loss,action_std --folds 5 --bc-steps 1000 --seed 0)
+score square_sparc.csv "$square" --scorer sparc --rate 20
+score 'square_{scorer}.csv' "$square" "${ens[@]}"
+score walker2d_sparc.csv "$walker2d" --scorer sparc --rate 125
+score half_cheetah_sparc.csv "$half_cheetah" --scorer sparc --rate 20
+score 'walker2d_{scorer}.csv' "$walker2d" "${ens[@]}"
+score 'half_cheetah_{scorer}.csv' "$half_cheetah" "${ens[@]}"
+score square_mutual_information.csv "$square" --scorer mutual_information --seed 0
+score walker2d_mutual_information.csv "$walker2d" --scorer mutual_information --seed 0
+score half_cheetah_mutual_information.csv "$half_cheetah" --scorer mutual_information --seed 0
 score 'door_{scorer}.csv' "$door" "${ens[@]}"
 score 'pusht_{scorer}.csv' "$pusht" "${ens[@]}"
 score arm_sparc.csv "$arm" --scorer sparc --rate 20
@@ -68,11 +87,14 @@ validate() {  # validate NAME DATA PREFIX ARGS..: every score file of PREFIX as 
     "${files[@]}" "$@" --quiet
 }
 validate arm-tier "$arm" arm --label-from tier
+validate square-tier "$square" square --label-from tier
 validate hopper-medium-replay "$hopper" hopper --label-from return
+validate walker2d-medium-replay "$walker2d" walker2d --label-from return
+validate half_cheetah-medium-replay "$half_cheetah" half_cheetah --label-from return
 validate door "$door" door
 validate pusht "$pusht" pusht --label-from max-reward --path-dims s_0,s_1
 validate pusht-endpose "$out/pusht-rewards-endpose.hdf5" pusht --label-from max-reward \
   --path-dims s_0,s_1
-/usr/bin/python3 "$here/scripts/peer_scorer_tables.py" "$out" arm-tier hopper-medium-replay door \
-  pusht pusht-endpose >"$out/tables.md"
+/usr/bin/python3 "$here/scripts/peer_scorer_tables.py" "$out" arm-tier square-tier \
+  hopper-medium-replay walker2d-medium-replay half_cheetah-medium-replay door pusht pusht-endpose >"$out/tables.md"
 echo "tables: $out/tables.md"
