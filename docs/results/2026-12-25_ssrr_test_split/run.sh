@@ -17,6 +17,10 @@
 #         copied with its stamp instead of being run twice.
 # Then make_table.py writes table.md from the logs and correlation files (copied into logs/
 # here) and the committed tables it compares with.
+#   ROBOTS=walker2d run.sh ...: the D4RL part on those robots instead (default half_cheetah,
+#         hopper), into its own run directory; a robot whose ARS stage a shuffled-control run
+#         (SHUFFLED_RUNS, default its hopper and half_cheetah_walker2d runs) has finished with
+#         the same binaries is copied from there with its stamp (the same stage key).
 #   usage: run.sh [WORK_DIR [ARM_RUN]]   WORK_DIR default results/ssrr_test_split;
 #          ARM_RUN: a finished `make demo` run directory (demos/, stats.yaml), default results/quick
 set -euo pipefail
@@ -30,10 +34,13 @@ with_test_split() {  # the sed docs/method.md §5 gives
   sed 's/^  validation_fraction: .*$/&\n  test_fraction: 0.1/' "$1"
 }
 with_test_split config/quick.yaml > "$work/quick_test_split.yaml"
+robots=${ROBOTS:-half_cheetah,hopper}
+run_id=d4rl_quick_test_split
+[[ $robots == half_cheetah,hopper ]] || run_id=d4rl_quick_test_split_${robots//,/_}
 with_test_split config/d4rl_quick.yaml | sed -e 's/^  seeds: .*$/  seeds: [0]/' \
-  -e 's/^  robots: .*$/  robots: [half_cheetah, hopper]/' > "$work/d4rl_quick_test_split.yaml"
+  -e "s/^  robots: .*$/  robots: [${robots//,/, }]/" > "$work/$run_id.yaml"
 grep -q '^  test_fraction: 0.1$' "$work/quick_test_split.yaml"
-grep -q '^  test_fraction: 0.1$' "$work/d4rl_quick_test_split.yaml"
+grep -q '^  test_fraction: 0.1$' "$work/$run_id.yaml"
 
 # The arm: validation only (as committed), then with the test split.
 for split in validation_only test_split; do
@@ -51,18 +58,22 @@ for split in validation_only test_split; do
 done
 
 # D4RL: the profile's own stages (resumable: a rerun skips the finished ones).
-d4rl=$work/d4rl_quick_test_split
-shared=${SHUFFLED_RUN:-results/d4rl_shuffled_control/hopper}
-if [[ -f $shared/stages/d4rl_hopper.done && ! -f $d4rl/stages/d4rl_hopper.done ]]; then
-  mkdir -p "$d4rl/d4rl" "$d4rl/stages" "$d4rl/logs"
-  cp -r "$shared/d4rl/hopper" "$d4rl/d4rl/"
-  cp "$shared/stages/d4rl_hopper.done" "$d4rl/stages/"
-  cp "$shared/logs/d4rl_hopper.log" "$d4rl/logs/"
-fi
+d4rl=$work/$run_id
+shared_runs=${SHUFFLED_RUNS:-results/d4rl_shuffled_control/hopper results/d4rl_shuffled_control/half_cheetah_walker2d}
+for robot in ${robots//,/ }; do
+  for shared in $shared_runs; do
+    if [[ -f $shared/stages/d4rl_$robot.done && ! -f $d4rl/stages/d4rl_$robot.done ]]; then
+      mkdir -p "$d4rl/d4rl" "$d4rl/stages" "$d4rl/logs"
+      cp -r "$shared/d4rl/$robot" "$d4rl/d4rl/"
+      cp "$shared/stages/d4rl_$robot.done" "$d4rl/stages/"
+      cp "$shared/logs/d4rl_$robot.log" "$d4rl/logs/"
+    fi
+  done
+done
 # ASSEMBLE_ONLY=1 skips it and files what finished (a run stopped at a deadline).
 if [[ -z ${ASSEMBLE_ONLY:-} ]]; then
-  nice -n 10 "$bin/synil_pipeline" --profile "$work/d4rl_quick_test_split.yaml" \
-    --results "$work" --run-id d4rl_quick_test_split --methods bc --jobs 1
+  nice -n 10 "$bin/synil_pipeline" --profile "$work/$run_id.yaml" \
+    --results "$work" --run-id $run_id --methods bc --jobs 1
 fi
 # Each finished reward stage's log and its correlation stage's correlation.json.
 for json in "$d4rl"/report/*/correlation.json; do
