@@ -85,6 +85,7 @@ def after_family(summary, title, table, committed, new_cells, remeasured, seeds,
                                            "%s_seed%d.json" % (method, k)), "w") as f:
                         json.dump({"normalized_mean": v}, f)
         merged = {d: dict(m) for d, m in committed.items()}
+        remeasured = [d for d in remeasured if d in committed]
         for d in remeasured:
             merged[d][RERUN] = new_cells[d][RERUN]
         sensitive = summary.rounding_sensitive(merged, against.split(","), seeds)
@@ -105,13 +106,38 @@ def after_family(summary, title, table, committed, new_cells, remeasured, seeds,
         shutil.rmtree(work)
 
 
-def write(here, old, families, against, heading, old_date):
+def merged_tables(summary, paths):
+    """{dataset: cells} and seeds of several tables; a dataset is taken from the first table
+    that has it, and every table must name the same number of seeds."""
+    cells, seeds = {}, None
+    for path in paths:
+        these, n = summary.return_tables(path)
+        if seeds is not None and n != seeds:
+            sys.exit("%s has %d seeds, %s %d" % (path, n, paths[0], seeds))
+        seeds = n
+        for d, c in these.items():
+            cells.setdefault(d, c)
+    return cells, seeds
+
+
+def merged_factors(paths):
+    out = {}
+    for path in paths:
+        for k, v in factors(path).items():
+            out.setdefault(k, v)
+    return out
+
+
+def write(here, old, families, against, heading, old_date, more_old=(), more_new=()):
     """Prints gaps.md for the folder `here` (its eval/ and table.md): the control before (the
-    committed table `old`, of `old_date`) and after, then each (title, table) of `families`
-    after and before, SynIL against `against`."""
+    committed table `old`, of `old_date`; datasets it lacks from `more_old`) and after (table.md,
+    then the tables `more_new` of `here`), then each (title, table) of `families` after and
+    before, SynIL against `against`."""
     summary = load(SUMMARY, "holm_from_summary")
-    old_cells, seeds = summary.return_tables(old)
-    new_cells, new_seeds = summary.return_tables(os.path.join(here, "table.md"))
+    olds = [old] + list(more_old)
+    news = [os.path.join(here, t) for t in ("table.md",) + tuple(more_new)]
+    old_cells, seeds = merged_tables(summary, olds)
+    new_cells, new_seeds = merged_tables(summary, news)
     if seeds != new_seeds:
         sys.exit("the committed table has %d seeds, this run %d" % (seeds, new_seeds))
     lines = ["# %s, re-measured: before and after, and SynIL's gaps" % heading,
@@ -121,7 +147,7 @@ def write(here, old, families, against, heading, old_date):
              "Holm-adjusted over each table's comparisons." % (old_date,
                                                                os.path.relpath(old, here)), ""]
 
-    old_factor, new_factor = factors(old), factors(os.path.join(here, "table.md"))
+    old_factor, new_factor = merged_factors(olds), merged_factors(news)
     lines += ["## Every number the re-run changed", "",
               "| dataset | shuffled control, before (%s) | after (today's code) | its " % old_date +
               "reward normalisation, before | after | SynIL's (committed) |",
@@ -138,7 +164,7 @@ def write(here, old, families, against, heading, old_date):
         b = old_cells[dataset].get(RERUN)
         a = new_cells[dataset][RERUN] if dataset in remeasured else None
         if b is None:
-            sys.exit("%s: no %s on %s" % (old, RERUN, dataset))
+            sys.exit("%s: no %s on %s" % (", ".join(olds), RERUN, dataset))
         lines.append("| %s | %.1f ± %.1f | %s | %s | %s | %s |" % (
             dataset, b[0], b[1], "%.1f ± %.1f" % a if a else "not re-measured (CPU)",
             old_factor.get((dataset, SHUFFLED_LABEL), "—"),
@@ -162,9 +188,14 @@ def write(here, old, families, against, heading, old_date):
 
 
 def main():
+    # The half_cheetah and walker2d rows (OTHERS=1 run.sh), when they have run: their control
+    # before is the clean-clone table's.
+    others = [t for t in ("table_half_cheetah_walker2d.md",) if os.path.isfile(os.path.join(HERE, t))]
     write(HERE, OLD, (("the hopper-controls table (2026-12-21)", OLD),
                       ("the 5 000-step table of every dataset (2026-12-22 clean clone)", CLEAN)),
-          AGAINST, "The hopper's shuffled control", "2026-12-21")
+          AGAINST, "The hopper's shuffled control" + (" (and the other robots')" if others else ""),
+          "2026-12-21" + ("; the other robots: 2026-12-22" if others else ""),
+          more_old=(CLEAN,) if others else (), more_new=others)
 
 
 if __name__ == "__main__":
