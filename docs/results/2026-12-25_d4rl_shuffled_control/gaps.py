@@ -160,17 +160,24 @@ def write(here, old, families, against, heading, old_date, more_old=(), more_new
     for d in remeasured:
         if RERUN not in new_cells.get(d, {}):
             sys.exit("table.md: no %s on %s, though eval/ has it" % (RERUN, d))
+    without = []
     for dataset in sorted(old_cells):
         b = old_cells[dataset].get(RERUN)
         a = new_cells[dataset][RERUN] if dataset in remeasured else None
-        if b is None:
+        if b is None and dataset in remeasured:
             sys.exit("%s: no %s on %s" % (", ".join(olds), RERUN, dataset))
+        if b is None:  # no SynIL row at all (a dataset with no synergy window)
+            without.append(dataset)
+            continue
         lines.append("| %s | %.1f ± %.1f | %s | %s | %s | %s |" % (
             dataset, b[0], b[1], "%.1f ± %.1f" % a if a else "not re-measured (CPU)",
             old_factor.get((dataset, SHUFFLED_LABEL), "—"),
             new_factor.get((dataset, SHUFFLED_LABEL), "—") if a else "—",
             old_factor.get((dataset, "SynIL"), "—")))
     lines.append("")
+    if without:
+        lines += ["No shuffled row in the committed table, so none here: %s (no synergy window: "
+                  "every episode is shorter than H)." % ", ".join(without), ""]
 
     for title, table in families:
         committed, _ = summary.return_tables(table)
