@@ -6,6 +6,9 @@
 #   ARM_DEMOS: the 300 arm demos of `make demo` (default results/quick/demos; read only)
 #   SQUARE_DEMOS: the 300 Square demos of `make demo ARGS="--task square"` (default
 #     results/quick_square/demos; read only)
+#   ARS_D4RL: run directories of the ARS D4RL profiles (config/d4rl_quick.yaml or one restricted
+#     to some robots), space-separated; each robot's medium-replay is taken from the first that
+#     has d4rl/ROBOT/ROBOT-medium-replay.hdf5. Without it the ARS columns are left out.
 # One core, seeded; the parameters are the ones below and in docs/peer_scorers.md, fixed before
 # the first run. A score file already present is kept (the run resumes).
 set -euo pipefail
@@ -75,6 +78,25 @@ score pusht_sparc_pointer.csv "$pusht" --scorer sparc --rate 10 --dims s_0,s_1
 score door_mutual_information.csv "$door" --scorer mutual_information --seed 0
 score pusht_mutual_information.csv "$pusht" --scorer mutual_information --seed 0
 
+# The ARS behaviour data (not committed: a d4rl-quick run makes it), with the same parameters.
+ars=()
+for robot in hopper walker2d half_cheetah; do
+  for dir in ${ARS_D4RL:-}; do
+    data=$dir/d4rl/$robot/$robot-medium-replay.hdf5
+    [[ -f $data ]] || continue
+    ars+=("$robot=$data")
+    rate=125
+    [[ $robot == half_cheetah ]] && rate=20
+    score ars_${robot}_sparc.csv "$data" --scorer sparc --rate $rate
+    score "ars_${robot}_{scorer}.csv" "$data" "${ens[@]}"
+    break
+  done
+done
+for entry in "${ars[@]}"; do
+  score "ars_${entry%%=*}_mutual_information.csv" "${entry#*=}" --scorer mutual_information \
+    --seed 0
+done
+
 validate() {  # validate NAME DATA PREFIX ARGS..: every score file of PREFIX as a ranking
   local name=$1 data=$2 prefix=$3
   shift 3
@@ -91,10 +113,16 @@ validate square-tier "$square" square --label-from tier
 validate hopper-medium-replay "$hopper" hopper --label-from return
 validate walker2d-medium-replay "$walker2d" walker2d --label-from return
 validate half_cheetah-medium-replay "$half_cheetah" half_cheetah --label-from return
+ars_names=()
+for entry in "${ars[@]}"; do
+  validate "ars-${entry%%=*}-medium-replay" "${entry#*=}" "ars_${entry%%=*}" --label-from return
+  ars_names+=("ars-${entry%%=*}-medium-replay")
+done
 validate door "$door" door
 validate pusht "$pusht" pusht --label-from max-reward --path-dims s_0,s_1
 validate pusht-endpose "$out/pusht-rewards-endpose.hdf5" pusht --label-from max-reward \
   --path-dims s_0,s_1
 /usr/bin/python3 "$here/scripts/peer_scorer_tables.py" "$out" arm-tier square-tier \
-  hopper-medium-replay walker2d-medium-replay half_cheetah-medium-replay door pusht pusht-endpose >"$out/tables.md"
+  hopper-medium-replay walker2d-medium-replay half_cheetah-medium-replay "${ars_names[@]}" door \
+  pusht pusht-endpose >"$out/tables.md"
 echo "tables: $out/tables.md"
