@@ -1,5 +1,6 @@
 #include "curation_stages.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 
 #include "stage_key.h"
+#include "synil/core/errors.h"
 #include "synil/eval/curation.h"
 
 namespace synil {
@@ -19,7 +21,29 @@ namespace fs = std::filesystem;
 
 // Rough costs on one core, for the ETA only (the scheduler rescales them).
 constexpr double kCurateSecondsPerDemo = 0.02;
-constexpr double kValidateSecondsPerDemo = 0.2;  // 2000 bootstrap resamples of every ranking
+constexpr double kValidateSecondsPerDemo = 0.2;   // 2000 bootstrap resamples of every ranking
+constexpr double kDemInfSecondsPerDemo = 0.2;     // two VAEs (early-stopped) and the KSG batches
+constexpr double kEnsembleSecondsPerStep = 0.05;  // 5 members of 2 x 512, batch 256
+
+// The scorers one synil_peer_scores run writes, and its stage's stem: DemInf's mutual
+// information on its own, the three BC-ensemble scores from one ensemble.
+struct PeerGroup {
+  std::string stem;
+  std::vector<std::string> scorers;
+};
+const std::vector<PeerGroup>& peerGroups() {
+  static const std::vector<PeerGroup> groups{
+      {"mutual_information", {"mutual_information"}},
+      {"bc_ensemble", {"compatibility", "bc_loss", "action_std"}}};
+  return groups;
+}
+const PeerGroup* peerGroupOf(const std::string& ranking) {
+  for (const PeerGroup& group : peerGroups())
+    for (const std::string& scorer : group.scorers)
+      if (scorer == ranking) return &group;
+  return nullptr;
+}
+bool isFileRanking(const std::string& ranking) { return ranking.rfind("file:", 0) == 0; }
 
 long percentOf(double fraction) { return std::lround(100.0 * fraction); }
 
@@ -32,6 +56,11 @@ std::string curationRankingLabel(const std::string& ranking) {
   if (ranking == "duration") return "duration (shorter first)";
   if (ranking == kDurationLongerFirst) return "duration (longer first)";
   if (ranking == "sparc") return "SPARC (smoothness)";
+  if (ranking == "mutual_information") return "DemInf mutual information";
+  if (ranking == "compatibility") return "compatibility (BC ensemble)";
+  if (ranking == "bc_loss") return "BC loss (BC ensemble)";
+  if (ranking == "action_std") return "action std (BC ensemble)";
+  if (isFileRanking(ranking)) return "scores of " + fs::path(ranking.substr(5)).filename().string();
   if (ranking.rfind("random:", 0) == 0) return "random (draw " + ranking.substr(7) + ")";
   if (ranking == "label:tier") return "operator tier (oracle)";
   if (ranking == "label:return") return "episode return (oracle)";
@@ -54,8 +83,10 @@ std::string readOrEmpty(const std::string& path) {
 
 std::string curationRankingId(const std::string& ranking) {
   if (ranking.rfind("label:", 0) == 0) return "oracle_" + ranking.substr(6);
+  const std::string text =
+      isFileRanking(ranking) ? "file_" + fs::path(ranking.substr(5)).stem().string() : ranking;
   std::string id;
-  for (char c : ranking)
+  for (char c : text)
     if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') id += c;
   return id;
 }
@@ -90,10 +121,72 @@ std::string curateTaskId(const StageDataset& data, const PlanMethod& row) {
   return data.id("curate_" + row.id);
 }
 
+std::string peerScoresTaskId(const StageDataset& data, const std::string& ranking) {
+  const PeerGroup* group = peerGroupOf(ranking);
+  return group ? data.id("peer_scores_" + group->stem) : "";
+}
+
+std::vector<PipelineTask> curationPeerStages(const PipelineProfile& profile,
+                                             const PipelineLayout& layout,
+                                             const CurationLayout& files, const StageDataset& data,
+                                             const std::vector<PlanMethod>& rows, double episodes) {
+  const CurationProfile& c = profile.curation;
+  std::vector<PipelineTask> stages;
+  for (const PeerGroup& group : peerGroups()) {
+    const bool wanted = std::any_of(rows.begin(), rows.end(), [&](const PlanMethod& row) {
+      return row.curated() && peerGroupOf(row.curateRanking) == &group;
+    });
+    if (!wanted) continue;
+    std::string scorers;
+    for (const std::string& scorer : group.scorers)
+      scorers += (scorers.empty() ? "" : ",") + scorer;
+    // Every scorer of the group, whichever the profile names: one training gives them all.
+    const bool ensemble = group.scorers.size() > 1;
+    PipelineTask peer;
+    peer.id = data.id("peer_scores_" + group.stem);
+    peer.description = data.describe(
+        ensemble ? "compatibility, BC loss and action std of a BC ensemble per fold "
+                   "(synil_peer_scores)"
+                 : "DemInf's mutual information of every episode (synil_peer_scores)");
+    peer.command = {layout.binDir + "/synil_peer_scores",
+                    "--input",
+                    data.input,
+                    "--scorer",
+                    scorers,
+                    "--output",
+                    files.peerScores(ensemble ? "{scorer}" : group.stem),
+                    "--seed",
+                    std::to_string(c.peerSeed)};
+    peer.keyText = "peer_scores " + scorers + " seed " + std::to_string(c.peerSeed);
+    if (ensemble) {
+      append(peer.command,
+             {"--folds", std::to_string(c.peerFolds), "--bc-steps", std::to_string(c.peerBcSteps)});
+      peer.keyText +=
+          " folds " + std::to_string(c.peerFolds) + " bc_steps " + std::to_string(c.peerBcSteps);
+    }
+    for (const std::string& scorer : group.scorers)
+      peer.outputs.push_back(files.peerScores(scorer));
+    peer.deps = {data.sourceId};
+    peer.estimatedSeconds =
+        ensemble ? 2.0 + kEnsembleSecondsPerStep * c.peerFolds * static_cast<double>(c.peerBcSteps)
+                 : 30.0 + kDemInfSecondsPerDemo * episodes;
+    createsOutputDirs(peer);
+    stages.push_back(std::move(peer));
+  }
+  return stages;
+}
+
 PipelineTask curateStage(const PipelineProfile& profile, const PipelineLayout& layout,
                          const CurationLayout& files, const StageDataset& data,
                          const PlanMethod& row, double episodes) {
   const std::string kept = files.kept(row.id), list = files.list(row.id);
+  // A trained peer's scores come from its synil_peer_scores stage; a file from the profile.
+  const std::string peerStage = peerScoresTaskId(data, row.curateRanking);
+  const bool file = isFileRanking(row.curateRanking);
+  const std::string scoresFile = !peerStage.empty() ? files.peerScores(row.curateRanking)
+                                 : file ? curationRankingFile(profile.curation, row.curateRanking)
+                                        : "";
+  const std::string ranking = scoresFile.empty() ? row.curateRanking : "file:" + scoresFile;
   PipelineTask curate;
   curate.id = curateTaskId(data, row);
   curate.description =
@@ -103,7 +196,7 @@ PipelineTask curateStage(const PipelineProfile& profile, const PipelineLayout& l
                     "--input",
                     data.input,
                     "--ranking",
-                    row.curateRanking,
+                    ranking,
                     "--keep-fraction",
                     exactNumber(row.keepFraction),
                     "--output",
@@ -124,6 +217,20 @@ PipelineTask curateStage(const PipelineProfile& profile, const PipelineLayout& l
                              " ranks by sparc on data of no known rate");
     append(curate.command, {"--rate", exactNumber(data.rateHz)});
     curate.keyText += " rate " + exactNumber(data.rateHz);
+  }
+  if (!peerStage.empty()) curate.deps.push_back(peerStage);
+  // The file's bytes, so that an edited file re-runs the row (its path may move freely).
+  if (file) {
+    std::ifstream in(scoresFile, std::ios::binary);
+    if (!in)
+      throw InputError(curate.id + ": ranking '" + row.curateRanking + "' reads " + scoresFile +
+                       ", which cannot be read");
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    char hash[24];
+    std::snprintf(hash, sizeof hash, "%016llx",
+                  static_cast<unsigned long long>(fnv1a64(bytes.str())));
+    curate.keyText += std::string(" file ") + hash;
   }
   if (usesRewardModel(row.curateRanking)) {
     append(curate.command, {"--reward-model", data.reward});

@@ -3,6 +3,9 @@
 // stages: one "curate" per dataset, ranking and fraction (the kept bags or D4RL file), the
 // kept-label curve of every ranking against the oracle label (synil_validate), and the gaps of
 // each row to BC and to duration-curation (scripts/method_gaps.py, Holm-corrected per fraction).
+// A ranking by a peer scorer that trains a model (docs/peer_scorers.md) adds one synil_peer_scores
+// stage per dataset and scorer group, whose CSV the curate stages read as a file: ranking; a
+// file: ranking's bytes are in its curate stages' keys.
 // The arm (pipeline_plan.cpp) has one dataset and the oracle label "tier"; D4RL (d4rl_plan.cpp)
 // one per robot and kind, and "return".
 #pragma once
@@ -24,7 +27,8 @@ inline constexpr const char* kArmOracleLabel = "tier";
 // One BC row per fraction and ranking, fractions outer (the profile's order is the scheduler's):
 // id "bc_kept<percent>_<ranking id>", e.g. bc_kept33_mean_xi, bc_kept67_random1.
 std::vector<PlanMethod> curationMethods(const CurationProfile& curation);
-// "mean_xi", "random:1" -> "random1", "label:tier" -> "oracle_tier": file-name safe.
+// "mean_xi", "random:1" -> "random1", "label:tier" -> "oracle_tier", "file:d/my_scores.csv" ->
+// "file_my_scores": file-name safe.
 std::string curationRankingId(const std::string& ranking);
 // "mean ξ", "random (draw 1)", "operator tier (oracle)": a table's words for a ranking.
 std::string curationRankingLabel(const std::string& ranking);
@@ -44,6 +48,11 @@ struct CurationLayout {
     return runDir + "/curation" + (dataset.empty() ? "" : "/" + dataset);
   }
   std::string gaps(double fraction) const;  // curation/gaps_kept<percent>.md, every dataset's
+  // synil_peer_scores' CSV of a scorer: curated/peer_scores/[<dataset>/]<scorer>.csv.
+  std::string peerScores(const std::string& scorer) const {
+    return runDir + "/curated/peer_scores/" + (dataset.empty() ? "" : dataset + "/") + scorer +
+           ".csv";
+  }
 
  private:
   std::string stem(const std::string& rowId) const {
@@ -51,11 +60,25 @@ struct CurationLayout {
   }
 };
 
+// The synil_peer_scores stage a ranking's scores come from: "peer_scores_mutual_information" for
+// mutual_information, "peer_scores_bc_ensemble" for compatibility, bc_loss and action_std (one
+// ensemble gives all three), with the dataset's suffix; "" for a ranking that trains nothing.
+std::string peerScoresTaskId(const StageDataset& data, const std::string& ranking);
+// One synil_peer_scores stage per scorer group the rows of `rows` rank by, on `data`, seeded
+// with curation.peerSeed (the ensemble with its peerFolds and peerBcSteps): the CSVs
+// files.peerScores(scorer) that their curate stages read. Empty when no row needs one.
+std::vector<PipelineTask> curationPeerStages(const PipelineProfile& profile,
+                                             const PipelineLayout& layout,
+                                             const CurationLayout& files, const StageDataset& data,
+                                             const std::vector<PlanMethod>& rows, double episodes);
+
 // The stage that makes a row's training data on `data`: "curate_<row id>" (+ "_<dataset>").
 std::string curateTaskId(const StageDataset& data, const PlanMethod& row);
 // synil_curate --input DATA --ranking R --keep-fraction F --output KEPT on `data` with its
-// synergy parameters and statistics (and its reward model for the ssrr_* rankings). `episodes`
-// (about how many the data has) sizes the time estimate only.
+// synergy parameters and statistics (and its reward model for the ssrr_* rankings). A trained
+// peer's row ranks by file:<its peer stage's CSV> and waits for that stage; a file: row reads the
+// profile's file (curationRankingFile) and keys on its bytes (InputError naming it if it cannot
+// be read). `episodes` (about how many the data has) sizes the time estimate only.
 PipelineTask curateStage(const PipelineProfile& profile, const PipelineLayout& layout,
                          const CurationLayout& files, const StageDataset& data,
                          const PlanMethod& row, double episodes);

@@ -211,6 +211,7 @@ std::vector<PipelineTask> planD4rlPipeline(const PipelineProfile& profile,
       if (!curated.empty()) {
         const double episodes = datasetTransitions(d, kind) / kStepsPerEpisode;
         const CurationLayout files = d4rlCuration(layout, data);
+        append(tasks, curationPeerStages(profile, layout, files, data, curated, episodes));
         for (const D4rlMethod& m : curated)
           tasks.push_back(curateStage(profile, layout, files, data, m, episodes));
         tasks.push_back(

@@ -145,6 +145,7 @@ std::vector<PipelineTask> planPipeline(const PipelineProfile& profile, const Pip
 
   const std::vector<PipelineMethod> methods = selectedMethods(profile);
   const CurationLayout curation{layout.runDir};
+  append(tasks, curationPeerStages(profile, layout, curation, data, methods, demos));
   for (const PipelineMethod& m : methods)
     if (m.curated()) tasks.push_back(curateStage(profile, layout, curation, data, m, demos));
 

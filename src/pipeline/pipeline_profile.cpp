@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <limits>
 
+#include "curation_stages.h"
 #include "synil/core/config_keys.h"
 #include "synil/core/errors.h"
 #include "synil/eval/curation.h"
@@ -13,6 +16,17 @@
 #include "synil/pipeline/pusht_plan.h"
 
 namespace synil {
+
+const std::vector<std::string>& curationProfileKeys() {
+  static const std::vector<std::string> keys{"fractions", "rankings", "peer_seed", "peer_folds",
+                                             "peer_bc_steps"};
+  return keys;
+}
+
+std::string curationRankingFile(const CurationProfile& curation, const std::string& ranking) {
+  const std::filesystem::path file = parseRankingSpec(ranking).path;
+  return (file.is_absolute() || curation.baseDir.empty() ? file : curation.baseDir / file).string();
+}
 
 const std::vector<ConfigSection>& pipelineProfileSections() {
   static const std::vector<ConfigSection> sections = [] {
@@ -177,16 +191,40 @@ void checkMethodIds(const std::vector<std::string>& ids, const std::vector<std::
   }
 }
 
-// pipeline.curation: {fractions: [F, ...], rankings: [NAME, ...]} (pipeline_profile.h).
+// pipeline.curation: {fractions: [F, ...], rankings: [NAME, ...], peer_seed: N, ...}
+// (pipeline_profile.h).
 CurationProfile loadCurationSection(const YAML::Node& node, const std::string& path) {
   const std::string where = path + ": field 'pipeline.curation";
   if (!node.IsMap()) throw InputError(where + "' must be a map {fractions: [..], rankings: [..]}");
+  const std::vector<std::string>& known = curationProfileKeys();
+  std::string knownText;
+  for (const std::string& k : known) knownText += (knownText.empty() ? "" : ", ") + k;
   for (const auto& entry : node) {
     const std::string key = entry.first.as<std::string>();
-    if (key != "fractions" && key != "rankings")
-      throw InputError(where + "' has an unknown key '" + key + "' (fractions, rankings)");
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      throw InputError(where + "' has an unknown key '" + key + "' (" + knownText + ")");
   }
   CurationProfile c;
+  c.baseDir = std::filesystem::absolute(path).parent_path().string();
+  auto integer = [&](const char* key, long minimum, long maximum, long fallback) {
+    const YAML::Node value = node[key];
+    if (!value) return fallback;
+    long parsed = 0;
+    try {
+      parsed = value.as<long>();
+    } catch (const YAML::Exception&) {
+      throw InputError(where + "." + key + "' is not an integer: '" + YAML::Dump(value) + "'");
+    }
+    if (parsed < minimum || parsed > maximum)
+      throw InputError(where + "." + key + "' must be in [" + std::to_string(minimum) + ", " +
+                       std::to_string(maximum) + "], got " + std::to_string(parsed));
+    return parsed;
+  };
+  c.peerSeed = static_cast<std::uint32_t>(
+      integer("peer_seed", 0, std::numeric_limits<std::uint32_t>::max(), c.peerSeed));
+  c.peerFolds =
+      static_cast<int>(integer("peer_folds", 2, std::numeric_limits<int>::max(), c.peerFolds));
+  c.peerBcSteps = integer("peer_bc_steps", 1, std::numeric_limits<long>::max(), c.peerBcSteps);
   const YAML::Node fractions = node["fractions"], rankings = node["rankings"];
   if (!fractions || !fractions.IsSequence() || fractions.size() == 0)
     throw InputError(where + ".fractions' must be a non-empty list of numbers in (0, 1)");
@@ -212,23 +250,24 @@ CurationProfile loadCurationSection(const YAML::Node& node, const std::string& p
   for (const YAML::Node& r : rankings) {
     const std::string name = r.IsScalar() ? r.as<std::string>() : YAML::Dump(r);
     try {
-      const RankingSpec spec = parseRankingSpec(name);
-      if (spec.kind == RankingSpec::kFile)
-        throw InputError("a file: ranking is the user's own; the plan's keys cannot follow it");
-      // sparc needs only the data's rate, which every plan passes (curation_stages.cpp). The other
-      // peers train a model: the stage would pass no --peer-seed, keep none of the model's
-      // settings in its key and train it again for every fraction.
-      if (spec.kind == RankingSpec::kPeer && name != "sparc")
-        throw InputError(
-            "a peer scorer that trains a model (docs/peer_scorers.md) is not planned by the "
-            "curate stage (no --peer-seed, one training per fraction); run synil_curate "
-            "--ranking " +
-            name + " by hand (docs/curation.md), or use sparc");
+      // A file is read when the plan is made (its bytes key the curate stage); the peers that
+      // train a model get one synil_peer_scores stage per dataset (curation_stages.h).
+      if (parseRankingSpec(name).kind == RankingSpec::kFile) {
+        const std::string file = curationRankingFile(c, name);
+        if (!std::filesystem::is_regular_file(file))
+          throw InputError("no scores file " + file +
+                           " (a relative path is read from the profile's directory)");
+      }
     } catch (const InputError& error) {
       throw InputError(where + ".rankings' holds '" + name + "': " + error.what());
     }
     if (std::find(c.rankings.begin(), c.rankings.end(), name) != c.rankings.end())
       throw InputError(where + ".rankings' lists '" + name + "' twice");
+    // Two files of one name (in two directories) would be one row id twice.
+    for (const std::string& earlier : c.rankings)
+      if (curationRankingId(earlier) == curationRankingId(name))
+        throw InputError(where + ".rankings' holds '" + earlier + "' and '" + name +
+                         "', which name the same row (" + curationRankingId(name) + ")");
     c.rankings.push_back(name);
   }
   return c;

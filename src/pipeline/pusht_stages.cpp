@@ -166,6 +166,7 @@ std::vector<PipelineTask> planPushTPipeline(const PipelineProfile& profile,
   append(methods, curationMethods(profile.curation));
   // The arm's file layout (curated/<row>, curated/<row>.csv, curation/): one dataset.
   const CurationLayout files{layout.runDir};
+  append(tasks, curationPeerStages(profile, layout, files, data, methods, kDemos));
   for (const PlanMethod& m : methods)
     if (m.curated()) {
       const bool oracle = m.curateRanking.rfind("label:", 0) == 0;

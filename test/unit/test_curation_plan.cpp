@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "../../src/pipeline/curation_stages.h"
 #include "pipeline_test_util.h"
 #include "synil/core/errors.h"
+#include "synil/eval/bc_ensemble_scores.h"
 #include "synil/pipeline/d4rl_plan.h"
 #include "synil/pipeline/pipeline_plan.h"
 #include "synil/pipeline/pipeline_profile.h"
@@ -250,23 +252,33 @@ TEST(CurationPlan, ProfileErrorsNameTheField) {
   EXPECT_TRUE(contains(error("{fractions: [0.5, 0.501], rankings: [duration]}"), "same percent"));
   EXPECT_TRUE(contains(error("{fractions: [0.5], rankings: [mean_chi]}"),
                        "'pipeline.curation.rankings' holds 'mean_chi'"));
-  EXPECT_TRUE(contains(error("{fractions: [0.5], rankings: [\"file:x.csv\"]}"), "a file: ranking"));
+  // A file: ranking's file is read from the profile's directory, and must be there.
+  EXPECT_TRUE(contains(
+      error("{fractions: [0.5], rankings: [\"file:x.csv\"]}"),
+      "'pipeline.curation.rankings' holds 'file:x.csv': no scores file " + dir.file("x.csv")));
   EXPECT_TRUE(contains(error("{fractions: [0.5], rankings: [duration, duration]}"), "twice"));
   EXPECT_TRUE(
       contains(error("{fractions: [0.5], rankings: [duration], keep: 3}"), "unknown key 'keep'"));
+  EXPECT_TRUE(contains(error("{fractions: [0.5], rankings: [compatibility], peer_folds: 1}"),
+                       "'pipeline.curation.peer_folds' must be in [2, "));
+  EXPECT_TRUE(contains(error("{fractions: [0.5], rankings: [compatibility], peer_seed: -1}"),
+                       "'pipeline.curation.peer_seed' must be in [0, "));
+  EXPECT_TRUE(contains(error("{fractions: [0.5], rankings: [bc_loss], peer_bc_steps: x}"),
+                       "'pipeline.curation.peer_bc_steps' is not an integer"));
   EXPECT_TRUE(contains(error("{fractions: [0.5]}"), "'pipeline.curation.rankings' must be"));
   EXPECT_TRUE(contains(error("[0.5]"), "must be a map"));
   EXPECT_EQ(error("{fractions: [0.5], rankings: [\"label:tier\", \"random:4\"]}"), "(no error)");
-  // The peers: sparc needs only the data's rate, which the plan passes; the ones that train a
-  // model are refused by name.
+  // Every peer: sparc with the data's rate, the ones that train a model with a scoring stage.
   EXPECT_EQ(error("{fractions: [0.5], rankings: [sparc, duration_longer_first]}"), "(no error)");
-  for (const char* peer : {"mutual_information", "compatibility", "bc_loss", "action_std"}) {
-    const std::string text = error(std::string("{fractions: [0.5], rankings: [") + peer + "]}");
-    EXPECT_TRUE(contains(text, std::string("'pipeline.curation.rankings' holds '") + peer + "'"))
-        << text;
-    EXPECT_TRUE(contains(text, "trains a model")) << text;
-    EXPECT_TRUE(contains(text, std::string("synil_curate --ranking ") + peer)) << text;
-  }
+  EXPECT_EQ(error("{fractions: [0.5], rankings: [mutual_information, compatibility, bc_loss, "
+                  "action_std], peer_seed: 3, peer_folds: 2, peer_bc_steps: 10}"),
+            "(no error)");
+  // Two files of one name in two directories would be one row id twice.
+  synil_test::writeFile(dir.file("s.csv"), "episode,score\n");
+  std::filesystem::create_directories(dir.file("more"));
+  synil_test::writeFile(dir.file("more/s.csv"), "episode,score\n");
+  EXPECT_TRUE(contains(error("{fractions: [0.5], rankings: [\"file:s.csv\", \"file:more/s.csv\"]}"),
+                       "which name the same row (file_s)"));
 }
 
 // A sparc row's curate stage passes the benchmark's own sampling rate (hand values: the arm's
@@ -292,11 +304,13 @@ TEST(CurationPlan, SparcStagesPassTheDatasetsOwnRate) {
   for (const char* task : {"can", "square"}) {
     PipelineProfile p = loadPipelineProfile(kSrc + "/config/quick.yaml");
     p.task = task;
-    p.curation = {{0.5}, rankings};
+    p.curation.fractions = {0.5};
+    p.curation.rankings = rankings;
     check(planPipeline(p, synil_test::planLayout()), "", 20.0);
   }
   PipelineProfile d4rl = loadPipelineProfile(kSrc + "/config/d4rl_sac_quick_curation.yaml");
-  d4rl.curation = {{0.5}, rankings};
+  d4rl.curation.fractions = {0.5};
+  d4rl.curation.rankings = rankings;
   const auto d4rlTasks = planD4rlPipeline(d4rl, synil_test::planLayout());
   for (const char* kind : {"medium-replay", "medium-expert"}) {
     check(d4rlTasks, std::string("hopper-") + kind, 1.0 / (0.002 * 4));
@@ -304,7 +318,8 @@ TEST(CurationPlan, SparcStagesPassTheDatasetsOwnRate) {
     check(d4rlTasks, std::string("half_cheetah-") + kind, 1.0 / (0.01 * 5));
   }
   PipelineProfile pusht = loadPipelineProfile(kSrc + "/config/pusht_curation.yaml");
-  pusht.curation = {{0.5}, rankings};
+  pusht.curation.fractions = {0.5};
+  pusht.curation.rankings = rankings;
   check(planPushTPipeline(pusht, synil_test::planLayout()), "", 10.0);
 }
 
@@ -334,11 +349,181 @@ TEST(CurationPlan, LengthPeerProfileChangesOnlyTheRankings) {
   EXPECT_EQ(shared, 6 * (4 + 6 + 2 * 2 * 7) + 3 + 1);
 }
 
+// The peers that train a model: per dataset one synil_peer_scores stage for DemInf's mutual
+// information and one for the BC ensemble (all three of its scores, whichever the profile names),
+// seeded with pipeline.curation.peer_seed; each such row's curate stage ranks by that stage's
+// CSV and waits for it. The other rows' stages are as without them.
+TEST(CurationPlan, TrainedPeersGetOneScoringStagePerDatasetAndGroup) {
+  const std::vector<std::string> rankings{"mutual_information", "compatibility", "action_std",
+                                          "duration"};
+  auto check = [&](const std::vector<PipelineTask>& plain, const std::vector<PipelineTask>& tasks,
+                   const std::string& dataset, const std::string& input) {
+    SCOPED_TRACE(dataset);
+    const std::string suffix = dataset.empty() ? "" : "_" + dataset;
+    const std::string dir = "/run/curated/peer_scores/" + (dataset.empty() ? "" : dataset + "/");
+    std::vector<PipelineTask> scoring;
+    for (const PipelineTask& t : tasks)
+      if (!t.command.empty() && t.command.front() == "/bin/synil_peer_scores" &&
+          after(t.command, "--input") == input)
+        scoring.push_back(t);
+    ASSERT_EQ(scoring.size(), 2u);
+    const auto byTask = byId(tasks);
+    const PipelineTask& mi = byTask.at("peer_scores_mutual_information" + suffix);
+    EXPECT_EQ(after(mi.command, "--scorer"), "mutual_information");
+    EXPECT_EQ(after(mi.command, "--seed"), "7");
+    EXPECT_EQ(after(mi.command, "--output"), dir + "mutual_information.csv");
+    EXPECT_EQ(mi.outputs, std::vector<std::string>{dir + "mutual_information.csv"});
+    EXPECT_EQ(after(mi.command, "--folds"), "");
+    const PipelineTask& ensemble = byTask.at("peer_scores_bc_ensemble" + suffix);
+    EXPECT_EQ(after(ensemble.command, "--scorer"), "compatibility,bc_loss,action_std");
+    EXPECT_EQ(after(ensemble.command, "--seed"), "7");
+    EXPECT_EQ(after(ensemble.command, "--output"), dir + "{scorer}.csv");
+    // synil_peer_scores' own defaults when the profile leaves them out.
+    const BcEnsembleScoreParams defaults;
+    EXPECT_EQ(after(ensemble.command, "--folds"), std::to_string(defaults.folds));
+    EXPECT_EQ(after(ensemble.command, "--bc-steps"), std::to_string(defaults.ensemble.steps));
+    EXPECT_EQ(ensemble.outputs.size(), 3u);
+    for (const PipelineTask* t : {&mi, &ensemble}) {
+      EXPECT_NE(t->keyText.find(" seed 7"), std::string::npos) << t->keyText;
+      EXPECT_EQ(t->deps.size(), 1u);
+    }
+    const auto plainTasks = byId(plain);
+    for (const std::string percent : {"33", "67"}) {
+      for (const auto& [ranking, stage] :
+           std::vector<std::pair<std::string, std::string>>{{"mutual_information", mi.id},
+                                                            {"compatibility", ensemble.id},
+                                                            {"action_std", ensemble.id}}) {
+        const PipelineTask& curate = byTask.at("curate_bc_kept" + percent + "_" + ranking + suffix);
+        EXPECT_EQ(after(curate.command, "--ranking"), "file:" + dir + ranking + ".csv");
+        EXPECT_TRUE(has(curate.deps, stage)) << curate.id;
+        EXPECT_FALSE(has(curate.deps, stage == mi.id ? ensemble.id : mi.id)) << curate.id;
+        EXPECT_TRUE(
+            has(byTask.at("train_bc_kept" + percent + "_" + ranking + suffix + "_seed0").deps,
+                curate.id));
+      }
+      // duration's curate stage: as in the plan without the peers.
+      const std::string id = "curate_bc_kept" + percent + "_duration" + suffix;
+      EXPECT_EQ(byTask.at(id).command, plainTasks.at(id).command);
+      EXPECT_EQ(byTask.at(id).keyText, plainTasks.at(id).keyText);
+      EXPECT_EQ(byTask.at(id).deps, plainTasks.at(id).deps);
+    }
+  };
+  auto withPeers = [&](PipelineProfile p) {
+    p.curation.fractions = {0.333, 0.667};
+    p.curation.rankings = rankings;
+    p.curation.peerSeed = 7;
+    return p;
+  };
+  auto withoutPeers = [&](PipelineProfile p) {
+    p.curation.fractions = {0.333, 0.667};
+    p.curation.rankings = {"duration"};
+    return p;
+  };
+  const PipelineProfile arm = loadPipelineProfile(kSrc + "/config/quick.yaml");
+  const auto armTasks = planPipeline(withPeers(arm), synil_test::planLayout());
+  check(planPipeline(withoutPeers(arm), synil_test::planLayout()), armTasks, "", "/run/demos");
+
+  const PipelineProfile d4rl = loadPipelineProfile(kSrc + "/config/d4rl_sac_quick_curation.yaml");
+  const auto d4rlTasks = planD4rlPipeline(withPeers(d4rl), synil_test::planLayout());
+  const auto d4rlPlain = planD4rlPipeline(withoutPeers(d4rl), synil_test::planLayout());
+  long scoring = 0;
+  for (const PipelineTask& t : d4rlTasks)
+    scoring += !t.command.empty() && t.command.front() == "/bin/synil_peer_scores";
+  EXPECT_EQ(scoring, 2 * 6);  // two groups on each of the six datasets
+  for (const char* robot : {"hopper", "half_cheetah", "walker2d"})
+    for (const char* kind : {"medium-replay", "medium-expert"}) {
+      const std::string name = std::string(robot) + "-" + kind;
+      check(d4rlPlain, d4rlTasks, name, "/run/d4rl/" + std::string(robot) + "/" + name + ".hdf5");
+    }
+
+  const PipelineProfile pusht = loadPipelineProfile(kSrc + "/config/pusht_curation.yaml");
+  const auto pushtTasks = planPushTPipeline(withPeers(pusht), synil_test::planLayout());
+  const auto pushtPlain = planPushTPipeline(withoutPeers(pusht), synil_test::planLayout());
+  const std::string pushtInput = after(byId(pushtPlain).at("score").command, "--input");
+  check(pushtPlain, pushtTasks, "", pushtInput);
+
+  // The seed and the ensemble's settings are in the scoring stages' keys.
+  PipelineProfile other = withPeers(arm);
+  other.curation.peerSeed = 8;
+  other.curation.peerFolds = 3;
+  const auto otherTasks = byId(planPipeline(other, synil_test::planLayout()));
+  const auto armById = byId(armTasks);
+  for (const char* id : {"peer_scores_mutual_information", "peer_scores_bc_ensemble"})
+    EXPECT_NE(otherTasks.at(id).keyText, armById.at(id).keyText) << id;
+  EXPECT_EQ(after(otherTasks.at("peer_scores_bc_ensemble").command, "--folds"), "3");
+}
+
+// A file: ranking reads a relative path from the profile's directory; its curate stage keys on
+// the file's bytes (an edit re-runs the row; the same bytes elsewhere do not), and a file gone
+// when the plan is made is an InputError naming it.
+TEST(CurationPlan, FileRankingKeysOnTheFilesBytes) {
+  const synil_test::TempDir dir("curation_file_ranking");
+  std::filesystem::create_directories(dir.file("profiles/scores"));
+  const std::string profilePath = dir.file("profiles/p.yaml");
+  synil_test::writeFile(profilePath, synil_test::readAll(kSrc + "/config/quick.yaml") +
+                                         "  curation: {fractions: [0.5], rankings: "
+                                         "[\"file:scores/my_scores.csv\", duration]}\n");
+  const std::string scores = dir.file("profiles/scores/my_scores.csv");
+  synil_test::writeFile(scores, "episode,score\na,1\nb,2\n");
+  const PipelineProfile profile = loadPipelineProfile(profilePath);
+  const std::string id = "curate_bc_kept50_file_my_scores";
+  auto plan = [&](const PipelineProfile& p) {
+    return byId(planPipeline(p, synil_test::planLayout()));
+  };
+  const auto first = plan(profile);
+  ASSERT_TRUE(first.count(id));
+  EXPECT_EQ(after(first.at(id).command, "--ranking"), "file:" + scores);
+  EXPECT_TRUE(first.count("train_bc_kept50_file_my_scores_seed0"));
+  EXPECT_EQ(curationMethods(profile.curation).front().label,
+            "BC, kept 1/2 by scores of my_scores.csv");
+
+  synil_test::writeFile(scores, "episode,score\na,2\nb,1\n");  // the same size, other bytes
+  const auto edited = plan(profile);
+  EXPECT_NE(edited.at(id).keyText, first.at(id).keyText);
+  EXPECT_EQ(edited.at("curate_bc_kept50_duration").keyText,
+            first.at("curate_bc_kept50_duration").keyText);
+  // The same bytes under another directory: the same key (the path is not what is keyed).
+  std::filesystem::copy(dir.file("profiles"), dir.file("moved"),
+                        std::filesystem::copy_options::recursive);
+  const auto moved = plan(loadPipelineProfile(dir.file("moved/p.yaml")));
+  EXPECT_EQ(after(moved.at(id).command, "--ranking"),
+            "file:" + dir.file("moved/scores/my_scores.csv"));
+  EXPECT_EQ(moved.at(id).keyText, edited.at(id).keyText);
+
+  std::filesystem::remove(scores);
+  try {
+    plan(profile);
+    ADD_FAILURE() << "no error for a missing scores file";
+  } catch (const InputError& e) {
+    const std::string text = e.what();
+    EXPECT_NE(text.find(id), std::string::npos) << text;
+    EXPECT_NE(text.find(scores), std::string::npos) << text;
+  }
+  try {
+    loadPipelineProfile(profilePath);
+    ADD_FAILURE() << "no error for a missing scores file";
+  } catch (const InputError& e) {
+    const std::string text = e.what();
+    EXPECT_NE(text.find("'pipeline.curation.rankings' holds 'file:scores/my_scores.csv': no "
+                        "scores file " +
+                        scores),
+              std::string::npos)
+        << text;
+  }
+}
+
 TEST(CurationPlan, RowLabelsSayWhatTheRankingIs) {
   EXPECT_EQ(curationRankingLabel("duration"), "duration (shorter first)");
   EXPECT_EQ(curationRankingLabel("duration_longer_first"), "duration (longer first)");
   EXPECT_EQ(curationRankingLabel("sparc"), "SPARC (smoothness)");
-  CurationProfile c{{0.333}, {"duration_longer_first", "sparc"}};
+  EXPECT_EQ(curationRankingLabel("mutual_information"), "DemInf mutual information");
+  EXPECT_EQ(curationRankingLabel("compatibility"), "compatibility (BC ensemble)");
+  EXPECT_EQ(curationRankingLabel("file:a/b/my.csv"), "scores of my.csv");
+  EXPECT_EQ(curationRankingId("file:a/b/my-scores.csv"), "file_myscores");
+  EXPECT_EQ(curationRankingId("mutual_information"), "mutual_information");
+  CurationProfile c;
+  c.fractions = {0.333};
+  c.rankings = {"duration_longer_first", "sparc"};
   const std::vector<PlanMethod> rows = curationMethods(c);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].id, "bc_kept33_duration_longer_first");

@@ -41,9 +41,17 @@ struct D4rlProfile {
 
 // pipeline.curation (config/quick_curation.yaml, docs/curation.md): BC rows on the demos that
 // synil_curate keeps, one per ranking and keep fraction. Empty rankings: no curation rows.
+// The peer scorers that train a model (mutual_information, compatibility, bc_loss, action_std) get
+// one synil_peer_scores stage per dataset, with these settings; file:PATH reads a relative PATH
+// from the profile's directory.
 struct CurationProfile {
   std::vector<double> fractions;      // each in (0, 1), in the rows' order
-  std::vector<std::string> rankings;  // synil_curate --ranking names (no file:)
+  std::vector<std::string> rankings;  // synil_curate --ranking names, as the profile writes them
+  std::string baseDir;                // the profile's directory: where a relative file: path is
+  std::uint32_t peerSeed = 0;         // synil_peer_scores --seed (synil_curate --peer-seed)
+  // synil_peer_scores' own defaults (BcEnsembleScoreParams) for the BC-ensemble scorers.
+  int peerFolds = 5;
+  long peerBcSteps = 1000;
 };
 
 struct PipelineProfile {
@@ -74,6 +82,10 @@ PipelineProfile loadPipelineProfile(const std::string& path);
 // Every section a profile may hold and the keys its reader knows: loadLearningConfig's three,
 // then pipeline: and d4rl: (config/reference.yaml holds each with its default).
 const std::vector<ConfigSection>& pipelineProfileSections();
+// The file a `file:PATH` ranking reads: PATH, or PATH under curation.baseDir when relative.
+std::string curationRankingFile(const CurationProfile& curation, const std::string& ranking);
+// The keys of the map pipeline.curation (config/reference.yaml describes each in its comment).
+const std::vector<std::string>& curationProfileKeys();
 
 const char* collectModeName(CollectMode mode);
 
