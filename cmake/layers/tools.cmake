@@ -105,33 +105,28 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_synil_score_cli synil_score)
   synil_add_unit_test(test_synil_convert_cli synil_data)
   add_dependencies(test_synil_convert_cli synil_convert)
-  # The pipeline end to end (minutes): a gtest of the full tier only (`make test`), outside
-  # run_tests_synil_gtest, the fast tier of `make test-unit`.
-  catkin_add_executable_with_gtest(test_synil_pipeline test/unit/test_synil_pipeline.cpp
-    EXCLUDE_FROM_ALL)
-  add_dependencies(tests test_synil_pipeline)
-  target_link_libraries(test_synil_pipeline synil_data synil_learning gtest_main)
-  target_compile_definitions(test_synil_pipeline PRIVATE ${SYNIL_TEST_DEFINITIONS}
-    SYNIL_PIPELINE_BIN="$<TARGET_FILE:synil_pipeline>")
-  catkin_run_tests_target(end_to_end test_synil_pipeline gtest-test_synil_pipeline.xml
-    COMMAND "$<TARGET_FILE:test_synil_pipeline> --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/gtest-test_synil_pipeline.xml"
-    DEPENDENCIES test_synil_pipeline)
-  # Every tool the pipeline runs must be built before its test runs.
-  add_dependencies(test_synil_pipeline synil_pipeline synil_collect synil_score
-    synil_train_reward synil_train_policy synil_evaluate synil_report synil_dataset_stats)
-  # The curation rows end to end on a tiny arm profile (under a minute): the full tier too.
-  catkin_add_executable_with_gtest(test_curation_pipeline test/unit/test_curation_pipeline.cpp
-    EXCLUDE_FROM_ALL)
-  add_dependencies(tests test_curation_pipeline)
-  target_link_libraries(test_curation_pipeline synil_data synil_learning gtest_main)
-  target_compile_definitions(test_curation_pipeline PRIVATE ${SYNIL_TEST_DEFINITIONS}
-    SYNIL_PIPELINE_BIN="$<TARGET_FILE:synil_pipeline>")
-  catkin_run_tests_target(end_to_end test_curation_pipeline gtest-test_curation_pipeline.xml
-    COMMAND "$<TARGET_FILE:test_curation_pipeline> --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/gtest-test_curation_pipeline.xml"
-    DEPENDENCIES test_curation_pipeline)
-  add_dependencies(test_curation_pipeline synil_pipeline synil_collect synil_score
-    synil_train_reward synil_train_policy synil_evaluate synil_report synil_dataset_stats
-    synil_curate synil_validate)
+  # A pipeline run end to end: a gtest of the full tier only (`make test`), outside
+  # run_tests_synil_gtest, the fast tier of `make test-unit`. It runs synil_pipeline, so every
+  # tool the plan starts (TOOLS) must be built before it runs.
+  function(synil_add_end_to_end_test name)
+    cmake_parse_arguments(E2E "" "" "TOOLS" ${ARGN})
+    catkin_add_executable_with_gtest(${name} test/unit/${name}.cpp EXCLUDE_FROM_ALL)
+    add_dependencies(tests ${name})
+    target_link_libraries(${name} synil_data synil_learning gtest_main)
+    target_compile_definitions(${name} PRIVATE ${SYNIL_TEST_DEFINITIONS}
+      SYNIL_PIPELINE_BIN="$<TARGET_FILE:synil_pipeline>")
+    catkin_run_tests_target(end_to_end ${name} gtest-${name}.xml
+      COMMAND "$<TARGET_FILE:${name}> --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/gtest-${name}.xml"
+      DEPENDENCIES ${name})
+    add_dependencies(${name} synil_pipeline ${E2E_TOOLS})
+  endfunction()
+  set(SYNIL_PIPELINE_TOOLS synil_collect synil_score synil_train_reward synil_train_policy
+    synil_evaluate synil_report synil_dataset_stats)
+  # The pipeline end to end (minutes).
+  synil_add_end_to_end_test(test_synil_pipeline TOOLS ${SYNIL_PIPELINE_TOOLS})
+  # The curation rows end to end on a tiny arm profile (about a minute).
+  synil_add_end_to_end_test(test_curation_pipeline
+    TOOLS ${SYNIL_PIPELINE_TOOLS} synil_curate synil_validate synil_peer_scores)
   # A tiny BC policy made at build time for the policy-node rostest (determinism, not quality).
   set(SYNIL_TEST_POLICY ${CMAKE_CURRENT_BINARY_DIR}/test_policy.pt)
   add_custom_command(OUTPUT ${SYNIL_TEST_POLICY}

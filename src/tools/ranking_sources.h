@@ -69,7 +69,9 @@ inline EpisodeRanking doctorScoreRanking(const DoctorInput& in, const Normalizat
 }
 
 // The peer scorers' options synil_validate and synil_curate share (docs/peer_scorers.md):
-// --rate HZ, --sparc-dims LIST, --peer-seed N. The dims stay text until the dataset is read.
+// --rate HZ, --sparc-dims LIST, --peer-seed N, and the BC ensemble's --peer-folds K and
+// --peer-bc-steps N (synil_peer_scores' --folds and --bc-steps, the same defaults). The dims stay
+// text until the dataset is read.
 struct PeerRankingOptions {
   PeerRankingParams params;
   std::string sparcDims;
@@ -86,6 +88,10 @@ inline bool parsePeerRankingOption(CommandLine& args, PeerRankingOptions& peer) 
     peer.params.deminf.vae.seed = seed;
     peer.params.ensemble.ensemble.seed = seed;
     peer.params.ensemble.foldSeed = seed;
+  } else if (args.is("--peer-folds")) {
+    peer.params.ensemble.folds = args.integer(2);
+  } else if (args.is("--peer-bc-steps")) {
+    peer.params.ensemble.ensemble.steps = args.integer(1);
   } else {
     return false;
   }

@@ -29,6 +29,7 @@ const char* kUsage =
                     [--reward-model reward.pt] [--horizon H] [--stride S]
                     [--eta E | --params tuned.yaml] [--stats-in stats.yaml]
                     [--path-dims D1,D2,..] [--rate HZ] [--sparc-dims LIST] [--peer-seed N]
+                    [--peer-folds K] [--peer-bc-steps N]
                     [--repo-id ID] [--format auto|csv|bags|bag|robomimic|d4rl|lerobot]
                     [--obs-keys K1,K2,..] [--filter-key KEY] [--topics topics.yaml]
 
@@ -78,6 +79,9 @@ them in the input's own form (docs/curation.md), with a list of every episode.
   --sparc-dims LIST   sparc: state columns for the speed profile (default all)
   --peer-seed N       mutual_information, compatibility, bc_loss, action_std: their seed
                       (default 0)
+  --peer-folds K      compatibility, bc_loss, action_std: folds over episodes (default 5)
+  --peer-bc-steps N   compatibility, bc_loss, action_std: training steps of each fold's
+                      ensemble (default 1000); both as synil_peer_scores --folds, --bc-steps
   -h, --help          this text
 
 Train on the kept set: synil_train_policy --input OUTPUT (bags, D4RL) or --input OUTPUT

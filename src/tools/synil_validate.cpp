@@ -31,6 +31,7 @@ const char* kUsage =
                       [--stats-in stats.yaml] [--path-dims D1,D2,..]
                       [--resamples N] [--seed N] [--quiet]
                       [--peer-rankings LIST] [--rate HZ] [--sparc-dims LIST] [--peer-seed N]
+                      [--peer-folds K] [--peer-bc-steps N]
                       [--ranking-file NAME=SCORES.csv]...
                       [--format auto|csv|bags|bag|robomimic|d4rl] [--obs-keys K1,K2,..]
                       [--filter-key KEY] [--topics topics.yaml]
@@ -77,6 +78,9 @@ and "carries information beyond length" only when that interval lies above 0.
   --sparc-dims LIST   sparc: state columns for the speed profile (default all)
   --peer-seed N       mutual_information, compatibility, bc_loss, action_std: their seed
                       (default 0)
+  --peer-folds K      compatibility, bc_loss, action_std: folds over episodes (default 5)
+  --peer-bc-steps N   compatibility, bc_loss, action_std: training steps of each fold's
+                      ensemble (default 1000); both as synil_peer_scores --folds, --bc-steps
   --ranking-file NAME=SCORES.csv   also a ranking read from a file (header 'episode,score',
                       one line per episode, higher = better; e.g. synil_peer_scores' output);
                       repeatable

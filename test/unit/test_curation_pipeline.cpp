@@ -1,9 +1,11 @@
 // The curation rows end to end: synil_pipeline on a tiny arm profile (12 demos in-process, BC
 // only, 2 seeds of 100 steps) with pipeline.curation, run for real through the planner and the
 // scheduler. Each curated row (mean xi, duration shorter and longer first, sparc at the rate the
-// stage passes, the oracle) must have trained on exactly the episodes synil_curate listed as
-// kept (checked against the demos themselves: the kept bags, the training's own count of
-// episodes and transitions, the oracle's and both durations' choices), and the gap tables must
+// stage passes, compatibility from the plan's synil_peer_scores stage, the oracle) must have
+// trained on exactly the episodes synil_curate listed as kept (checked against the demos
+// themselves: the kept bags, the training's own count of episodes and transitions, the oracle's
+// and both durations' choices; compatibility's against its scores and against synil_curate
+// --ranking compatibility run by hand with the same seed and ensemble), and the gap tables must
 // name every row of their fraction; with no IQL row there is no advantage-weight plot.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -30,14 +32,19 @@ constexpr int kDemos = 12;
 const std::vector<int> kSeeds{0, 1};
 // fraction percent -> kept count, round-half-up(F n): 0.333 * 12 = 3.996 -> 4, 0.667 * 12 -> 8.
 const std::map<std::string, size_t> kKept{{"33", 4}, {"67", 8}};
-const std::vector<std::string> kRankings{"mean_xi", "duration", "duration_longer_first", "sparc",
-                                         "oracle_tier"};
+const std::vector<std::string> kRankings{"mean_xi", "duration",      "duration_longer_first",
+                                         "sparc",   "compatibility", "oracle_tier"};
 
+// The BC ensemble kept tiny (2 folds of 20 steps): the row's plumbing is tested, not its quality.
 const char* kCuration = R"(
   curation:
     fractions: [0.333, 0.667]
-    rankings: [mean_xi, duration, duration_longer_first, sparc, "label:tier"]
+    rankings: [mean_xi, duration, duration_longer_first, sparc, compatibility, "label:tier"]
+    peer_seed: 3
+    peer_folds: 2
+    peer_bc_steps: 20
 )";
+const char* kPeerArgs = " --peer-seed 3 --peer-folds 2 --peer-bc-steps 20";
 
 struct ListRow {
   std::string episode;
@@ -172,8 +179,52 @@ TEST_F(CurationPipelineTest, EveryRowTrainsOnExactlyTheEpisodesItsListKeeps) {
         longestDropped = std::max(longestDropped, byName.at(name)->steps());
         shortestDropped = std::min(shortestDropped, byName.at(name)->steps());
       }
-      if (ranking == "duration") EXPECT_LE(longestKept, shortestDropped);
-      if (ranking == "duration_longer_first") EXPECT_GE(shortestKept, longestDropped);
+      if (ranking == "duration") {
+        EXPECT_LE(longestKept, shortestDropped);
+      }
+      if (ranking == "duration_longer_first") {
+        EXPECT_GE(shortestKept, longestDropped);
+      }
+      if (ranking == "compatibility") {
+        // The plan's one scoring run wrote every ensemble score; the row kept the `count` best
+        // of compatibility's (ties: dataset order), with the values of its CSV.
+        const std::string dir = run() + "/curated/peer_scores/";
+        for (const char* scorer : {"compatibility", "bc_loss", "action_std"})
+          EXPECT_TRUE(fs::exists(dir + scorer + ".csv")) << scorer;
+        std::vector<std::pair<std::string, double>> scores;
+        for (const auto& line : synil_test::readCsv(dir + "compatibility.csv"))
+          scores.emplace_back(line.at("episode"), std::stod(line.at("score")));
+        ASSERT_EQ(scores.size(), byName.size());
+        std::stable_sort(scores.begin(), scores.end(),
+                         [](const auto& a, const auto& b) { return a.second > b.second; });
+        std::set<std::string> best;
+        for (size_t i = 0; i < count; ++i) best.insert(scores[i].first);
+        EXPECT_EQ(best, kept);
+        for (const ListRow& r : list) {
+          const auto it = std::find_if(scores.begin(), scores.end(),
+                                       [&](const auto& s) { return s.first == r.episode; });
+          EXPECT_EQ(std::stod(r.value), it->second) << r.episode;
+        }
+        // synil_curate ranking by the peer itself, with the same seed and ensemble: the same
+        // list, episode for episode.
+        const std::string byHand = dir_->file("by_hand_" + row + ".csv");
+        const std::string command =
+            fs::path(SYNIL_PIPELINE_BIN).parent_path().string() + "/synil_curate --input " + run() +
+            "/demos --ranking compatibility" + kPeerArgs + " --keep-fraction " +
+            (percent == "33" ? "0.333" : "0.667") + " --list " + byHand + " > /dev/null 2>&1";
+        ASSERT_EQ(std::system(command.c_str()), 0) << command;
+        const std::vector<ListRow> direct = readList(byHand);
+        ASSERT_EQ(direct.size(), list.size());
+        for (size_t i = 0; i < list.size(); ++i) {
+          EXPECT_EQ(direct[i].episode, list[i].episode);
+          EXPECT_EQ(direct[i].kept, list[i].kept) << list[i].episode;
+          EXPECT_EQ(std::stod(direct[i].value), std::stod(list[i].value)) << list[i].episode;
+        }
+        // Both fractions' rows read the one scoring run.
+        const std::string curateLog = readAll(run() + "/logs/curate_" + row + ".log");
+        EXPECT_NE(curateLog.find("--ranking file:" + dir + "compatibility.csv"), std::string::npos)
+            << curateLog;
+      }
       if (ranking == "sparc") {
         // SPARC of every demo (the arm's 20 Hz passed by the stage): a finite arc length <= 0.
         for (const ListRow& r : list) {
@@ -204,10 +255,13 @@ TEST_F(CurationPipelineTest, GapTablesNameEveryRowOfTheirFraction) {
       EXPECT_NE(table.find(row), std::string::npos) << row;
     }
     EXPECT_EQ(gaps.find(other), std::string::npos) << gaps;
-    // Each row against BC and duration: 5 rows x 2 columns less duration against itself.
-    EXPECT_NE(gaps.find("9 comparisons in this table"), std::string::npos) << gaps;
+    // Each row against BC and duration: 6 rows x 2 columns less duration against itself.
+    EXPECT_NE(gaps.find("11 comparisons in this table"), std::string::npos) << gaps;
   }
   EXPECT_TRUE(fs::exists(run() + "/curation/validate.md"));
+  // One synil_peer_scores stage for the ensemble, none for a scorer the profile does not name.
+  EXPECT_TRUE(fs::exists(run() + "/stages/peer_scores_bc_ensemble.done"));
+  EXPECT_FALSE(fs::exists(run() + "/stages/peer_scores_mutual_information.done"));
   // BC rows only: the advantage-weight plot is not planned, so it neither runs nor fails.
   EXPECT_FALSE(fs::exists(run() + "/stages/plot_weights.done"));
   EXPECT_FALSE(fs::exists(run() + "/weight_distributions.png"));
