@@ -64,10 +64,18 @@ pipeline:
   eval_episodes: 50        # final rollouts per trained policy
   curve_episodes: 10       # rollouts per learning-curve point
   jobs: 2                  # stages run side by side (one core each)
-  # Curation rows (arm, D4RL, Push-T; docs/curation.md): ~ is none; {fractions: [0.667, 0.333],
-  # rankings: [mean_xi, duration, random:0, ...]} adds BC on the kept fraction by each
-  # synil_curate ranking (config/quick_curation.yaml): any but file: and the peers that train a
-  # model; sparc is passed the benchmark's own rate.
+  # Curation rows (arm, D4RL, Push-T; docs/curation.md): ~ is none; a map adds BC on the kept
+  # fraction by each synil_curate ranking (config/quick_curation.yaml). Its keys, with the
+  # optional ones at their defaults:
+  #   curation:
+  #     fractions: [0.667, 0.333]  # required: each in (0, 1)
+  #     rankings: [mean_xi, duration, random:0]  # required: any synil_curate ranking. sparc is
+  #                   # passed the benchmark's own rate; mutual_information, compatibility,
+  #                   # bc_loss, action_std get one synil_peer_scores stage per dataset;
+  #                   # "file:PATH" (PATH relative to this profile's directory) keys on the bytes
+  #     peer_seed: 0            # synil_peer_scores --seed of those stages (synil_curate --peer-seed)
+  #     peer_folds: 5           # compatibility, bc_loss, action_std: synil_peer_scores --folds
+  #     peer_bc_steps: 1000     # compatibility, bc_loss, action_std: synil_peer_scores --bc-steps
   curation: ~
 
 # ---- d4rl: the locomotion data and tables (benchmark: d4rl only; docs/d4rl.md) -----------

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,42 @@ TEST(ReferenceProfile, LoadsWithTheDefaultsOfTheOptionalKeys) {
   std::vector<std::string> all;
   for (const PipelineMethod& m : pipelineMethods()) all.push_back(m.id);
   EXPECT_EQ(p.methods, all);
+}
+
+// pipeline.curation is ~ in config/reference.yaml (no rows by default); its comment holds the map
+// with every key: the same keys as curationProfileKeys(), and it loads with the optional ones at
+// the loader's defaults.
+TEST(ReferenceProfile, ItsCurationCommentHoldsEveryCurationKey) {
+  const std::string text = synil_test::readAll(kReference);
+  const std::string head = "  #   curation:\n";
+  const size_t start = text.find(head);
+  ASSERT_NE(start, std::string::npos) << "no commented 'curation:' map in config/reference.yaml";
+  std::string block = "curation:\n";
+  size_t at = start + head.size();
+  while (text.compare(at, 6, "  #   ") == 0) {
+    const size_t end = text.find('\n', at);
+    block += text.substr(at + 6, end - at - 6) + "\n";
+    at = end + 1;
+  }
+  const YAML::Node curation = YAML::Load(block)["curation"];
+  ASSERT_TRUE(curation && curation.IsMap()) << block;
+  const std::vector<std::string>& code = curationProfileKeys();
+  EXPECT_EQ(keysOf(curation), std::set<std::string>(code.begin(), code.end())) << block;
+
+  TempDir dir;
+  const std::string path =
+      ProfileWithLine(dir, kReference, "  curation: ~").with("  curation:\n" + [&] {
+        std::string indented;
+        std::istringstream lines(block.substr(block.find('\n') + 1));
+        for (std::string line; std::getline(lines, line);) indented += "  " + line + "\n";
+        return indented;
+      }());
+  const PipelineProfile p = loadPipelineProfile(path);
+  const CurationProfile d;
+  EXPECT_EQ(p.curation.rankings.size(), 3u);
+  EXPECT_EQ(p.curation.peerSeed, d.peerSeed);
+  EXPECT_EQ(p.curation.peerFolds, d.peerFolds);
+  EXPECT_EQ(p.curation.peerBcSteps, d.peerBcSteps);
 }
 
 TEST(ReferenceProfile, ItsD4rlSectionLoadsWithTheDefaults) {
