@@ -8,6 +8,7 @@
 # datasets, statistics, config.yaml and reference returns are read, never written, and its
 # evaluations are the compared rows. (Rerunning that profile with a new ranking list would
 # rebuild its datasets and every stage after them.)
+# The pipeline plans this: pipeline.curation.rankings: [duration_longer_first] (or "file:<a CSV>").
 #   usage: D4RL_RUN=<that run, default results/d4rl_sac_quick_curation> \
 #          docs/results/2026-12-25_curation_longer_first_me/run.sh [RUN_DIR]  (default results/curation_longer_first_me)
 # One job, one thread. Each policy and evaluation file is kept once made (the run resumes).

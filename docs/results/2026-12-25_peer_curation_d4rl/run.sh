@@ -8,6 +8,7 @@
 # (src/pipeline/curation_stages.cpp), given by hand with a file: ranking, which a profile
 # refuses. DemInf was scored on hopper only (its VAEs cost ~10 min of CPU per dataset), so this
 # is one dataset.
+# The pipeline now plans this: pipeline.curation.rankings: ["file:<the CSV>"] or [mutual_information].
 # Everything else is a finished run of config/d4rl_sac_quick_curation_length_peer.yaml on the
 # medium-replay datasets (docs/results/2026-12-25_curation_length_peer_d4rl/run.sh): its
 # hopper-medium-replay file, statistics, config.yaml and reference returns (read, never
