@@ -1,11 +1,11 @@
 // The curation rows end to end: synil_pipeline on a tiny arm profile (12 demos in-process, BC
 // only, 2 seeds of 100 steps) with pipeline.curation, run for real through the planner and the
 // scheduler. Each curated row (mean xi, duration shorter and longer first, sparc at the rate the
-// stage passes, compatibility from the plan's synil_peer_scores stage, the oracle) must have
+// stage passes, action_std from the plan's synil_peer_scores stage, the oracle) must have
 // trained on exactly the episodes synil_curate listed as kept (checked against the demos
 // themselves: the kept bags, the training's own count of episodes and transitions, the oracle's
-// and both durations' choices; compatibility's against its scores and against synil_curate
-// --ranking compatibility run by hand with the same seed and ensemble), and the gap tables must
+// and both durations' choices; action_std's against its scores and against synil_curate
+// --ranking action_std run by hand with the same seed and ensemble), and the gap tables must
 // name every row of their fraction; with no IQL row there is no advantage-weight plot.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -32,14 +32,16 @@ constexpr int kDemos = 12;
 const std::vector<int> kSeeds{0, 1};
 // fraction percent -> kept count, round-half-up(F n): 0.333 * 12 = 3.996 -> 4, 0.667 * 12 -> 8.
 const std::map<std::string, size_t> kKept{{"33", 4}, {"67", 8}};
-const std::vector<std::string> kRankings{"mean_xi", "duration",      "duration_longer_first",
-                                         "sparc",   "compatibility", "oracle_tier"};
+const std::vector<std::string> kRankings{"mean_xi", "duration",   "duration_longer_first",
+                                         "sparc",   "action_std", "oracle_tier"};
 
 // The BC ensemble kept tiny (2 folds of 20 steps): the row's plumbing is tested, not its quality.
+// action_std, since at 20 steps every member's std is above compatibility's 0.05, so
+// compatibility ties on every demo and would keep the first ones whatever the scores.
 const char* kCuration = R"(
   curation:
     fractions: [0.333, 0.667]
-    rankings: [mean_xi, duration, duration_longer_first, sparc, compatibility, "label:tier"]
+    rankings: [mean_xi, duration, duration_longer_first, sparc, action_std, "label:tier"]
     peer_seed: 3
     peer_folds: 2
     peer_bc_steps: 20
@@ -185,16 +187,20 @@ TEST_F(CurationPipelineTest, EveryRowTrainsOnExactlyTheEpisodesItsListKeeps) {
       if (ranking == "duration_longer_first") {
         EXPECT_GE(shortestKept, longestDropped);
       }
-      if (ranking == "compatibility") {
+      if (ranking == "action_std") {
         // The plan's one scoring run wrote every ensemble score; the row kept the `count` best
-        // of compatibility's (ties: dataset order), with the values of its CSV.
+        // of action_std's (ties: dataset order), with the values of its CSV.
         const std::string dir = run() + "/curated/peer_scores/";
         for (const char* scorer : {"compatibility", "bc_loss", "action_std"})
           EXPECT_TRUE(fs::exists(dir + scorer + ".csv")) << scorer;
         std::vector<std::pair<std::string, double>> scores;
-        for (const auto& line : synil_test::readCsv(dir + "compatibility.csv"))
+        std::set<double> distinct;
+        for (const auto& line : synil_test::readCsv(dir + "action_std.csv")) {
           scores.emplace_back(line.at("episode"), std::stod(line.at("score")));
+          distinct.insert(scores.back().second);
+        }
         ASSERT_EQ(scores.size(), byName.size());
+        EXPECT_GT(distinct.size(), count) << "the scores tie: any selection would pass";
         std::stable_sort(scores.begin(), scores.end(),
                          [](const auto& a, const auto& b) { return a.second > b.second; });
         std::set<std::string> best;
@@ -210,7 +216,7 @@ TEST_F(CurationPipelineTest, EveryRowTrainsOnExactlyTheEpisodesItsListKeeps) {
         const std::string byHand = dir_->file("by_hand_" + row + ".csv");
         const std::string command =
             fs::path(SYNIL_PIPELINE_BIN).parent_path().string() + "/synil_curate --input " + run() +
-            "/demos --ranking compatibility" + kPeerArgs + " --keep-fraction " +
+            "/demos --ranking action_std" + kPeerArgs + " --keep-fraction " +
             (percent == "33" ? "0.333" : "0.667") + " --list " + byHand + " > /dev/null 2>&1";
         ASSERT_EQ(std::system(command.c_str()), 0) << command;
         const std::vector<ListRow> direct = readList(byHand);
@@ -222,7 +228,7 @@ TEST_F(CurationPipelineTest, EveryRowTrainsOnExactlyTheEpisodesItsListKeeps) {
         }
         // Both fractions' rows read the one scoring run.
         const std::string curateLog = readAll(run() + "/logs/curate_" + row + ".log");
-        EXPECT_NE(curateLog.find("--ranking file:" + dir + "compatibility.csv"), std::string::npos)
+        EXPECT_NE(curateLog.find("--ranking file:" + dir + "action_std.csv"), std::string::npos)
             << curateLog;
       }
       if (ranking == "sparc") {
