@@ -9,6 +9,7 @@
 #   ARS_D4RL: run directories of the ARS D4RL profiles (config/d4rl_quick.yaml or one restricted
 #     to some robots), space-separated; each robot's medium-replay is taken from the first that
 #     has d4rl/ROBOT/ROBOT-medium-replay.hdf5. Without it the ARS columns are left out.
+#     ARS_MUTUAL_INFORMATION=0 leaves DemInf out there (about 10 min of CPU per dataset).
 # One core, seeded; the parameters are the ones below and in docs/peer_scorers.md, fixed before
 # the first run. A score file already present is kept (the run resumes).
 set -euo pipefail
@@ -93,6 +94,7 @@ for robot in hopper walker2d half_cheetah; do
   done
 done
 for entry in "${ars[@]}"; do
+  [[ ${ARS_MUTUAL_INFORMATION:-1} == 0 ]] && break
   score "ars_${entry%%=*}_mutual_information.csv" "${entry#*=}" --scorer mutual_information \
     --seed 0
 done
@@ -125,4 +127,7 @@ validate pusht-endpose "$out/pusht-rewards-endpose.hdf5" pusht --label-from max-
 /usr/bin/python3 "$here/scripts/peer_scorer_tables.py" "$out" arm-tier square-tier \
   hopper-medium-replay walker2d-medium-replay half_cheetah-medium-replay "${ars_names[@]}" door \
   pusht pusht-endpose >"$out/tables.md"
-echo "tables: $out/tables.md"
+/usr/bin/python3 "$here/scripts/peer_scorer_tables.py" "$out" arm-tier square-tier \
+  hopper-medium-replay walker2d-medium-replay half_cheetah-medium-replay "${ars_names[@]}" door \
+  pusht --readme >"$out/readme_table.md"
+echo "tables: $out/tables.md; the README's: $out/readme_table.md"
