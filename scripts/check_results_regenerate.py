@@ -21,6 +21,9 @@ The checks (each needs only committed files; pusht-fidelity also needs the built
                     synil_train_reward logs (its make_table.py)
   shuffled-gaps     docs/results/2026-12-25_d4rl_shuffled_control/gaps.md, from its committed
                     per-seed evaluations and tables (its gaps.py, on scripts/method_gaps.py)
+  peer-tables       docs/results/2026-12-25_peer_scorers/tables.md and the README's peer-scorer
+                    table, from that folder's committed validate.json files
+                    (scripts/peer_scorer_tables.py, as its run.sh calls it)
 
 Tables whose inputs are not committed (the pipeline's per-seed eval files) cannot be checked here.
 
@@ -166,6 +169,33 @@ def pusht_fidelity(root, bin_dir):
     return path, committed, generated
 
 
+PEER_DIR = "docs/results/2026-12-25_peer_scorers"
+README_PEER_HEADING = "**Peer scorers**"  # the README's table is the first after this line
+
+
+def peer_tables(root, bin_dir):
+    """tables.md (its datasets: its own '## ' sections, in order) and the README's table (the
+    same datasets but the Push-T end pose, as run.sh writes readme_table.md)."""
+    path = os.path.join(root, PEER_DIR, "tables.md")
+    committed = read_lines(path)
+    names = [line[3:] for line in committed if line.startswith("## ") and
+             not line.startswith("## Across")]
+    if not names:
+        raise Missing("%s has no dataset section" % path)
+    script = os.path.join(root, "scripts", "peer_scorer_tables.py")
+    generated = run_text([sys.executable, script, os.path.join(root, PEER_DIR)] + names, cwd=root)
+    readme = os.path.join(root, "README.md")
+    after = between(read_lines(readme), README_PEER_HEADING, None, readme)
+    start = next((k for k, line in enumerate(after) if line.startswith("|")), None)
+    if start is None:
+        raise Missing("%s has no table after %r" % (readme, README_PEER_HEADING))
+    end = next((k for k in range(start, len(after)) if not after[k].startswith("|")), len(after))
+    readme_generated = run_text([sys.executable, script, os.path.join(root, PEER_DIR)] +
+                                [n for n in names if n != "pusht-endpose"] + ["--readme"],
+                                cwd=root)
+    return path, committed + after[start:end], generated + readme_generated
+
+
 def printed_by(script, table):
     """A folder's own script that prints its table: the committed table against its output."""
     def check(root, bin_dir):
@@ -184,7 +214,8 @@ CHECKS = [("curation-tables", curation_tables), ("d4rl-side-by-side", d4rl_side_
           ("ssrr-test-split", printed_by("docs/results/2026-12-25_ssrr_test_split/make_table.py",
                                          "docs/results/2026-12-25_ssrr_test_split/table.md")),
           ("shuffled-gaps", printed_by("docs/results/2026-12-25_d4rl_shuffled_control/gaps.py",
-                                       "docs/results/2026-12-25_d4rl_shuffled_control/gaps.md"))]
+                                       "docs/results/2026-12-25_d4rl_shuffled_control/gaps.md")),
+          ("peer-tables", peer_tables)]
 
 
 def main(argv):

@@ -2,6 +2,7 @@
 passes every check, and one planted edit (in a committed table, or in the input it is made from)
 fails exactly the check of that table, with a diff; a missing input or tool is a named failure,
 never a pass."""
+import json
 import pathlib
 import re
 import shutil
@@ -20,8 +21,9 @@ COPIED = ["scripts/check_results_regenerate.py", "scripts/curation_tables.py",
           "docs/results/2026-12-23_d4rl_sac_quick_100k_medium-replay",
           "docs/results/2026-12-25_curation_real_human", "docs/results/2026-12-23_d4rl_sac_quick",
           "docs/results/2026-12-22_d4rl_quick_clean_clone", "docs/results/2026-12-22_soak_30min",
-          "docs/results/2026-12-25_pusht_fidelity"]
-PURE = "curation-tables,d4rl-side-by-side,soak-verdict,d4rl-holm"  # need no built tool
+          "docs/results/2026-12-25_pusht_fidelity", "scripts/peer_scorer_tables.py",
+          "docs/results/2026-12-25_peer_scorers", "README.md"]
+PURE = "curation-tables,d4rl-side-by-side,soak-verdict,d4rl-holm,peer-tables"  # no built tool
 
 
 @pytest.fixture
@@ -56,7 +58,7 @@ def replace_once(path, old, new):
 
 def test_the_committed_copy_regenerates(repo):
     result, counts = run(repo, "--only", PURE)
-    assert counts == (4, 0), result.stdout
+    assert counts == (5, 0), result.stdout
     assert result.returncode == 0
 
 
@@ -64,7 +66,7 @@ def test_a_planted_edit_in_the_curation_table_fails_it(repo):
     readme = repo / "docs/results/2026-12-25_curation_real_human/README.md"
     replace_once(readme, "+167.130 [+26.346, +314.017]", "+167.130 [+36.346, +314.017]")
     result, counts = run(repo, "--only", PURE)
-    assert counts == (3, 1)
+    assert counts == (4, 1)
     assert result.returncode == 1
     assert failed_checks(result.stdout) == ["curation-tables"]
     assert "-| mean_xi | higher = better | +167.130 [+36.346" in result.stdout
@@ -88,7 +90,7 @@ def test_a_planted_edit_in_the_d4rl_side_by_side_fails_it(repo):
     replace_once(table, "| hopper-medium-expert | 1508 | 1525 | 0.6098 | 0.2198 |",
                  "| hopper-medium-expert | 1508 | 1525 | 0.6098 | 0.8198 |")
     result, counts = run(repo, "--only", PURE)
-    assert counts == (3, 1)
+    assert counts == (4, 1)
     assert failed_checks(result.stdout) == ["d4rl-side-by-side"]
 
 
@@ -104,7 +106,7 @@ def test_the_holm_tables_follow_the_d4rl_tables_they_are_read_from(repo):
     holm = repo / "docs/results/2026-12-25_d4rl_holm_from_summary/holm.md"
     replace_once(holm, "**+25.6 [+15.1, +36.1]** (0.040)", "**+25.6 [+15.1, +36.1]** (0.004)")
     result, counts = run(repo, "--only", PURE)
-    assert counts == (3, 1)
+    assert counts == (4, 1)
     assert failed_checks(result.stdout) == ["d4rl-holm"]
     # Put back, then change an input: the SAC 100 000-step SynIL cell.
     replace_once(holm, "(0.004)", "(0.040)")
@@ -114,6 +116,30 @@ def test_the_holm_tables_follow_the_d4rl_tables_they_are_read_from(repo):
     result, counts = run(repo, "--only", "d4rl-holm")
     assert counts == (0, 1)
     assert "+57.1 [" in result.stdout
+
+
+def test_the_readme_peer_table_follows_the_validate_runs(repo):
+    # An edited cell of the README's table fails peer-tables and nothing else.
+    readme = repo / "README.md"
+    text = readme.read_text()
+    peer_part = text[text.index("**Peer scorers**"):]
+    row = next(line for line in peer_part.splitlines() if line.startswith("| mean ξ | "))
+    cell = re.search(r"[+−]0\.\d\d", row).group()
+    edited = cell[:-1] + str((int(cell[-1]) + 1) % 10)
+    replace_once(readme, row, row.replace(cell, edited, 1))
+    result, counts = run(repo, "--only", PURE)
+    assert counts == (4, 1), result.stdout
+    assert failed_checks(result.stdout) == ["peer-tables"]
+    # Put back, then change an input: one dataset's mean ξ Spearman in its validate.json.
+    readme.write_text(text)
+    assert run(repo, "--only", "peer-tables")[1] == (1, 0)
+    path = repo / "docs/results/2026-12-25_peer_scorers/arm-tier/validate.json"
+    data = json.loads(path.read_text())
+    xi = next(r for r in data["rankings"] if r["name"] == "mean_xi")
+    xi["spearman"] = -xi["spearman"]
+    path.write_text(json.dumps(data))
+    result, counts = run(repo, "--only", "peer-tables")
+    assert counts == (0, 1)
 
 
 def test_a_missing_input_is_a_named_failure(repo):
