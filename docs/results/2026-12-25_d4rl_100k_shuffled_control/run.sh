@@ -14,22 +14,8 @@ here=docs/results/2026-12-25_d4rl_100k_shuffled_control
 work=$(realpath -m "${1:-results/d4rl_100k_shuffled_control}")
 bin=${SYNIL_BIN:-build/ws/devel/lib/synil}
 datasets=${DATASETS:-medium-replay}
-mkdir -p "$work" "$here/eval" "$here/logs"
+mkdir -p "$work"
 nice -n 10 "$bin/synil_pipeline" --profile config/d4rl_quick_100k.yaml --results "$work" \
   --run-id hopper --methods synil_shuffled --jobs 1 --datasets "$datasets"
-run=$work/hopper
-cp "$run/table.md" "$here/table.md"
-for stamp in "$run"/stages/reward_*.done; do
-  name=$(basename "$stamp" .done)
-  cp "$run/logs/$name.log" "$here/logs/"
-done
-for dir in "$run"/eval/*/; do
-  name=$(basename "$dir")
-  if [[ $(ls "$dir" | grep -c '^synil_shuffled_seed[0-2]\.json$') == 3 ]]; then
-    mkdir -p "$here/eval/$name"
-    cp "$dir"/synil_shuffled_seed[0-2].json "$here/eval/$name/"
-  fi
-done
-/usr/bin/python3 "$here/gaps.py" > "$here/gaps.md.partial"
-mv "$here/gaps.md.partial" "$here/gaps.md"
+docs/results/2026-12-25_d4rl_shuffled_control/file_run.sh "$work/hopper" "$here"
 echo "d4rl_100k_shuffled_control: $here/table.md, $here/gaps.md"

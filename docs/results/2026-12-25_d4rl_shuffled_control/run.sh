@@ -29,22 +29,5 @@ if [[ -n ${OTHERS:-} ]]; then
 fi
 nice -n 10 "$bin/synil_pipeline" --profile "$profile" --results "$work" --run-id $id \
   --methods synil_shuffled --jobs 1 ${DATASETS:+--datasets "$DATASETS"}
-run=$work/$id
-cp "$run/table.md" "$here/$table"
-mkdir -p "$here/logs"
-for stamp in "$run"/stages/reward_*.done; do
-  name=$(basename "$stamp" .done)
-  cp "$run/logs/$name.log" "$here/logs/"
-done
-# The per-seed evaluations (small JSON), so gaps.md regenerates from the repository alone; a
-# dataset only with all three seeds (an interrupted run has fewer).
-for dir in "$run"/eval/*/; do
-  name=$(basename "$dir")
-  if [[ $(ls "$dir" | grep -c '^synil_shuffled_seed[0-2]\.json$') == 3 ]]; then
-    mkdir -p "$here/eval/$name"
-    cp "$dir"/synil_shuffled_seed[0-2].json "$here/eval/$name/"
-  fi
-done
-/usr/bin/python3 "$here/gaps.py" > "$here/gaps.md.partial"
-mv "$here/gaps.md.partial" "$here/gaps.md"
+"$here/file_run.sh" "$work/$id" "$here" "$table"
 echo "d4rl_shuffled_control: $here/table.md, $here/gaps.md"
