@@ -7,6 +7,7 @@
 #include <ros/ros.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 
 #include "synil/ArmCommand.h"
@@ -191,13 +192,23 @@ TEST(ArmBridge, BadCommandsAreCountedAndTheBridgeKeepsServing) {
   const synil::ArmObservation* obs = client.waitStep(step + 1);
   ASSERT_NE(obs, nullptr);
   expectObservationEq(obs->observation, sim.step(good), "after bad commands");
-  // /diagnostics counts them (published about once a second).
+  // /diagnostics counts them (published about once a second). A snapshot can fall between two
+  // of the three bad commands, so wait for one that has counted all three, then check which.
+  const char* counters[] = {"commands_dropped_wrong_length", "commands_dropped_non_finite",
+                            "commands_dropped_out_of_range", "commands_clamped"};
   ASSERT_TRUE(client.spinUntil(
       [&] {
-        return client.diagnostics_.count("commands_dropped_wrong_length") &&
-               client.diagnostics_["commands_dropped_wrong_length"] == "1";
+        int counted = 0;
+        for (const char* name : counters) {
+          const auto it = client.diagnostics_.find(name);
+          if (it == client.diagnostics_.end()) return false;
+          counted += std::atoi(it->second.c_str());
+        }
+        return counted == 3;
       },
-      5.0));
+      5.0))
+      << "no /diagnostics message counted the three bad commands";
+  EXPECT_EQ(client.diagnostics_["commands_dropped_wrong_length"], "1");
   EXPECT_EQ(client.diagnostics_["commands_dropped_non_finite"], "1");
   EXPECT_EQ(client.diagnostics_["commands_dropped_out_of_range"], clamp ? "0" : "1");
   EXPECT_EQ(client.diagnostics_["commands_clamped"], clamp ? "1" : "0");
