@@ -21,6 +21,7 @@ The checks (each needs only committed files; pusht-fidelity also needs the built
                     synil_train_reward logs (its make_table.py)
   shuffled-gaps     docs/results/2026-12-25_d4rl_shuffled_control/gaps.md, from its committed
                     per-seed evaluations and tables (its gaps.py, on scripts/method_gaps.py)
+  shuffled-100k-gaps docs/results/2026-12-25_d4rl_100k_shuffled_control/gaps.md, the same way
   peer-tables       docs/results/2026-12-25_peer_scorers/tables.md and the README's peer-scorer
                     table, from that folder's committed validate.json files
                     (scripts/peer_scorer_tables.py, as its run.sh calls it)
@@ -215,6 +216,9 @@ CHECKS = [("curation-tables", curation_tables), ("d4rl-side-by-side", d4rl_side_
                                          "docs/results/2026-12-25_ssrr_test_split/table.md")),
           ("shuffled-gaps", printed_by("docs/results/2026-12-25_d4rl_shuffled_control/gaps.py",
                                        "docs/results/2026-12-25_d4rl_shuffled_control/gaps.md")),
+          ("shuffled-100k-gaps",
+           printed_by("docs/results/2026-12-25_d4rl_100k_shuffled_control/gaps.py",
+                      "docs/results/2026-12-25_d4rl_100k_shuffled_control/gaps.md")),
           ("peer-tables", peer_tables)]
 
 
